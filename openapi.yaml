@@ -61,7 +61,15 @@ info:
     If the server is started with `PROFEASM_TOKEN` set, every `/v1` request must carry
     `Authorization: Bearer <token>`. A request without a valid token gets 401 with
     `WWW-Authenticate: Bearer`. If the variable is not set, no authentication is needed.
-    `/healthz` and `/openapi.yaml` are always open.
+    `/healthz`, `/metrics` and `/openapi.yaml` are always open.
+
+    ## Request ids
+
+    Every response carries `X-Request-Id`. A request that brings its own `X-Request-Id`
+    (1 to 64 characters of `A-Z`, `a-z`, `0-9`, `-`, `_`, `.` and `:`) gets it back;
+    otherwise the server makes one. Every log line the server writes while handling the
+    request carries the same id (`request_id`), so a client can quote it when reporting a
+    problem.
 
     ## Paging
 
@@ -125,7 +133,7 @@ tags:
   - name: evaluations
     description: Precision and recall of the predictions against a robot's trials, per inertial multiplier, stored.
   - name: meta
-    description: Health and this contract.
+    description: Health, metrics and this contract.
 paths:
   /healthz:
     get:
@@ -155,6 +163,30 @@ paths:
             application/yaml:
               schema:
                 type: string
+  /metrics:
+    get:
+      tags: [meta]
+      summary: Get the service's metrics for Prometheus
+      operationId: getMetrics
+      description: |
+        The Prometheus text exposition format (0.0.4). It needs no token, and it names route
+        templates, never concrete paths or bodies. Series:
+        `profeasm_http_requests_total{route,method,status}` (counter),
+        `profeasm_http_request_duration_seconds{route,method}` (histogram, from the request
+        to the response head, buckets from 1 ms to 10 s), `profeasm_predicted_sequences_total`
+        and `profeasm_prediction_batches_total` (counters), and `profeasm_jobs{status}`
+        (gauge: the simulation jobs in the database, per status that has any). Requests
+        that match no route share the route label `unmatched`. Counters start at zero when
+        the process starts.
+      responses:
+        '200':
+          description: The metrics, one sample a line.
+          content:
+            text/plain:
+              schema:
+                type: string
+        '500':
+          $ref: '#/components/responses/InternalServerError'
   /v1/robots:
     post:
       tags: [robots]

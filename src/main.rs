@@ -4,7 +4,7 @@ use profeasm::server::{Cli, Command, experiment, healthcheck, init_tracing, serv
 #[tokio::main]
 async fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
-    init_tracing();
+    init_tracing(cli.log_format);
     let result = match cli.command {
         Command::Serve(args) => serve(args).await,
         Command::Experiment(which) => experiment(which),

@@ -13,6 +13,7 @@ mod primitives;
 mod recordings;
 mod robots;
 mod simulations;
+mod telemetry;
 mod trials;
 
 use crate::storage::robots::Robot;
@@ -28,7 +29,6 @@ use sqlx::{SqliteConnection, SqlitePool};
 use std::sync::Arc;
 use tokio::sync::Semaphore;
 use tower_http::catch_panic::CatchPanicLayer;
-use tower_http::trace::TraceLayer;
 
 /// Settings of the HTTP service itself (where it listens and stores are the server's business).
 #[derive(Debug, Clone)]
@@ -68,6 +68,7 @@ pub struct AppState {
     pub db: SqlitePool,
     pub config: Arc<ServiceConfig>,
     pub workers: Workers,
+    metrics: Arc<telemetry::Metrics>,
     cpu: Arc<Semaphore>,
 }
 
@@ -80,6 +81,7 @@ impl AppState {
             db,
             config: Arc::new(config),
             workers,
+            metrics: Arc::default(),
             cpu,
         }
     }
@@ -137,6 +139,7 @@ fn public_routes() -> Routes {
     Routes::new()
         .add(Method::GET, "/healthz", meta::healthz)
         .add(Method::GET, "/openapi.yaml", meta::openapi)
+        .add(Method::GET, "/metrics", telemetry::metrics)
 }
 
 #[rustfmt::skip] // one route a line reads as the table it is
@@ -190,7 +193,10 @@ pub fn router(state: AppState) -> Router {
         .method_not_allowed_fallback(meta::method_not_allowed)
         .layer(DefaultBodyLimit::max(state.config.max_body_bytes))
         .layer(CatchPanicLayer::custom(meta::panic_response))
-        .layer(TraceLayer::new_for_http())
+        .layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            telemetry::observe,
+        ))
         .with_state(state)
 }
 

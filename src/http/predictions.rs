@@ -351,6 +351,7 @@ pub async fn predict(
             (sequences, predictions)
         })
         .await?;
+    state.metrics.count_predictions(sequences.len());
     let results = sequences
         .iter()
         .zip(predictions)

@@ -118,6 +118,15 @@ pub async fn pending(conn: &mut SqliteConnection, robot_id: i64) -> Result<Vec<J
     rows.iter().map(from_row).collect()
 }
 
+/// How many jobs there are in each status that has any.
+pub async fn count_by_status(
+    conn: &mut SqliteConnection,
+) -> Result<Vec<(String, i64)>, sqlx::Error> {
+    sqlx::query_as("SELECT status, COUNT(*) FROM jobs GROUP BY status ORDER BY status")
+        .fetch_all(conn)
+        .await
+}
+
 /// Takes the oldest queued job and marks it running, atomically.
 pub async fn claim_next(conn: &mut SqliteConnection) -> Result<Option<Job>, sqlx::Error> {
     let row = sqlx::query(concat!(

@@ -44,6 +44,10 @@ impl Spec {
     /// Checks a response against the operation's documented responses: the status must be
     /// documented, the media type must match, and a JSON body must validate against its schema.
     pub fn check(&self, method: &Method, path: &str, response: &TestResponse) {
+        assert!(
+            response.headers.contains_key("x-request-id"),
+            "{method} {path}: every response carries X-Request-Id"
+        );
         let operation = self
             .template_for(path)
             .map(|template| {

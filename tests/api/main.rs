@@ -11,3 +11,4 @@ mod process;
 mod recordings;
 mod robots;
 mod simulations;
+mod telemetry;

@@ -7,11 +7,14 @@ use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpStream};
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
+use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 struct Server {
     child: Child,
     addr: SocketAddr,
+    /// Every line the server has written to stderr so far.
+    log: Arc<Mutex<Vec<String>>>,
 }
 
 impl Server {
@@ -21,10 +24,16 @@ impl Server {
     }
 
     fn start_with(db: &Path, args: &[&str]) -> Server {
+        Self::start_in(db, args, "text")
+    }
+
+    /// Starts the server with its logs in `log_format` (`text` or `json`).
+    fn start_in(db: &Path, args: &[&str], log_format: &str) -> Server {
         let mut child = Command::new(env!("CARGO_BIN_EXE_profeasm"))
             .args(["serve", "--addr", "127.0.0.1:0", "--db"])
             .arg(db)
             .args(args)
+            .env("PROFEASM_LOG_FORMAT", log_format)
             .env("PROFEASM_LOG", "info")
             .env("NO_COLOR", "1")
             .env_remove("PROFEASM_TOKEN")
@@ -39,9 +48,11 @@ impl Server {
                 log.read_line(&mut line).unwrap() > 0,
                 "the server exited before listening"
             );
-            if let Some(rest) = line.split("addr=").nth(1) {
+            let text_addr = line.split("addr=").nth(1);
+            let json_addr = line.split("\"addr\":\"").nth(1);
+            if let Some(rest) = text_addr.or(json_addr) {
                 break rest
-                    .split_whitespace()
+                    .split(|c: char| c.is_whitespace() || c == '"')
                     .next()
                     .unwrap()
                     .parse()
@@ -49,12 +60,33 @@ impl Server {
             }
         };
         // Keep draining the log so the server never blocks on a full pipe.
-        std::thread::spawn(move || for _ in log.lines() {});
-        Server { child, addr }
+        let lines = Arc::new(Mutex::new(vec![line]));
+        let keep = lines.clone();
+        std::thread::spawn(move || {
+            for line in log.lines().map_while(Result::ok) {
+                keep.lock().unwrap().push(line);
+            }
+        });
+        Server {
+            child,
+            addr,
+            log: lines,
+        }
     }
 
     /// One HTTP/1.1 request over a fresh connection, checked against the contract.
     fn call(&self, method: Method, path: &str, body: Option<Value>) -> TestResponse {
+        self.call_with(method, path, body, "")
+    }
+
+    /// [`Server::call`] with extra header lines (each ending in `\r\n`).
+    fn call_with(
+        &self,
+        method: Method,
+        path: &str,
+        body: Option<Value>,
+        extra_headers: &str,
+    ) -> TestResponse {
         let mut stream = TcpStream::connect(self.addr).unwrap();
         stream
             .set_read_timeout(Some(Duration::from_secs(30)))
@@ -62,7 +94,7 @@ impl Server {
         let body = body.map(|b| b.to_string()).unwrap_or_default();
         write!(
             stream,
-            "{method} {path} HTTP/1.1\r\nHost: {}\r\nConnection: close\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n{body}",
+            "{method} {path} HTTP/1.1\r\nHost: {}\r\nConnection: close\r\nContent-Type: application/json\r\n{extra_headers}Content-Length: {}\r\n\r\n{body}",
             self.addr,
             body.len()
         )
@@ -136,6 +168,55 @@ fn dechunk(mut body: &[u8]) -> Vec<u8> {
         out.extend_from_slice(&body[line_end + 2..line_end + 2 + size]);
         body = &body[line_end + 2 + size + 2..];
     }
+}
+
+#[test]
+fn json_logs_carry_the_request_id_the_response_has() {
+    let db = temp_db_path("json-logs");
+    let server = Server::start_in(&db, &[], "json");
+    let ours = server.call_with(
+        Method::GET,
+        "/v1/robots/none",
+        None,
+        "X-Request-Id: probe-7\r\n",
+    );
+    ours.problem(404);
+    assert_eq!(ours.headers["x-request-id"], "probe-7");
+    let made = server.call(Method::GET, "/healthz", None);
+    let made_id = made.headers["x-request-id"].to_str().unwrap().to_owned();
+    assert_ne!(made_id, "probe-7");
+
+    let answered = |id: &str| -> Option<Value> {
+        let log = server.log.lock().unwrap();
+        log.iter()
+            .filter_map(|line| serde_json::from_str::<Value>(line).ok())
+            .find(|entry| entry["span"]["request_id"] == id && entry["message"] == "answered")
+    };
+    let deadline = std::time::Instant::now() + Duration::from_secs(10);
+    let (ours, made) = loop {
+        if let (Some(a), Some(b)) = (answered("probe-7"), answered(&made_id)) {
+            break (a, b);
+        }
+        assert!(
+            std::time::Instant::now() < deadline,
+            "no log lines for the requests"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert_eq!(ours["status"], 404);
+    assert_eq!(ours["span"]["route"], "/v1/robots/{robot}");
+    assert_eq!(made["status"], 200);
+    assert!(
+        server
+            .log
+            .lock()
+            .unwrap()
+            .iter()
+            .all(|line| serde_json::from_str::<Value>(line).is_ok()),
+        "every log line is one JSON object"
+    );
+    drop(server);
+    remove_db(&db);
 }
 
 #[test]

@@ -1,0 +1,608 @@
+#!/usr/bin/env python3
+"""The README's two walk-throughs, driven through a client generated from openapi.yaml.
+
+Usage: walkthrough.py BASE_URL [--token TOKEN] [--suffix S] [--sim-timeout SECONDS]
+
+BASE_URL is the server's root (http://127.0.0.1:8080, without /v1). The generated package
+`profeasm_client` must be importable (run.sh puts the generator's output on PYTHONPATH; see
+openapi-python-client.yaml for its name).
+
+Every step goes through the generated, typed `sync_detailed` functions and checks the status
+code, the content type and the parsed model. Where the generated client cannot do something,
+the step says so and uses the client's own httpx client (`client.get_httpx_client()`, which
+carries the base URL and the token) instead:
+  * `text/csv` uploads: the generator drops non-JSON request bodies (it only emits the
+    application/json variant of uploadRecording).
+  * createEvaluation/getEvaluation/listEvaluations: the generator drops the Evaluation
+    schema (a name collision, see the report in README.md of this folder), so their
+    responses are never parsed and EvaluationRequest.to_dict() imports a module that was
+    not generated.
+
+Steps run in order, each a function registered with @step; a failing step stops the run
+(later steps build on earlier ones). New steps (a Webots .motion import with Content-Type
+text/x-webots-motion, a NAOqi CSV log upload, ...) are added as more @step functions: use
+`ctx.raw` (the httpx client) for non-JSON bodies, as upload_csv() does.
+
+The last line is "N passed, N failed"; the exit code is 0 only when every step passed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import secrets
+import sys
+import time
+import traceback
+from dataclasses import dataclass, field
+from typing import Any, Callable
+from urllib.parse import quote
+
+try:
+    import httpx
+
+    from profeasm_client import AuthenticatedClient, Client
+    from profeasm_client.api.jobs import cancel_job, get_job, list_jobs
+    from profeasm_client.api.meta import get_health, get_open_api
+    from profeasm_client.api.predictions import plot_prediction, predict_falls
+    from profeasm_client.api.primitives import (
+        create_primitive,
+        delete_primitive,
+        get_primitive,
+        list_primitives,
+    )
+    from profeasm_client.api.recordings import (
+        delete_recording,
+        get_coverage,
+        get_recording,
+        list_recordings,
+        upload_recording,
+    )
+    from profeasm_client.api.robots import create_robot, delete_robot, get_robot, list_robots
+    from profeasm_client.api.simulations import queue_simulations
+    from profeasm_client.api.trials import create_trial, get_trial, list_trials
+    from profeasm_client.models import (
+        Coverage,
+        Generate,
+        GenerateOrder,
+        Health,
+        Job,
+        JobPage,
+        JobStatus,
+        Keyframe,
+        KeyframeJoints,
+        Model,
+        NewPrimitive,
+        NewRobot,
+        NewTrial,
+        PredictionParams,
+        PredictionResponse,
+        Primitive,
+        PrimitivePage,
+        Problem,
+        QueuedJobs,
+        RecordingKeyType0,
+        RecordingKeyType1,
+        RecordingKind,
+        RecordingPage,
+        RecordingSummaryType0,
+        RecordingSummaryType1,
+        RecordingType0,
+        RecordingUploadType0,
+        RecordingUploadType0Kind,
+        Robot,
+        RobotPage,
+        SimulationRequestType3,
+        Source,
+        Trial,
+        TrialPage,
+        TrialWithAngles,
+    )
+    from profeasm_client.types import Response
+except ImportError as e:  # pragma: no cover - environment problem, not a test failure
+    print(f"walkthrough: cannot import the generated client: {e}", file=sys.stderr)
+    print("walkthrough: generate it with openapi-python-client and put it on PYTHONPATH", file=sys.stderr)
+    sys.exit(2)
+
+
+PROBLEM_JSON = "application/problem+json"
+CHARADES = ["Angry1", "Angry2", "Sad1", "Sad2", "Surprised1", "Surprised2"]
+
+
+class Failed(Exception):
+    """A check failed; the message says what was expected and what came."""
+
+
+@dataclass
+class Ctx:
+    client: Client | AuthenticatedClient
+    raw: httpx.Client  # the generated client's own httpx client, for non-JSON bodies
+    suffix: str
+    sim_timeout: float
+    state: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def sim_nao(self) -> str:  # the README's "sim-nao"
+        return f"sim-nao-{self.suffix}"
+
+    @property
+    def nao(self) -> str:  # the simulation walk-through's "nao"
+        return f"nao-{self.suffix}"
+
+
+# ---------------------------------------------------------------------------- checks
+
+
+def check(cond: bool, what: str) -> None:
+    if not cond:
+        raise Failed(what)
+
+
+def describe(resp: Response[Any] | httpx.Response) -> str:
+    body = resp.content[:300].decode("utf-8", "replace")
+    return f"{resp.status_code} {resp.headers.get('content-type')!r}: {body}"
+
+
+def expect(resp: Response[Any], status: int, model: type | tuple[type, ...] | None = None,
+           content_type: str | None = "application/json") -> Any:
+    """The response has `status`, `content_type` and parsed into `model`; returns the model."""
+    check(resp.status_code == status, f"expected {status}, got {describe(resp)}")
+    if content_type is not None:
+        got = resp.headers.get("content-type", "")
+        check(got.split(";")[0].strip() == content_type,
+              f"expected content-type {content_type}, got {got!r}")
+    if model is not None:
+        check(isinstance(resp.parsed, model),
+              f"expected a parsed {model}, got {type(resp.parsed).__name__}: {describe(resp)}")
+    return resp.parsed
+
+
+def expect_problem(resp: Response[Any], status: int, slug: str) -> Problem:
+    """An RFC 9457 problem of `status` and type urn:profeasm:problem:`slug`."""
+    problem = expect(resp, status, Problem, PROBLEM_JSON)
+    check(problem.status == status, f"problem.status {problem.status} != {status}")
+    check(problem.type_ == f"urn:profeasm:problem:{slug}",
+          f"problem.type {problem.type_!r}, expected urn:profeasm:problem:{slug}")
+    check(bool(problem.detail), "problem without detail")
+    return problem
+
+
+def expect_raw(resp: httpx.Response, status: int, content_type: str = "application/json") -> httpx.Response:
+    check(resp.status_code == status, f"expected {status}, got {describe(resp)}")
+    got = resp.headers.get("content-type", "")
+    check(got.split(";")[0].strip() == content_type, f"expected content-type {content_type}, got {got!r}")
+    return resp
+
+
+# ----------------------------------------------------------------------------- steps
+
+STEPS: list[tuple[str, Callable[[Ctx], str | None]]] = []
+
+
+def step(name: str) -> Callable[[Callable[[Ctx], str | None]], Callable[[Ctx], str | None]]:
+    def register(fn: Callable[[Ctx], str | None]) -> Callable[[Ctx], str | None]:
+        STEPS.append((name, fn))
+        return fn
+    return register
+
+
+def trace(n: int, lean: float) -> str:
+    """The README's awk trace: n samples at 100 Hz whose angle Y leans by `lean`, faster at the end."""
+    rows = ["t,angle_x,angle_y"]
+    for i in range(n):
+        rows.append("%.2f,%.6f,%.6f" % (i / 100, 0.01 * math.sin(i / 15), lean * (i / n) ** 3))
+    return "\n".join(rows) + "\n"
+
+
+def upload_csv(ctx: Ctx, robot: str, csv: str, **query: str) -> RecordingSummaryType0 | RecordingSummaryType1:
+    """POST a text/csv recording. The generated upload_recording only sends JSON bodies, so this
+    goes through the generated client's httpx client and parses the answer with the generated
+    models."""
+    resp = ctx.raw.post(f"/v1/robots/{quote(robot, safe='')}/recordings", params=query,
+                        content=csv.encode(), headers={"Content-Type": "text/csv"})
+    expect_raw(resp, 201)
+    data = resp.json()
+    if data.get("kind") == "interpolation":
+        return RecordingSummaryType1.from_dict(data)
+    return RecordingSummaryType0.from_dict(data)
+
+
+def wait_for_jobs(ctx: Ctx, robot: str) -> list[Job]:
+    """Polls listJobs until no job of `robot` is queued or running."""
+    deadline = time.monotonic() + ctx.sim_timeout
+    while True:
+        page = expect(list_jobs.sync_detailed(robot, client=ctx.client, limit=1000), 200, JobPage)
+        jobs = page.items
+        if not any(j.status in (JobStatus.QUEUED, JobStatus.RUNNING) for j in jobs):
+            return jobs
+        if time.monotonic() > deadline:
+            raise Failed(f"jobs of {robot} still not done after {ctx.sim_timeout:.0f} s: "
+                         + ", ".join(f"{j.id}:{j.status}" for j in jobs))
+        time.sleep(0.5)
+
+
+@step("health and contract")
+def s_health(ctx: Ctx) -> str:
+    health = expect(get_health.sync_detailed(client=ctx.client), 200, Health)
+    check(health.status == "ok", f"health {health.status!r}")
+    # getOpenApi answers application/yaml, which the generator does not parse (parsed is None).
+    resp = get_open_api.sync_detailed(client=ctx.client)
+    expect(resp, 200, None, "application/yaml")
+    check(resp.content.startswith(b"openapi: 3.1"), "the contract does not start with 'openapi: 3.1'")
+    return f"{len(resp.content)} bytes of contract"
+
+
+@step("1. robot sim-nao")
+def s_robot(ctx: Ctx) -> str:
+    resp = create_robot.sync_detailed(client=ctx.client, body=NewRobot(
+        name=ctx.sim_nao, model=Model.NAO_H25, sample_rate_hz=100))
+    robot = expect(resp, 201, Robot)
+    check(robot.name == ctx.sim_nao and robot.model == Model.NAO_H25 and robot.sample_rate_hz == 100,
+          f"robot {robot.to_dict()}")
+    check(resp.headers.get("location") == f"/v1/robots/{ctx.sim_nao}",
+          f"Location {resp.headers.get('location')!r}")
+    check(robot.velocity_fraction == 0.7, f"default velocity_fraction {robot.velocity_fraction}")
+    again = expect(get_robot.sync_detailed(ctx.sim_nao, client=ctx.client), 200, Robot)
+    check(again.to_dict() == robot.to_dict(), f"GET gives {again.to_dict()} after POST gave {robot.to_dict()}")
+    expect_problem(create_robot.sync_detailed(client=ctx.client, body=NewRobot(
+        name=ctx.sim_nao, model=Model.NAO_H25, sample_rate_hz=100)), 409, "conflict")
+    page = expect(list_robots.sync_detailed(client=ctx.client, limit=1000), 200, RobotPage)
+    check(ctx.sim_nao in [r.name for r in page.items], "the new robot is not listed")
+    return f"{robot.name}, {robot.model}, {robot.sample_rate_hz} Hz"
+
+
+@step("1. six charades primitives")
+def s_primitives(ctx: Ctx) -> str:
+    for p in CHARADES:
+        label = p.rstrip("0123456789").lower()
+        prim = expect(create_primitive.sync_detailed(ctx.sim_nao, client=ctx.client,
+                                                     body=NewPrimitive(name=p, labels=[label])), 201, Primitive)
+        check(prim.name == p and prim.labels == [label], f"primitive {prim.to_dict()}")
+    page = expect(list_primitives.sync_detailed(ctx.sim_nao, client=ctx.client), 200, PrimitivePage)
+    check([x.name for x in page.items] == CHARADES, f"primitives listed {[x.name for x in page.items]}")
+    check(page.next_cursor is None, "a next_cursor after the whole list")
+    one = expect(get_primitive.sync_detailed(ctx.sim_nao, "Sad2", client=ctx.client), 200, Primitive)
+    check(one.labels == ["sad"], f"Sad2 labels {one.labels}")
+    return ", ".join(x.name for x in page.items)
+
+
+@step("2. CSV recordings (httpx: the client has no text/csv body)")
+def s_recordings(ctx: Ctx) -> str:
+    n = 0
+    for p in CHARADES:
+        for kind in ("single", "start_single"):
+            rec = upload_csv(ctx, ctx.sim_nao, trace(200, 0.08), kind=kind, primitive=p)
+            check(isinstance(rec, RecordingSummaryType0) and rec.kind == kind and rec["primitive"] == p,
+                  f"summary {rec.to_dict()}")
+            check(rec["iteration"] == 1 and rec["samples"] == 200, f"summary {rec.to_dict()}")
+            n += 1
+    for a in CHARADES:
+        for b in CHARADES:
+            if a[:-1] == b[:-1]:
+                continue  # same emotion: never adjacent
+            hard = a == "Sad2" and b.startswith("Angry") or (a, b) == ("Surprised1", "Sad2")
+            csv = trace(15, 0.5) if hard else trace(60, 0.05)
+            rec = upload_csv(ctx, ctx.sim_nao, csv, kind="interpolation", **{"from": a, "to": b})
+            check(isinstance(rec, RecordingSummaryType1) and rec["from"] == a and rec["to"] == b,
+                  f"summary {rec.to_dict()}")
+            n += 1
+    ctx.state["recordings"] = n
+    return f"{n} recordings uploaded"
+
+
+@step("2b. a JSON recording, read back and deleted")
+def s_json_recording(ctx: Ctx) -> str:
+    # RecordingUpload's properties sit beside its oneOf, so the generated branch models carry
+    # only `kind`; the other fields go in through additional_properties.
+    body = RecordingUploadType0(kind=RecordingUploadType0Kind.SINGLE)
+    body.additional_properties.update(primitive="Angry1", angle_x=[0.0, 0.01, 0.02], angle_y=[0.0, 0.02, 0.04])
+    resp = upload_recording.sync_detailed(ctx.sim_nao, client=ctx.client, body=body)
+    rec = expect(resp, 201, RecordingSummaryType0)
+    check(rec["iteration"] == 2 and rec["samples"] == 3 and rec["source"] == "uploaded", f"summary {rec.to_dict()}")
+    rid = rec["id"]
+    check(resp.headers.get("location") == f"/v1/robots/{ctx.sim_nao}/recordings/{rid}",
+          f"Location {resp.headers.get('location')!r}")
+    full = expect(get_recording.sync_detailed(ctx.sim_nao, rid, client=ctx.client), 200, RecordingType0)
+    check(full["angle_y"] == [0.0, 0.02, 0.04], f"angle_y {full['angle_y']}")
+    expect(delete_recording.sync_detailed(ctx.sim_nao, rid, client=ctx.client), 204, None, None)
+    expect_problem(get_recording.sync_detailed(ctx.sim_nao, rid, client=ctx.client), 404, "not-found")
+    return f"recording {rid} stored, read and deleted"
+
+
+@step("2c. recordings listed page by page")
+def s_list_recordings(ctx: Ctx) -> str:
+    seen: list[Any] = []
+    cursor: str | None = None
+    pages = 0
+    while True:
+        kwargs: dict[str, Any] = {"limit": 7}
+        if cursor is not None:
+            kwargs["cursor"] = cursor
+        page = expect(list_recordings.sync_detailed(ctx.sim_nao, client=ctx.client, **kwargs), 200, RecordingPage)
+        pages += 1
+        seen.extend(page.items)
+        check(all("angle_x" not in r.additional_properties for r in page.items), "a list item carries samples")
+        cursor = page.next_cursor
+        if cursor is None:
+            break
+        check(pages < 100, "paging does not end")
+    check(len(seen) == ctx.state["recordings"], f"{len(seen)} recordings listed, {ctx.state['recordings']} uploaded")
+    ids = [r["id"] for r in seen]
+    check(ids == sorted(ids) and len(set(ids)) == len(ids), "items not in creation order or repeated")
+    singles = expect(list_recordings.sync_detailed(ctx.sim_nao, client=ctx.client, kind=RecordingKind.SINGLE,
+                                                   primitive="Sad2"), 200, RecordingPage)
+    check(len(singles.items) == 1, f"kind=single&primitive=Sad2 lists {len(singles.items)}")
+    expect_problem(list_recordings.sync_detailed(ctx.sim_nao, client=ctx.client, limit=0), 400, "bad-request")
+    expect_problem(list_recordings.sync_detailed(ctx.sim_nao, client=ctx.client, cursor="not-a-cursor"),
+                   400, "bad-request")
+    return f"{len(seen)} recordings in {pages} pages"
+
+
+@step("3. coverage")
+def s_coverage(ctx: Ctx) -> str:
+    cov = expect(get_coverage.sync_detailed(ctx.sim_nao, client=ctx.client), 200, Coverage)
+    check(not cov.complete, "coverage complete although same-emotion pairs are missing")
+    check(all(isinstance(k, RecordingKeyType1) for k in cov.missing), f"missing {[k.to_dict() for k in cov.missing]}")
+    missing = sorted((k.from_, k.to) for k in cov.missing)
+    expected = sorted((a, b) for a in CHARADES for b in CHARADES if a != b and a[:-1] == b[:-1])
+    check(missing == expected, f"missing {missing}, expected {expected}")
+    check(all(p.single == 1 and p.start_single == 1 for p in cov.primitives), "a primitive without its recordings")
+    return f"{len(cov.missing)} same-emotion pairs missing"
+
+
+@step("4. predict the 48 generated charades sequences")
+def s_generate(ctx: Ctx) -> str:
+    # PredictionRequest has a oneOf beside its properties, so the generator emits no model for
+    # it (body: Any); the parts it does model are used.
+    body = {"generate": Generate(labels=["angry", "sad", "surprised"], order=GenerateOrder.ANY).to_dict()}
+    resp = expect(predict_falls.sync_detailed(ctx.sim_nao, client=ctx.client, body=body), 200, PredictionResponse)
+    results = resp.results
+    check(len(results) == 48, f"{len(results)} sequences, expected 48")
+    falls = {tuple(r.sequence): r for r in results if r.falls}
+    check(len(falls) == 10, f"{len(falls)} of 48 fall, the README says 10")
+    for seq, t in [(("Angry1", "Surprised1", "Sad2"), 4.68), (("Angry2", "Surprised1", "Sad2"), 4.68),
+                   (("Sad2", "Angry1", "Surprised1"), 2.1), (("Surprised2", "Sad2", "Angry2"), 4.68)]:
+        check(seq in falls, f"{seq} does not fall")
+        got = falls[seq].first_fall_time_s
+        check(got is not None and abs(got - t) < 1e-6, f"{seq} falls at {got}, the README says {t}")
+    for r in results:
+        if not r.falls:
+            check(r.first_fall_time_s is None and r.fall_axis is None, f"standing result {r.to_dict()}")
+    check(resp.params.inertial_multiplier == 90, f"effective params {resp.params.to_dict()}")
+    return f"{len(falls)} of {len(results)} sequences fall"
+
+
+@step("5. one sequence with trajectories")
+def s_one_sequence(ctx: Ctx) -> str:
+    body = {"sequences": [["Surprised1", "Sad2", "Angry2"]],
+            "params": PredictionParams(inertial_multiplier=90).to_dict(), "include_trajectories": True}
+    resp = expect(predict_falls.sync_detailed(ctx.sim_nao, client=ctx.client, body=body), 200, PredictionResponse)
+    check(len(resp.results) == 1, f"{len(resp.results)} results")
+    r = resp.results[0]
+    check(r.sequence == ["Surprised1", "Sad2", "Angry2"] and r.falls, f"result {r.to_dict()}")
+    check(isinstance(r.predicted, list) and isinstance(r.stitched, list) and len(r.predicted) == len(r.stitched) > 0,
+          "predicted and stitched missing or of different lengths")
+    check(str(r.fall_axis) == "y", f"fall_axis {r.fall_axis!r}")
+    svg = plot_prediction.sync_detailed(ctx.sim_nao, client=ctx.client, sequence="Surprised1,Sad2,Angry2")
+    expect(svg, 200, None, "image/svg+xml")  # not parsed by the generator
+    check(b"<svg" in svg.content[:200], "the plot is not an SVG")
+    return f"{len(r.predicted)} samples, falls at {r.first_fall_time_s} s; plot {len(svg.content)} bytes"
+
+
+@step("errors are problem+json")
+def s_errors(ctx: Ctx) -> str:
+    expect_problem(get_robot.sync_detailed("no-such-robot", client=ctx.client), 404, "not-found")
+    expect_problem(get_primitive.sync_detailed(ctx.sim_nao, "NoSuch", client=ctx.client), 404, "not-found")
+    expect_problem(get_job.sync_detailed(2**62, client=ctx.client), 404, "not-found")
+    # a batch that lacks recordings lists all of them
+    p = expect_problem(predict_falls.sync_detailed(ctx.sim_nao, client=ctx.client,
+                                                   body={"sequences": [["Angry1", "Angry2", "Sad1"]]}),
+                       422, "missing-recordings")
+    check(isinstance(p.missing, list) and [k.to_dict() for k in p.missing]
+          == [{"kind": "interpolation", "from": "Angry1", "to": "Angry2"}], f"missing {p.missing}")
+    # consecutive repeats are invalid input with a pointer
+    p = expect_problem(predict_falls.sync_detailed(ctx.sim_nao, client=ctx.client,
+                                                   body={"sequences": [["Sad1", "Sad1"]]}), 422, "invalid-input")
+    check(isinstance(p.errors, list) and len(p.errors) >= 1 and p.errors[0].pointer.startswith("/sequences/0"),
+          f"errors {p.errors}")
+    # a CSV whose time column decreases: the empty pointer (the whole body)
+    resp = ctx.raw.post(f"/v1/robots/{ctx.sim_nao}/recordings", params={"kind": "single", "primitive": "Sad1"},
+                        content=b"t,angle_x,angle_y\n0.01,0,0\n0.00,0,0\n", headers={"Content-Type": "text/csv"})
+    expect_raw(resp, 422, PROBLEM_JSON)
+    p = Problem.from_dict(resp.json())
+    check(p.type_ == "urn:profeasm:problem:invalid-input" and isinstance(p.errors, list)
+          and [e.pointer for e in p.errors] == [""], f"CSV problem {resp.json()}")
+    # an invalid robot name fails to deserialize: 422 unprocessable-entity
+    resp = ctx.raw.post("/v1/robots", json={"name": "not a name", "model": "nao-h25", "sample_rate_hz": 100})
+    expect_raw(resp, 422, PROBLEM_JSON)
+    check(Problem.from_dict(resp.json()).type_ == "urn:profeasm:problem:unprocessable-entity", f"{resp.json()}")
+    return "404, 422 missing-recordings, 422 invalid-input (JSON and CSV), 422 unprocessable-entity"
+
+
+@step("trials of sim-nao")
+def s_trials(ctx: Ctx) -> str:
+    resp = create_trial.sync_detailed(ctx.sim_nao, client=ctx.client, body=NewTrial(
+        sequence=["Sad2", "Angry1", "Surprised1"], fell=True, fall_time_s=2.0,
+        angle_x=[0.0, 0.0, 0.0], angle_y=[0.0, 0.5, 1.2]))
+    trial = expect(resp, 201, Trial)  # the stored trial without its angles
+    check(trial.source == Source.UPLOADED and trial.fell and trial.samples == 3, f"trial {trial.to_dict()}")
+    got = expect(get_trial.sync_detailed(ctx.sim_nao, trial.id, client=ctx.client), 200, TrialWithAngles)
+    check(got.angle_y == [0.0, 0.5, 1.2], f"angle_y {got.angle_y}")
+    page = expect(list_trials.sync_detailed(ctx.sim_nao, client=ctx.client), 200, TrialPage)
+    check([t.id for t in page.items] == [trial.id] and isinstance(page.items[0], Trial), "trials listed")
+    return f"trial {trial.id}"
+
+
+@step("evaluation of sim-nao (httpx: the Evaluation schema is not generated)")
+def s_evaluation(ctx: Ctx) -> str:
+    # EvaluationRequest(params=...) cannot be serialized (its to_dict imports a module that
+    # was not generated), and no Evaluation model exists, so this step speaks JSON.
+    resp = expect_raw(ctx.raw.post(f"/v1/robots/{ctx.sim_nao}/evaluations",
+                                   json={"inertial_multipliers": [0, 90]}), 201)
+    ev = resp.json()
+    check([p["inertial_multiplier"] for p in ev["points"]] == [0, 90], f"points {ev['points']}")
+    check(ev["sequences"] == [{"sequence": ["Sad2", "Angry1", "Surprised1"], "runs": 1, "runs_fell": 1, "fell": True}],
+          f"sequences {ev['sequences']}")
+    got = expect_raw(ctx.raw.get(f"/v1/robots/{ctx.sim_nao}/evaluations/{ev['id']}"), 200).json()
+    check(got == ev, "GET of the evaluation differs from its POST")
+    svg = expect_raw(ctx.raw.get(f"/v1/robots/{ctx.sim_nao}/evaluations/{ev['id']}/plot.svg"), 200, "image/svg+xml")
+    check(b"<svg" in svg.content[:200], "the evaluation plot is not an SVG")
+    return f"evaluation {ev['id']}, recommended multiplier {ev['recommended_inertial_multiplier']}"
+
+
+@step("sim: robot nao and primitives Wave, Bow")
+def s_sim_robot(ctx: Ctx) -> str:
+    expect(create_robot.sync_detailed(client=ctx.client, body=NewRobot(
+        name=ctx.nao, model=Model.NAO_H25, sample_rate_hz=100)), 201, Robot)
+
+    def kf(d: float, joints: dict[str, float]) -> Keyframe:
+        j = KeyframeJoints()
+        j.additional_properties.update(joints)
+        return Keyframe(duration_s=d, joints=j)
+
+    wave = NewPrimitive(name="Wave", labels=["happy"], keyframes=[
+        kf(0.6, {"RShoulderPitch": -0.8, "RShoulderRoll": -0.3}), kf(0.4, {"RElbowRoll": 1.2}),
+        kf(0.4, {"RElbowRoll": 0.4})])
+    bow = NewPrimitive(name="Bow", labels=["polite"], keyframes=[
+        kf(0.8, {"HeadPitch": 0.4, "LHipPitch": -0.7, "RHipPitch": -0.7}),
+        kf(0.8, {"HeadPitch": 0.0, "LHipPitch": -0.45, "RHipPitch": -0.45})])
+    for p in (wave, bow):
+        got = expect(create_primitive.sync_detailed(ctx.nao, client=ctx.client, body=p), 201, Primitive)
+        check(isinstance(got.keyframes, list) and len(got.keyframes) == len(p.keyframes), f"{got.to_dict()}")
+    # a keyframe beyond the joint's limits is invalid input
+    bad = NewPrimitive(name="Bad", labels=["x"], keyframes=[kf(0.5, {"HeadPitch": 3.0})])
+    p = expect_problem(create_primitive.sync_detailed(ctx.nao, client=ctx.client, body=bad), 422, "invalid-input")
+    check(isinstance(p.errors, list) and any("HeadPitch" in e.pointer for e in p.errors), f"errors {p.errors}")
+    return "Wave, Bow"
+
+
+@step("sim: fill the missing recordings (3 iterations, seed 42)")
+def s_sim_fill(ctx: Ctx) -> str:
+    t0 = time.monotonic()
+    queued = expect(queue_simulations.sync_detailed(ctx.nao, client=ctx.client,
+                                                    body={"fill": "missing", "iterations": 3, "seed": 42}),
+                    202, QueuedJobs)
+    check(len(queued.jobs) == 6 and all(j.status == JobStatus.QUEUED for j in queued.jobs),
+          f"queued {[(j.kind, j.status) for j in queued.jobs]}")
+    jobs = wait_for_jobs(ctx, ctx.nao)
+    check(all(j.status == JobStatus.SUCCEEDED and j.completed == 3 for j in jobs),
+          f"jobs {[(j.id, j.status, j.completed, j.error) for j in jobs]}")
+    one = expect(get_job.sync_detailed(queued.jobs[0].id, client=ctx.client), 200, Job)
+    ctx.state["succeeded_job"] = one.id
+    check(one.progress == 1.0 and one.finished_at is not None, f"job {one.to_dict()}")
+    cov = expect(get_coverage.sync_detailed(ctx.nao, client=ctx.client), 200, Coverage)
+    check(cov.complete and cov.missing == [], f"coverage after the fill {cov.to_dict()}")
+    recs = expect(list_recordings.sync_detailed(ctx.nao, client=ctx.client), 200, RecordingPage)
+    check(len(recs.items) == 18 and all(r["source"] == "simulated" and r["seed"] is not None for r in recs.items),
+          f"{len(recs.items)} recordings after the fill")
+    # the same request again queues nothing: everything is filled
+    again = expect(queue_simulations.sync_detailed(ctx.nao, client=ctx.client,
+                                                   body={"fill": "missing", "iterations": 3, "seed": 42}),
+                   202, QueuedJobs)
+    check(again.jobs == [], f"a second fill queued {len(again.jobs)} jobs")
+    return f"{len(jobs)} jobs, 18 recordings in {time.monotonic() - t0:.1f} s"
+
+
+@step("sim: predict, then a sequence trial")
+def s_sim_trial(ctx: Ctx) -> str:
+    pred = expect(predict_falls.sync_detailed(ctx.nao, client=ctx.client,
+                                              body={"sequences": [["Wave", "Bow"], ["Bow", "Wave"]]}),
+                  200, PredictionResponse)
+    check([r.sequence for r in pred.results] == [["Wave", "Bow"], ["Bow", "Wave"]], "results out of order")
+    # SimulationRequest's branches, like RecordingUpload's, model only `kind`.
+    body = SimulationRequestType3(kind="sequence")
+    body.additional_properties.update(sequence=["Wave", "Bow"], iterations=2)
+    queued = expect(queue_simulations.sync_detailed(ctx.nao, client=ctx.client, body=body), 202, QueuedJobs)
+    check(len(queued.jobs) == 1 and queued.jobs[0].primitives == ["Wave", "Bow"], f"queued {queued.to_dict()}")
+    jobs = wait_for_jobs(ctx, ctx.nao)
+    check(all(j.status == JobStatus.SUCCEEDED for j in jobs), f"jobs {[(j.id, j.status, j.error) for j in jobs]}")
+    trials = expect(list_trials.sync_detailed(ctx.nao, client=ctx.client), 200, TrialPage)
+    check(len(trials.items) == 2 and all(t.source == Source.SIMULATED and t.job_id == queued.jobs[0].id
+                                         and t.sequence == ["Wave", "Bow"] for t in trials.items),
+          f"trials {[t.to_dict() for t in trials.items]}")
+    falls = [r.falls for r in pred.results]
+    fell = [t.fell for t in trials.items]
+    return f"predicted falls {falls}; simulated Wave, Bow fell {fell}"
+
+
+@step("sim: cancel a queued job")
+def s_sim_cancel(ctx: Ctx) -> str:
+    body = SimulationRequestType3(kind="sequence")
+    body.additional_properties.update(sequence=["Bow", "Wave", "Bow", "Wave"], iterations=100)
+    queued = expect(queue_simulations.sync_detailed(ctx.nao, client=ctx.client, body=body), 202, QueuedJobs)
+    jid = queued.jobs[0].id
+    job = expect(cancel_job.sync_detailed(jid, client=ctx.client), 200, Job)
+    check(job.status == JobStatus.CANCELLED, f"status after cancel {job.status}")
+    again = expect(cancel_job.sync_detailed(jid, client=ctx.client), 200, Job)  # changes nothing
+    check(again.status == JobStatus.CANCELLED, f"status after a second cancel {again.status}")
+    # a job that succeeded cannot be cancelled
+    expect_problem(cancel_job.sync_detailed(ctx.state["succeeded_job"], client=ctx.client), 409, "conflict")
+    jobs = wait_for_jobs(ctx, ctx.nao)
+    final = [j for j in jobs if j.id == jid][0]
+    check(final.status == JobStatus.CANCELLED and final.completed < 100, f"job {final.to_dict()}")
+    return f"job {jid} cancelled after {final.completed} of 100 iterations"
+
+
+@step("clean up: delete a primitive and both robots")
+def s_cleanup(ctx: Ctx) -> str:
+    expect(delete_primitive.sync_detailed(ctx.sim_nao, "Sad1", client=ctx.client), 204, None, None)
+    recs = expect(list_recordings.sync_detailed(ctx.sim_nao, client=ctx.client, primitive="Sad1"), 200, RecordingPage)
+    check(recs.items == [], "deleting a primitive left its recordings")
+    for name in (ctx.sim_nao, ctx.nao):
+        expect(delete_robot.sync_detailed(name, client=ctx.client), 204, None, None)
+        expect_problem(get_robot.sync_detailed(name, client=ctx.client), 404, "not-found")
+    return "deleted"
+
+
+# ------------------------------------------------------------------------------ main
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("base_url", help="the server's root, such as http://127.0.0.1:8080")
+    ap.add_argument("--token", help="the server's PROFEASM_TOKEN, if it has one")
+    ap.add_argument("--suffix", default=secrets.token_hex(3), help="appended to robot names (default: random)")
+    ap.add_argument("--sim-timeout", type=float, default=300, help="seconds to wait for simulation jobs")
+    args = ap.parse_args()
+
+    timeout = httpx.Timeout(60.0)
+    client: Client | AuthenticatedClient
+    if args.token:
+        client = AuthenticatedClient(base_url=args.base_url, token=args.token, timeout=timeout)
+    else:
+        # The generated /v1 functions are typed to take an AuthenticatedClient (the generator
+        # ignores the `{}` alternative in `security`), but a plain Client works at run time.
+        client = Client(base_url=args.base_url, timeout=timeout)
+    ctx = Ctx(client=client, raw=client.get_httpx_client(), suffix=args.suffix, sim_timeout=args.sim_timeout)
+
+    if args.token:  # the token is needed: without it, 401 problem
+        bare = Client(base_url=args.base_url, timeout=timeout)
+        r = list_robots.sync_detailed(client=bare)  # type: ignore[arg-type]
+        if r.status_code != 401 or "bearer" not in r.headers.get("www-authenticate", "").lower():
+            print(f"FAIL  token required: expected 401 with WWW-Authenticate: Bearer, got {describe(r)}")
+            print("0 passed, 1 failed")
+            return 1
+
+    passed = failed = 0
+    for name, fn in STEPS:
+        t0 = time.monotonic()
+        try:
+            note = fn(ctx)
+        except Failed as e:
+            failed += 1
+            print(f"FAIL  {name} ({time.monotonic() - t0:.2f} s): {e}", flush=True)
+            break
+        except Exception:  # a crash in the client or the script is a failure too
+            failed += 1
+            print(f"FAIL  {name} ({time.monotonic() - t0:.2f} s): unexpected exception", flush=True)
+            traceback.print_exc(file=sys.stdout)
+            break
+        passed += 1
+        print(f"ok    {name} ({time.monotonic() - t0:.2f} s){': ' + note if note else ''}", flush=True)
+    skipped = len(STEPS) - passed - failed
+    print(f"{passed} passed, {failed} failed" + (f", {skipped} skipped" if skipped else ""))
+    return 0 if failed == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
