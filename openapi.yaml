@@ -329,19 +329,89 @@ paths:
         Registers a motion primitive of the robot. The name must be unique within the robot.
         Predictions use `labels`: `generate` picks one primitive per requested label.
 
+        The body is either JSON (a NewPrimitive) or a keyframe file exported by the tools NAO
+        users already have, with the name and labels in the query string:
+
+        * `text/x-webots-motion`: a Webots `.motion` file. One keyframe per pose; the first
+          keyframe's `duration_s` is the first pose's time, every later one the time since
+          the pose before. Times are `M:S:MS`, `S:MS` or `MS` where the last field is whole
+          milliseconds (it may exceed 999) and must strictly increase. `*` means "no value
+          for this joint in this pose": the joint is left out of that keyframe, so it keeps
+          its previous angle. The first empty line ends the file. Pose names may repeat.
+          Webots' NAO has eight finger motors per hand instead of `LHand`/`RHand`: the
+          columns `LPhalanx1`…`LPhalanx8` become `LHand` (their mean), likewise for the right.
+        * `text/x-choregraphe-python`: Choregraphe's "simplified" (`angleInterpolation`,
+          keys are angles) or "bezier" (`angleInterpolationBezier`, keys are
+          `[angle, [type, dTime, dAngle], [type, dTime, dAngle]]`) Python export. The file is
+          never executed: a tokenizer reads the `names.append`, `times.append` and
+          `keys.append` calls and ignores every other statement. Each joint has its own
+          times; the keyframes are at the union of all joints' times, and a joint appears in
+          a keyframe when the time is within its own first and last key, valued by its curve
+          (piecewise linear for the simplified export, the Bézier curve for the bezier one).
+        * `application/x-choregraphe-xar`: a Choregraphe `behavior.xar` (or `.anim`) timeline
+          with one motion timeline. Frames become seconds by the timeline's `fps` from its
+          `start_frame`; degree curves become radians; keys without tangents get
+          Choregraphe's automatic Bézier tangents. Ragged curves merge as above.
+
+        A file import fits the file to the robot's model: angles past a joint's limits are
+        set to the limit, and `RHipYawPitch` takes `LHipYawPitch`'s angle when they differ
+        (one motor). The answer's `import.clamps` lists every such change. Joints of the
+        NAO that the model lacks (the H21's wrists and hands) are left out and listed in
+        `import.dropped_joints`. A joint no NAO has gets 422 naming it. A file that does not
+        parse gets 422 whose `errors[0].detail` names the line and what is wrong. Files must
+        be UTF-8. The query parameters play the JSON body's part, so a missing or invalid
+        `name` or an unknown parameter gets 422.
+
         `keyframes` may be omitted (or null) for a primitive that only exists through its
         recordings. If keyframes are given, there must be between 1 and 10000 of them. Each
-        `duration_s` must be above 0 and at most 600. On `nao-h25` and `nao-h21` robots,
+        `duration_s` must be above 0 and at most 600; the first one may also be 0, which
+        means as fast as the robot's `velocity_fraction` allows. On `nao-h25` and `nao-h21` robots,
         every joint must be known to the model and every angle (in radians) must be within
         the joint's limits. `LHipYawPitch` and `RHipYawPitch` are one motor, so if both are
         named they must have the same angle. On `other` robots, joint names must follow the
         name rule and angles must be finite. All violations are reported together.
+      parameters:
+        - name: name
+          in: query
+          required: false
+          description: 'File imports only (required there): the name of the new primitive.'
+          schema:
+            $ref: '#/components/schemas/Name'
+        - name: labels
+          in: query
+          required: false
+          description: 'File imports only: the labels, separated by commas.'
+          schema:
+            type: string
+          example: sad,slow
       requestBody:
         required: true
         content:
           application/json:
             schema:
               $ref: '#/components/schemas/NewPrimitive'
+          text/x-webots-motion:
+            schema:
+              type: string
+            example: |
+              #WEBOTS_MOTION,V1.0,RShoulderPitch,RShoulderRoll
+              00:00:000,Pose1,-1.5,0
+              00:00:040,Pose2,-1.5,0.1
+              00:01:000,Pose3,1.4,*
+          text/x-choregraphe-python:
+            schema:
+              type: string
+            example: |
+              # Choregraphe simplified export in Python.
+              names = list()
+              times = list()
+              keys = list()
+              names.append("HeadYaw")
+              times.append([0.4, 1.2])
+              keys.append([0.3, -0.3])
+          application/x-choregraphe-xar:
+            schema:
+              type: string
       responses:
         '201':
           description: The primitive was created.
@@ -436,6 +506,45 @@ paths:
       responses:
         '204':
           description: The primitive and every recording involving it are gone.
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+  /v1/robots/{robot}/primitives/{primitive}.motion:
+    parameters:
+      - $ref: '#/components/parameters/Robot'
+      - $ref: '#/components/parameters/Primitive'
+    get:
+      tags: [primitives]
+      summary: Export a primitive as a Webots motion file
+      operationId: exportPrimitiveMotion
+      security:
+        - bearer: []
+        - {}
+      description: |
+        Writes the primitive's keyframes as a Webots `.motion` file: one pose per keyframe at
+        the running sum of the durations, rounded to whole milliseconds (a pose that would
+        land on the millisecond of the one before is put 1 ms after it). Joints a keyframe
+        does not name are `*`. `LHand`/`RHand` are written as the eight `LPhalanx`/`RPhalanx`
+        columns of Webots' NAO. Importing the file gives the same keyframes back whenever
+        the durations are whole milliseconds, which every imported Webots file has. A
+        primitive without keyframes gets 404.
+      responses:
+        '200':
+          description: The motion file.
+          headers:
+            Content-Disposition:
+              description: '`attachment; filename="<name>.motion"`'
+              schema:
+                type: string
+          content:
+            text/x-webots-motion:
+              schema:
+                type: string
         '400':
           $ref: '#/components/responses/BadRequest'
         '401':
@@ -1450,7 +1559,8 @@ components:
     UnsupportedMediaType:
       description: |
         The body's Content-Type is not accepted. JSON endpoints need `application/json`;
-        recording uploads need `application/json` or `text/csv`.
+        recording uploads need `application/json` or `text/csv`; primitives take
+        `application/json` or one of the keyframe file types.
       content:
         application/problem+json:
           schema:
@@ -1632,8 +1742,11 @@ components:
       properties:
         duration_s:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0
           maximum: 600
+          description: |
+            Seconds. Above 0, except for the first keyframe of a primitive, where 0 means as
+            fast as the robot's `velocity_fraction` allows.
         joints:
           type: object
           description: Joint name → angle in radians.
@@ -1688,6 +1801,58 @@ components:
             $ref: '#/components/schemas/Keyframe'
         created_at:
           $ref: '#/components/schemas/Timestamp'
+        import:
+          $ref: '#/components/schemas/ImportReport'
+    ImportReport:
+      type: object
+      additionalProperties: false
+      required: [format, poses, clamps, dropped_joints]
+      description: |
+        Only in the answer to a file import: what was read and what was changed to fit the
+        robot's model.
+      properties:
+        format:
+          type: string
+          enum: [webots_motion, choregraphe_python, choregraphe_xar]
+        poses:
+          type: integer
+          minimum: 1
+          description: Keyframes read from the file.
+        clamps:
+          type: array
+          items:
+            $ref: '#/components/schemas/Clamp'
+        dropped_joints:
+          type: array
+          description: Joints of the NAO that this model lacks, left out of every keyframe.
+          items:
+            type: string
+    Clamp:
+      type: object
+      additionalProperties: false
+      required: [pose, pose_name, joint, from, to, reason]
+      description: One angle an import changed.
+      properties:
+        pose:
+          type: integer
+          minimum: 0
+          description: Index of the pose (keyframe) in the file, from 0.
+        pose_name:
+          type: string
+        joint:
+          type: string
+        from:
+          type: number
+          description: The angle in the file (after unit conversion), in radians.
+        to:
+          type: number
+          description: The angle stored.
+        reason:
+          type: string
+          enum: [joint_limit, hip_yaw_pitch_coupling]
+          description: |
+            `joint_limit`: past the joint's limits on the model, set to the nearest limit.
+            `hip_yaw_pitch_coupling`: RHipYawPitch set to LHipYawPitch, the same motor.
     PrimitivePage:
       type: object
       additionalProperties: false

@@ -3,13 +3,17 @@
 //! and each interpolation between two (Tay, Chen & Veloso, 2014).
 //!
 //! Pure, synchronous modules: [`profeasm`] (the paper's Algorithms 2–5), [`prediction`]
-//! (Algorithm 1 over a robot's keyed recordings), [`nao`] (the robot's joint table) and
-//! [`domain`] (the vocabulary). Around them the I/O layers: [`storage`]
-//! (SQLite), [`http`] (the REST API) and [`server`] (process, signals).
+//! (Algorithm 1 over a robot's keyed recordings), [`sim`] (the NAO in rapier3d),
+//! [`evaluation`] and [`plot`] (scoring and figures), [`formats`] (Webots, Choregraphe and
+//! robot-log files), [`nao`] (the robot's joint table) and [`domain`] (the vocabulary).
+//! Around them the I/O layers: [`storage`] (SQLite), [`worker`] (the simulation job queue),
+//! [`http`] (the REST API), [`server`] (process, signals) and [`experiment`] (the paper's
+//! experiment from the command line).
 
 pub mod domain;
 pub mod evaluation;
 pub mod experiment;
+pub mod formats;
 pub mod http;
 pub mod nao;
 pub mod plot;

@@ -2,6 +2,8 @@
 
 use super::error::{ApiError, ApiResult};
 use axum::extract::{FromRequest, FromRequestParts};
+use axum::http::{HeaderMap, StatusCode, Uri, header};
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 #[derive(FromRequest)]
@@ -83,4 +85,44 @@ impl<S: Send + Sync> FromRequest<S> for RawBody {
             axum::body::Bytes::from_request(request, state).await?,
         ))
     }
+}
+
+/// The body's media type, lower-cased and without parameters.
+pub fn media_type(headers: &HeaderMap) -> Option<String> {
+    let value = headers.get(header::CONTENT_TYPE)?.to_str().ok()?;
+    Some(
+        value
+            .split(';')
+            .next()
+            .unwrap_or("")
+            .trim()
+            .to_ascii_lowercase(),
+    )
+}
+
+/// `application/json` or any `application/*+json`.
+pub fn is_json(media_type: &str) -> bool {
+    media_type == "application/json"
+        || (media_type.starts_with("application/") && media_type.ends_with("+json"))
+}
+
+/// The query parameters of a file upload, which play the part of a JSON body's members, so
+/// their mistakes are 422s like the body's.
+pub fn upload_query<T: DeserializeOwned>(uri: &Uri) -> ApiResult<T> {
+    let axum::extract::Query(fields) =
+        axum::extract::Query::<T>::try_from_uri(uri).map_err(|rejection| ApiError::Client {
+            status: StatusCode::UNPROCESSABLE_ENTITY,
+            detail: rejection.body_text(),
+        })?;
+    Ok(fields)
+}
+
+/// An uploaded file's text; `what` names the file in the error.
+pub fn upload_text<'b>(body: &'b [u8], what: &str) -> ApiResult<&'b str> {
+    std::str::from_utf8(body).map_err(|e| {
+        ApiError::invalid(
+            "",
+            format!("the {what} is not UTF-8 (byte {})", e.valid_up_to()),
+        )
+    })
 }

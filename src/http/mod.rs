@@ -133,6 +133,13 @@ impl Routes {
         self.table.push((method, path));
         self
     }
+
+    /// Lists a path that another route's pattern serves: the router cannot match a suffix
+    /// after a parameter, so `{primitive}` also takes `<name>.motion`.
+    fn served_by_pattern_above(mut self, method: Method, path: &'static str) -> Self {
+        self.table.push((method, path));
+        self
+    }
 }
 
 fn public_routes() -> Routes {
@@ -153,6 +160,7 @@ fn api_routes() -> Routes {
         .add(M::POST,   "/v1/robots/{robot}/primitives", primitives::create)
         .add(M::GET,    "/v1/robots/{robot}/primitives", primitives::list)
         .add(M::GET,    "/v1/robots/{robot}/primitives/{primitive}", primitives::get)
+        .served_by_pattern_above(M::GET, "/v1/robots/{robot}/primitives/{primitive}.motion")
         .add(M::DELETE, "/v1/robots/{robot}/primitives/{primitive}", primitives::delete)
         .add(M::POST,   "/v1/robots/{robot}/recordings", recordings::create)
         .add(M::GET,    "/v1/robots/{robot}/recordings", recordings::list)

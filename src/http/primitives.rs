@@ -1,13 +1,17 @@
 use super::error::{ApiError, ApiResult, FieldError};
-use super::extract::{JsonBody, PageBody, PageQuery, Path, Query};
+use super::extract::{
+    PageBody, PageQuery, Path, Query, RawBody, is_json, media_type, upload_query, upload_text,
+};
 use super::{AppState, find_robot};
 use crate::domain::{Keyframe, Model, Name};
+use crate::formats::fit::{Clamp, fit};
+use crate::formats::{FormatError, Pose, choregraphe, webots, xar};
 use crate::nao;
 use crate::storage::{self, primitives::Primitive};
 use axum::Json;
 use axum::extract::State;
-use axum::http::{StatusCode, header};
-use axum::response::IntoResponse;
+use axum::http::{HeaderMap, StatusCode, Uri, header};
+use axum::response::{IntoResponse, Response};
 use serde::{Deserialize, Serialize};
 use sqlx::SqliteConnection;
 use std::collections::BTreeMap;
@@ -30,12 +34,73 @@ pub struct NewPrimitive {
     keyframes: Option<Vec<Keyframe>>,
 }
 
+/// The query parameters of a file import, which stand in for the JSON body's name and labels.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ImportQuery {
+    name: Name,
+    /// Comma-separated.
+    #[serde(default)]
+    labels: String,
+}
+
+/// The keyframe files a primitive can be imported from, by the media type they are sent as.
+#[derive(Debug, Clone, Copy, Serialize)]
+#[serde(rename_all = "snake_case")]
+enum MotionFormat {
+    WebotsMotion,
+    ChoregraphePython,
+    ChoregrapheXar,
+}
+
+impl MotionFormat {
+    const MEDIA_TYPES: [(&str, MotionFormat); 3] = [
+        ("text/x-webots-motion", MotionFormat::WebotsMotion),
+        ("text/x-choregraphe-python", MotionFormat::ChoregraphePython),
+        (
+            "application/x-choregraphe-xar",
+            MotionFormat::ChoregrapheXar,
+        ),
+    ];
+
+    fn of(media_type: &str) -> Option<Self> {
+        Self::MEDIA_TYPES
+            .iter()
+            .find(|(name, _)| *name == media_type)
+            .map(|&(_, format)| format)
+    }
+
+    fn parse(self, text: &str) -> Result<Vec<Pose>, FormatError> {
+        match self {
+            MotionFormat::WebotsMotion => webots::parse(text),
+            MotionFormat::ChoregraphePython => choregraphe::parse_python(text),
+            MotionFormat::ChoregrapheXar => xar::parse(text),
+        }
+    }
+}
+
+pub(super) fn invalid_file(error: FormatError) -> ApiError {
+    ApiError::invalid("", error.to_string())
+}
+
+/// What an import read and what it had to change to fit the robot's model.
+#[derive(Serialize)]
+struct ImportReport {
+    format: MotionFormat,
+    poses: usize,
+    clamps: Vec<Clamp>,
+    dropped_joints: Vec<String>,
+}
+
 #[derive(Serialize)]
 pub struct PrimitiveView {
     name: Name,
     labels: Vec<String>,
     keyframes: Option<Vec<Keyframe>>,
     created_at: String,
+    /// Only in the answer to a file import.
+    #[serde(rename = "import", skip_serializing_if = "Option::is_none")]
+    import_report: Option<ImportReport>,
 }
 
 impl From<Primitive> for PrimitiveView {
@@ -45,6 +110,7 @@ impl From<Primitive> for PrimitiveView {
             labels: p.labels,
             keyframes: p.keyframes,
             created_at: p.created_at,
+            import_report: None,
         }
     }
 }
@@ -92,10 +158,19 @@ fn check_keyframes(model: Model, keyframes: &[Keyframe], errors: &mut Vec<FieldE
         error("/keyframes", format!("at most {MAX_KEYFRAMES} keyframes"));
     }
     for (k, keyframe) in keyframes.iter().enumerate() {
-        if !(keyframe.duration_s > 0.0 && keyframe.duration_s <= MAX_KEYFRAME_DURATION_S) {
+        // The first move may be "as fast as the robot's velocity fraction allows" (0), as a
+        // Webots file whose first pose is at 0 ms asks; later ones need a duration to differ
+        // from the keyframe before.
+        let least = if k == 0 { "0" } else { "above 0" };
+        let shortest_ok = if k == 0 {
+            keyframe.duration_s >= 0.0
+        } else {
+            keyframe.duration_s > 0.0
+        };
+        if !(shortest_ok && keyframe.duration_s <= MAX_KEYFRAME_DURATION_S) {
             errors.push(FieldError {
                 pointer: format!("/keyframes/{k}/duration_s"),
-                detail: format!("must be above 0 and at most {MAX_KEYFRAME_DURATION_S} s"),
+                detail: format!("must be {least} to {MAX_KEYFRAME_DURATION_S} s"),
             });
         }
         check_joints(
@@ -149,13 +224,84 @@ pub(super) fn check_joints(
     }
 }
 
+/// Creates a primitive from a JSON body, or imports one from a keyframe file whose format the
+/// media type names (name and labels then come from the query string).
 pub async fn create(
     State(state): State<AppState>,
     Path(robot): Path<String>,
-    JsonBody(new): JsonBody<NewPrimitive>,
+    uri: Uri,
+    headers: HeaderMap,
+    RawBody(body): RawBody,
 ) -> ApiResult<impl IntoResponse> {
+    let media = media_type(&headers);
+    let (mut new, file) = match (
+        media.as_deref(),
+        media.as_deref().and_then(MotionFormat::of),
+    ) {
+        (Some(json), _) if is_json(json) => {
+            (axum::Json::<NewPrimitive>::from_bytes(&body)?.0, None)
+        }
+        (_, Some(format)) => {
+            let query: ImportQuery = upload_query(&uri)?;
+            // A 16 MiB file takes a while to parse: not on the executor.
+            let poses = state
+                .run_cpu(move || {
+                    format
+                        .parse(upload_text(&body, "motion file")?)
+                        .map_err(invalid_file)
+                })
+                .await??;
+            let labels = query
+                .labels
+                .split(',')
+                .filter(|l| !l.is_empty())
+                .map(str::to_owned)
+                .collect();
+            let new = NewPrimitive {
+                name: query.name,
+                labels,
+                keyframes: None,
+            };
+            (new, Some((format, poses)))
+        }
+        (other, None) => {
+            let accepted: Vec<&str> = std::iter::once("application/json")
+                .chain(MotionFormat::MEDIA_TYPES.iter().map(|(name, _)| *name))
+                .collect();
+            return Err(ApiError::unsupported_media_type(format!(
+                "send one of {}, not {}",
+                accepted.join(", "),
+                other.unwrap_or("a body without Content-Type")
+            )));
+        }
+    };
+
     let mut tx = storage::begin_write(&state.db).await?;
     let robot = find_robot(&mut tx, &robot).await?;
+    let import_report = match file {
+        None => None,
+        Some((format, poses)) => {
+            let pose_count = poses.len();
+            let fitted = fit(robot.model, poses).map_err(|unknown| {
+                ApiError::Invalid(
+                    unknown
+                        .into_iter()
+                        .map(|joint| FieldError {
+                            pointer: String::new(),
+                            detail: format!("{} has no joint named {joint:?}", robot.model),
+                        })
+                        .collect(),
+                )
+            })?;
+            new.keyframes = Some(fitted.keyframes);
+            Some(ImportReport {
+                format,
+                poses: pose_count,
+                clamps: fitted.clamps,
+                dropped_joints: fitted.dropped_joints,
+            })
+        }
+    };
     let mut errors = Vec::new();
     check_labels(&new.labels, &mut errors);
     if let Some(keyframes) = &new.keyframes {
@@ -194,7 +340,10 @@ pub async fn create(
     Ok((
         StatusCode::CREATED,
         [(header::LOCATION, location)],
-        Json(PrimitiveView::from(primitive)),
+        Json(PrimitiveView {
+            import_report,
+            ..primitive.into()
+        }),
     ))
 }
 
@@ -228,13 +377,41 @@ pub(super) async fn find_primitive(
     Ok((robot.id, primitive))
 }
 
+/// A primitive as JSON, or as a Webots `.motion` file when the last segment is
+/// `<name>.motion` (names cannot contain dots, and the router has no suffix matching).
 pub async fn get(
     State(state): State<AppState>,
     Path((robot, name)): Path<(String, String)>,
-) -> ApiResult<Json<PrimitiveView>> {
+) -> ApiResult<Response> {
     let mut conn = state.db.acquire().await?;
+    if let Some(name) = name.strip_suffix(MOTION_SUFFIX) {
+        let (_, primitive) = find_primitive(&mut conn, &robot, name).await?;
+        return export_motion(primitive);
+    }
     let (_, primitive) = find_primitive(&mut conn, &robot, &name).await?;
-    Ok(Json(primitive.into()))
+    Ok(Json(PrimitiveView::from(primitive)).into_response())
+}
+
+pub const MOTION_SUFFIX: &str = ".motion";
+
+fn export_motion(primitive: Primitive) -> ApiResult<Response> {
+    let keyframes = primitive.keyframes.ok_or_else(|| {
+        ApiError::not_found(format!(
+            "primitive {} has no keyframes to write as a motion file",
+            primitive.name
+        ))
+    })?;
+    Ok((
+        [
+            (header::CONTENT_TYPE, "text/x-webots-motion".to_owned()),
+            (
+                header::CONTENT_DISPOSITION,
+                format!("attachment; filename=\"{}{MOTION_SUFFIX}\"", primitive.name),
+            ),
+        ],
+        webots::write(&keyframes),
+    )
+        .into_response())
 }
 
 /// Deletes the primitive and every recording that involves it.

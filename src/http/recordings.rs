@@ -1,7 +1,11 @@
 use super::error::{ApiError, ApiResult, FieldError};
-use super::extract::{PageBody, PageQuery, Path, Query, RawBody};
+use super::extract::{
+    PageBody, PageQuery, Path, Query, RawBody, is_json, media_type, upload_query, upload_text,
+};
+use super::primitives::invalid_file;
 use super::{AppState, find_robot};
 use crate::domain::{Name, RecordingKey, RecordingKind, Source};
+use crate::formats::imu_csv;
 use crate::storage::recordings::{Filter, NewRecording, Recording, Summary};
 use crate::storage::robots::Robot;
 use crate::storage::{self};
@@ -15,8 +19,6 @@ use std::collections::{BTreeMap, HashMap};
 
 /// The most samples one recording may hold (over two hours at 100 Hz).
 pub const MAX_SAMPLES: usize = 1_000_000;
-/// How far the rate implied by a CSV file's `t` column may stray from the robot's rate.
-const CSV_RATE_TOLERANCE: f64 = 0.05;
 
 /// What a recording is of, given in the JSON body or, for CSV uploads, as query parameters.
 #[derive(Debug, Deserialize)]
@@ -114,75 +116,6 @@ impl Target {
             _ => Err(ApiError::Invalid(errors)),
         }
     }
-}
-
-/// Parses a `t,angle_x,angle_y` CSV file (columns in any order, extra columns refused).
-/// Returns the angles and the sample rate the `t` column implies (None for one sample).
-fn parse_csv(text: &str) -> ApiResult<(Vec<f64>, Vec<f64>, Option<f64>)> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, line)| !line.trim().is_empty());
-    let (_, header) = lines
-        .next()
-        .ok_or_else(|| ApiError::invalid("", "the CSV file is empty"))?;
-    let columns: Vec<&str> = header.split(',').map(str::trim).collect();
-    let position = |name: &str| columns.iter().position(|c| *c == name);
-    let (Some(t_col), Some(x_col), Some(y_col), 3) = (
-        position("t"),
-        position("angle_x"),
-        position("angle_y"),
-        columns.len(),
-    ) else {
-        return Err(ApiError::invalid(
-            "",
-            format!("the CSV header must be t,angle_x,angle_y, not {header:?}"),
-        ));
-    };
-    let (mut t, mut x, mut y) = (Vec::new(), Vec::new(), Vec::new());
-    for (number, line) in lines {
-        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-        let line_no = number + 1;
-        if cells.len() != 3 {
-            return Err(ApiError::invalid(
-                "",
-                format!("line {line_no} has {} cells, not 3", cells.len()),
-            ));
-        }
-        let cell = |col: usize| -> ApiResult<f64> {
-            cells[col]
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| {
-                    ApiError::invalid(
-                        "",
-                        format!("line {line_no}: {:?} is not a finite number", cells[col]),
-                    )
-                })
-        };
-        let time = cell(t_col)?;
-        if t.last().is_some_and(|&previous| time <= previous) {
-            return Err(ApiError::invalid(
-                "",
-                format!("line {line_no}: t must increase from line to line"),
-            ));
-        }
-        t.push(time);
-        x.push(cell(x_col)?);
-        y.push(cell(y_col)?);
-        if t.len() > MAX_SAMPLES {
-            return Err(ApiError::invalid(
-                "",
-                format!("a recording holds at most {MAX_SAMPLES} samples"),
-            ));
-        }
-    }
-    let rate = match (t.first(), t.last()) {
-        (Some(first), Some(last)) if t.len() > 1 => Some((t.len() - 1) as f64 / (last - first)),
-        _ => None,
-    };
-    Ok((x, y, rate))
 }
 
 pub(super) fn check_samples(angle_x: &[f64], angle_y: &[f64]) -> ApiResult<()> {
@@ -318,19 +251,16 @@ impl From<Recording> for RecordingView {
     }
 }
 
-fn media_type(headers: &HeaderMap) -> Option<String> {
-    let value = headers.get(header::CONTENT_TYPE)?.to_str().ok()?;
-    Some(
-        value
-            .split(';')
-            .next()
-            .unwrap_or("")
-            .trim()
-            .to_ascii_lowercase(),
-    )
+/// The samples of an upload: given in JSON, or a robot's log still to parse.
+enum Samples {
+    Given {
+        angle_x: Vec<f64>,
+        angle_y: Vec<f64>,
+    },
+    Log(axum::body::Bytes),
 }
 
-/// Stores one iteration of a recording, from a JSON body or a `text/csv` body with the
+/// Stores one iteration of a recording, from a JSON body or a `text/csv` log with the
 /// target in the query string.
 pub async fn create(
     State(state): State<AppState>,
@@ -339,11 +269,8 @@ pub async fn create(
     headers: HeaderMap,
     RawBody(body): RawBody,
 ) -> ApiResult<impl IntoResponse> {
-    let (target, angle_x, angle_y, csv_rate) = match media_type(&headers).as_deref() {
-        Some(json)
-            if json == "application/json"
-                || (json.starts_with("application/") && json.ends_with("+json")) =>
-        {
+    let (target, samples) = match media_type(&headers).as_deref() {
+        Some(json) if is_json(json) => {
             let JsonUpload {
                 kind,
                 primitive,
@@ -353,31 +280,16 @@ pub async fn create(
                 angle_x,
                 angle_y,
             } = axum::Json::<JsonUpload>::from_bytes(&body)?.0;
-            (
-                Target {
-                    kind,
-                    primitive,
-                    from,
-                    to,
-                    sample_rate_hz,
-                },
-                angle_x,
-                angle_y,
-                None,
-            )
+            let target = Target {
+                kind,
+                primitive,
+                from,
+                to,
+                sample_rate_hz,
+            };
+            (target, Samples::Given { angle_x, angle_y })
         }
-        Some("text/csv") => {
-            // The query string plays the JSON body's part, so its mistakes are 422s like the body's.
-            let axum::extract::Query(target) = axum::extract::Query::<Target>::try_from_uri(&uri)
-                .map_err(|rejection| ApiError::Client {
-                status: StatusCode::UNPROCESSABLE_ENTITY,
-                detail: rejection.body_text(),
-            })?;
-            let text = std::str::from_utf8(&body)
-                .map_err(|_| ApiError::invalid("", "the CSV file is not UTF-8"))?;
-            let (x, y, rate) = parse_csv(text)?;
-            (target, x, y, rate)
-        }
+        Some("text/csv") => (upload_query::<Target>(&uri)?, Samples::Log(body)),
         other => {
             return Err(ApiError::unsupported_media_type(format!(
                 "send application/json or text/csv, not {}",
@@ -385,24 +297,29 @@ pub async fn create(
             )));
         }
     };
-    check_samples(&angle_x, &angle_y)?;
     let given_rate = target.sample_rate_hz;
     let key = target.key()?;
+    let (angle_x, angle_y) = match samples {
+        Samples::Given { angle_x, angle_y } => (angle_x, angle_y),
+        Samples::Log(body) => {
+            // The log is resampled to the robot's rate, so read that first, outside the write
+            // transaction; parsing a large log is CPU work, off the executor.
+            let mut conn = state.db.acquire().await?;
+            let rate = find_robot(&mut conn, &robot).await?.sample_rate_hz;
+            drop(conn);
+            let trace = state
+                .run_cpu(move || {
+                    imu_csv::parse(upload_text(&body, "CSV file")?, rate).map_err(invalid_file)
+                })
+                .await??;
+            (trace.angle_x, trace.angle_y)
+        }
+    };
+    check_samples(&angle_x, &angle_y)?;
 
     let mut tx = storage::begin_write(&state.db).await?;
     let robot = find_robot(&mut tx, &robot).await?;
     check_rate(&robot, given_rate)?;
-    if let Some(rate) = csv_rate
-        && (rate - robot.sample_rate_hz).abs() > CSV_RATE_TOLERANCE * robot.sample_rate_hz
-    {
-        return Err(ApiError::invalid(
-            "",
-            format!(
-                "the t column implies {rate:.3} Hz but robot {} records at {} Hz (t is in seconds)",
-                robot.name, robot.sample_rate_hz
-            ),
-        ));
-    }
     let ids = resolve_key(&mut tx, &robot, &key).await?;
     let recording = NewRecording {
         key: ids,
@@ -566,33 +483,4 @@ pub async fn coverage(
         missing,
         complete,
     }))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn csv_columns_may_come_in_any_order() {
-        let (x, y, rate) =
-            parse_csv("angle_y,t,angle_x\r\n0.5,0.00,0.1\n0.6,0.01,0.2\n0.7,0.02,0.3\n").unwrap();
-        assert_eq!(x, vec![0.1, 0.2, 0.3]);
-        assert_eq!(y, vec![0.5, 0.6, 0.7]);
-        assert!((rate.unwrap() - 100.0).abs() < 1e-9);
-    }
-
-    #[test]
-    fn csv_rejects_bad_files() {
-        for bad in [
-            "",
-            "t,x,y\n0,1,2\n",
-            "t,angle_x,angle_y\n0,1\n",
-            "t,angle_x,angle_y\n0,NaN,1\n",
-            "t,angle_x,angle_y\n0,inf,1\n",
-            "t,angle_x,angle_y\n0.1,1,1\n0.1,1,1\n",
-            "t,angle_x,angle_y,extra\n0,1,1,1\n",
-        ] {
-            assert!(parse_csv(bad).is_err(), "{bad:?}");
-        }
-    }
 }

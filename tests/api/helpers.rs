@@ -24,21 +24,33 @@ pub static SPEC: LazyLock<Spec> = LazyLock::new(|| {
 });
 
 impl Spec {
-    /// The spec's path template that a concrete path matches (`{x}` matches one segment).
+    /// The spec's path template that a concrete path matches: `{x}` matches one segment and
+    /// `{x}.ext` one that ends in `.ext`; the most literal template wins.
     pub fn template_for(&self, path: &str) -> Option<&str> {
         let segments: Vec<&str> = path.split('/').collect();
+        let matches = |part: &str, segment: &str| match part.strip_prefix('{') {
+            Some(rest) => {
+                let suffix = &rest[rest.find('}').expect("a closed parameter") + 1..];
+                segment.len() > suffix.len() && segment.ends_with(suffix)
+            }
+            None => part == segment,
+        };
+        let literal_chars = |template: &str| {
+            template
+                .split('/')
+                .map(|p| p.rsplit('}').next().unwrap_or("").len())
+                .sum::<usize>()
+        };
         self.document["paths"]
             .as_object()?
             .keys()
             .map(String::as_str)
-            .find(|template| {
+            .filter(|template| {
                 let parts: Vec<&str> = template.split('/').collect();
                 parts.len() == segments.len()
-                    && parts
-                        .iter()
-                        .zip(&segments)
-                        .all(|(p, s)| (p.starts_with('{') && p.ends_with('}')) || p == s)
+                    && parts.iter().zip(&segments).all(|(p, s)| matches(p, s))
             })
+            .max_by_key(|template| literal_chars(template))
     }
 
     /// Checks a response against the operation's documented responses: the status must be
@@ -333,12 +345,32 @@ impl TestApp {
     }
 
     pub async fn create_robot(&self, name: &str) {
+        self.create_robot_of(name, "nao-h25").await;
+    }
+
+    /// A robot of `model` recording at 100 Hz.
+    pub async fn create_robot_of(&self, name: &str, model: &str) {
         self.post(
             "/v1/robots",
-            json!({"name": name, "model": "nao-h25", "sample_rate_hz": 100}),
+            json!({"name": name, "model": model, "sample_rate_hz": 100}),
         )
         .await
         .expect(201);
+    }
+
+    /// Uploads a CSV recording (the key in `query`) and returns it as stored, samples included.
+    pub async fn record_csv(&self, robot: &str, query: &str, csv: impl Into<Body>) -> Value {
+        let created = self
+            .post_raw(
+                &format!("/v1/robots/{robot}/recordings?{query}"),
+                Some("text/csv"),
+                csv,
+            )
+            .await
+            .expect(201);
+        self.get(&format!("/v1/robots/{robot}/recordings/{}", created["id"]))
+            .await
+            .expect(200)
     }
 
     pub async fn create_primitive(&self, robot: &str, name: &str, labels: &[&str]) {

@@ -5,6 +5,7 @@ mod contract;
 mod errors;
 mod evaluations;
 mod helpers;
+mod imports;
 mod predictions;
 mod primitives;
 mod process;

@@ -50,18 +50,8 @@ async fn primitives_with_and_without_keyframes() {
 async fn joint_limits_are_enforced_per_model() {
     let app = TestApp::new().await;
     app.create_robot("h25").await;
-    app.post(
-        "/v1/robots",
-        json!({"name": "h21", "model": "nao-h21", "sample_rate_hz": 100}),
-    )
-    .await
-    .expect(201);
-    app.post(
-        "/v1/robots",
-        json!({"name": "any", "model": "other", "sample_rate_hz": 100}),
-    )
-    .await
-    .expect(201);
+    app.create_robot_of("h21", "nao-h21").await;
+    app.create_robot_of("any", "other").await;
     let keyframes = |joints: serde_json::Value| json!([{"duration_s": 1.0, "joints": joints}]);
 
     let problem = app
@@ -107,7 +97,8 @@ async fn joint_limits_are_enforced_per_model() {
     }
     for body in [
         json!({"name": "P", "keyframes": []}),
-        json!({"name": "P", "keyframes": [{"duration_s": 0, "joints": {}}]}),
+        json!({"name": "P", "keyframes": [{"duration_s": -0.1, "joints": {}}]}),
+        json!({"name": "P", "keyframes": [{"duration_s": 0, "joints": {}}, {"duration_s": 0, "joints": {}}]}),
         json!({"name": "P", "keyframes": [{"duration_s": 1, "joints": {"HeadYaw": "left"}}]}),
         json!({"name": "P", "keyframes": [{"duration_s": 1, "joints": {}, "speed": 2}]}),
         json!({"name": "P", "labels": ["sad", "sad"]}),

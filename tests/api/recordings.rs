@@ -94,18 +94,9 @@ async fn csv_uploads_match_json_uploads() {
     let app = TestApp::new().await;
     library(&app).await;
     let csv = "t,angle_x,angle_y\n0.00,0.01,0.10\n0.01,0.02,0.20\n0.02,0.03,0.30\n";
-    let created = app
-        .post_raw(
-            "/v1/robots/nao/recordings?kind=interpolation&from=A&to=B",
-            Some("text/csv"),
-            csv,
-        )
-        .await
-        .expect(201);
     let stored = app
-        .get(&format!("/v1/robots/nao/recordings/{}", created["id"]))
-        .await
-        .expect(200);
+        .record_csv("nao", "kind=interpolation&from=A&to=B", csv)
+        .await;
     assert_eq!(stored["angle_x"], json!([0.01, 0.02, 0.03]));
     assert_eq!(stored["angle_y"], json!([0.1, 0.2, 0.3]));
     assert_eq!(
@@ -124,27 +115,32 @@ async fn csv_uploads_match_json_uploads() {
         (
             "/v1/robots/nao/recordings?kind=single&primitive=A",
             "time,x,y\n0,1,1\n",
-            "header",
+            "line 1: no angle X",
         ),
         (
             "/v1/robots/nao/recordings?kind=single&primitive=A",
-            "t,angle_x,angle_y\n0,NaN,1\n",
-            "finite",
+            "t,angle_x,angle_y\n0,0,0\n0.01,NaN,1\n",
+            "line 3",
+        ),
+        (
+            "/v1/robots/nao/recordings?kind=single&primitive=A",
+            "t,angle_x,angle_y\n0,1,1\n0.01,1\n",
+            "line 3",
         ),
         (
             "/v1/robots/nao/recordings?kind=single&primitive=A",
             "t,angle_x,angle_y\n0,1,1\n0,1,1\n",
-            "increase",
+            "line 3",
         ),
         (
             "/v1/robots/nao/recordings?kind=single&primitive=A",
             "t,angle_x,angle_y\n0,1,1\n10,1,1\n20,1,1\n",
-            "Hz",
+            "t_ms",
         ),
         (
             "/v1/robots/nao/recordings?kind=single&primitive=A",
             "t,angle_x,angle_y\n",
-            "at least one sample",
+            "no data row",
         ),
         (
             "/v1/robots/nao/recordings?kind=single&primitive=A&sample_rate_hz=50",
@@ -167,16 +163,6 @@ async fn csv_uploads_match_json_uploads() {
             csv,
             "invalid name",
         ),
-        (
-            "/v1/robots/nao/recordings?kind=single&primitive=A&bogus=1",
-            csv,
-            "unknown field",
-        ),
-        (
-            "/v1/robots/nao/recordings?kind=single&primitive=bad%20name",
-            csv,
-            "invalid name",
-        ),
     ] {
         let problem = app.post_raw(uri, Some("text/csv"), body).await.problem(422);
         assert!(
@@ -189,6 +175,42 @@ async fn csv_uploads_match_json_uploads() {
         2,
         "nothing else was written"
     );
+}
+
+/// What polling ALMemory from a laptop gives: pandas' index column, the host clock's jitter
+/// around 100 Hz, sensors that ProFeaSM does not use, the short key names.
+#[tokio::test]
+async fn robot_logs_are_resampled_to_the_robots_rate() {
+    let app = TestApp::new().await;
+    library(&app).await;
+    let mut log = String::from(",Time,AccX,AccY,AccZ,GryRef,GyrX,GyrY,AngX,AngY\n");
+    let times = [0.0, 0.0093, 0.0212, 0.0301, 0.0405, 0.0499];
+    for (i, t) in times.iter().enumerate() {
+        // Both angles are linear in time, so resampling must give them exactly at k/100 s.
+        log.push_str(&format!(
+            "{i},{t},0.1,0.2,-9.8,0,0.01,0.02,{},{}\n",
+            0.5 * t,
+            -2.0 * t
+        ));
+    }
+    let stored = app.record_csv("nao", "kind=single&primitive=A", log).await;
+    let x = stored["angle_x"].as_array().unwrap();
+    let y = stored["angle_y"].as_array().unwrap();
+    assert_eq!(x.len(), 5, "0 to 0.04 s at 100 Hz: {stored}");
+    for (k, (x, y)) in x.iter().zip(y).enumerate() {
+        let t = k as f64 / 100.0;
+        assert!((x.as_f64().unwrap() - 0.5 * t).abs() < 1e-12, "{k}: {x}");
+        assert!((y.as_f64().unwrap() + 2.0 * t).abs() < 1e-12, "{k}: {y}");
+    }
+
+    // The full ALMemory keys, with the DCM clock in milliseconds, on a regular 10 ms grid.
+    let keys = "DCM/Time,Device/SubDeviceList/InertialSensor/AngleX/Sensor/Value,Device/SubDeviceList/InertialSensor/AngleY/Sensor/Value\n\
+                 5000,0.01,0.1\n5010,0.02,0.2\n5020,0.03,0.3\n";
+    let stored = app
+        .record_csv("nao", "kind=start_single&primitive=A", keys)
+        .await;
+    assert_eq!(stored["angle_x"], json!([0.01, 0.02, 0.03]));
+    assert_eq!(stored["angle_y"], json!([0.1, 0.2, 0.3]));
 }
 
 #[tokio::test]

@@ -1,0 +1,361 @@
+//! Torso-angle recordings from NAO logs as CSV (NAO_FORMATS.md §4): a header, then one row
+//! per sample with a time and the inertial unit's AngleX (roll) and AngleY (pitch) in rad.
+//!
+//! Real logs come from polling loops on a host clock, so the time steps jitter, headers use
+//! several spellings, pandas adds an index column and other sensors ride along; all of that
+//! is accepted. What the trace is used for needs samples at a fixed rate, so an irregular
+//! trace is resampled.
+
+use std::collections::BTreeSet;
+
+use super::FormatError;
+
+/// Body angles at a fixed sample rate, starting at the first row's time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImuTrace {
+    /// Roll (AngleX), rad, one value per sample.
+    pub angle_x: Vec<f64>,
+    /// Pitch (AngleY), rad, one value per sample.
+    pub angle_y: Vec<f64>,
+    /// How many data rows the file had.
+    pub rows: usize,
+    /// Whether the samples were interpolated rather than taken as they are.
+    pub resampled: bool,
+}
+
+/// The quantities we read, in the order of [`Columns`]' slots: time, angle X, angle Y.
+const TIME: usize = 0;
+const ANGLE_X: usize = 1;
+const ANGLE_Y: usize = 2;
+
+/// Which quantity a header name holds, and the factor from its unit to ours (s, rad).
+fn quantity(name: &str) -> Option<(usize, f64)> {
+    match name {
+        "t" | "time" | "Time" | "timestamp" => Some((TIME, 1.0)),
+        "t_ms" | "DCM/Time" => Some((TIME, 0.001)),
+        "angle_x"
+        | "AngleX"
+        | "AngX"
+        | "Device/SubDeviceList/InertialSensor/AngleX/Sensor/Value" => Some((ANGLE_X, 1.0)),
+        "angle_y"
+        | "AngleY"
+        | "AngY"
+        | "Device/SubDeviceList/InertialSensor/AngleY/Sensor/Value" => Some((ANGLE_Y, 1.0)),
+        _ => None,
+    }
+}
+
+const MAX_SAMPLES: usize = 1_000_000;
+/// The robot's sensors run at 1 Hz to 10 kHz; rates outside are a unit mistake.
+const RATE_HZ: std::ops::RangeInclusive<f64> = 1.0..=10_000.0;
+/// Time steps within this many seconds of 1/rate count as regular.
+const STEP_TOLERANCE_S: f64 = 1e-6;
+
+/// Reads a trace and brings it to `sample_rate_hz`.
+///
+/// Columns are found by name (any order; see the module docs for the spellings); other
+/// columns, such as a leading pandas index, are ignored. Times are taken relative to the
+/// first row. If every time step is within 1e-6 s of 1/rate, the rows are the samples.
+/// Otherwise each angle is linearly interpolated between the two rows around
+/// t_k = k/rate, for k = 0..=floor(T·rate) where T is the last row's time. A median step
+/// above 1 s is refused as a time in milliseconds written to a seconds column.
+pub fn parse(text: &str, sample_rate_hz: f64) -> Result<ImuTrace, FormatError> {
+    if !RATE_HZ.contains(&sample_rate_hz) {
+        return Err(FormatError::whole(format!(
+            "sample rate {sample_rate_hz} Hz is outside 1..10000 Hz"
+        )));
+    }
+    let mut lines = text.lines().zip(1..).filter(|(l, _)| !l.trim().is_empty());
+    let Some((header, header_line)) = lines.next() else {
+        return Err(FormatError::whole("the file is empty"));
+    };
+    let columns = Columns::from_header(header, header_line)?;
+    let (mut times, mut angle_x, mut angle_y) = (Vec::new(), Vec::new(), Vec::new());
+    for (row, line) in lines {
+        let cells: Vec<&str> = row.split(',').map(str::trim).collect();
+        if cells.len() != columns.count {
+            return Err(FormatError::at(
+                line,
+                format!("{} cells, the header has {}", cells.len(), columns.count),
+            ));
+        }
+        let cell = |column: Column| {
+            let text = cells.get(column.index).copied().unwrap_or("");
+            let value = text
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    FormatError::at(
+                        line,
+                        format!("\"{text}\" is not a number in column {}", column.name),
+                    )
+                })?;
+            Ok::<_, FormatError>(value * column.scale)
+        };
+        let t = cell(columns.time)?;
+        if let Some(&before) = times.last()
+            && t <= before
+        {
+            return Err(FormatError::at(
+                line,
+                format!("time {t} s is not after {before} s"),
+            ));
+        }
+        times.push(t);
+        angle_x.push(cell(columns.angle_x)?);
+        angle_y.push(cell(columns.angle_y)?);
+    }
+    let rows = times.len();
+    if rows == 0 {
+        return Err(FormatError::whole("the file has a header but no data row"));
+    }
+    let start = times[0];
+    let times: Vec<f64> = times.iter().map(|t| t - start).collect();
+    let mut steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    steps.sort_by(f64::total_cmp);
+    if let Some(&median) = steps.get(steps.len() / 2)
+        && median > 1.0
+    {
+        return Err(FormatError::whole(format!(
+            "the median time step is {median} s: if column {} is in milliseconds, name it t_ms",
+            columns.time.name
+        )));
+    }
+    let period = 1.0 / sample_rate_hz;
+    if steps
+        .iter()
+        .all(|dt| (dt - period).abs() <= STEP_TOLERANCE_S)
+    {
+        if rows > MAX_SAMPLES {
+            return Err(too_many(rows));
+        }
+        return Ok(ImuTrace {
+            angle_x,
+            angle_y,
+            rows,
+            resampled: false,
+        });
+    }
+    let samples = (times[rows - 1] * sample_rate_hz + 1e-9).floor() + 1.0;
+    if samples > MAX_SAMPLES as f64 {
+        return Err(too_many(samples as usize));
+    }
+    let samples = samples as usize;
+    Ok(ImuTrace {
+        angle_x: resample(&times, &angle_x, samples, period),
+        angle_y: resample(&times, &angle_y, samples, period),
+        rows,
+        resampled: true,
+    })
+}
+
+fn too_many(samples: usize) -> FormatError {
+    FormatError::whole(format!("{samples} samples is more than {MAX_SAMPLES}"))
+}
+
+/// A column we read: where it is, its header name, and its unit factor.
+#[derive(Clone, Copy)]
+struct Column<'a> {
+    index: usize,
+    name: &'a str,
+    scale: f64,
+}
+
+/// The header's cell count and the columns we read.
+struct Columns<'a> {
+    count: usize,
+    time: Column<'a>,
+    angle_x: Column<'a>,
+    angle_y: Column<'a>,
+}
+
+impl<'a> Columns<'a> {
+    fn from_header(header: &'a str, line: usize) -> Result<Self, FormatError> {
+        let names: Vec<&str> = header.split(',').map(str::trim).collect();
+        let mut slots: [Option<Column>; 3] = [None; 3];
+        let mut seen = BTreeSet::new();
+        for (index, &name) in names.iter().enumerate() {
+            if !name.is_empty() && !seen.insert(name) {
+                return Err(FormatError::at(
+                    line,
+                    format!("column {name} appears twice"),
+                ));
+            }
+            let Some((slot, scale)) = quantity(name) else {
+                continue;
+            };
+            if let Some(other) = slots[slot] {
+                return Err(FormatError::at(
+                    line,
+                    format!("columns {} and {name} hold the same quantity", other.name),
+                ));
+            }
+            slots[slot] = Some(Column { index, name, scale });
+        }
+        let [time, angle_x, angle_y] = slots;
+        let missing = |what: &str| FormatError::at(line, format!("no {what} column"));
+        Ok(Columns {
+            count: names.len(),
+            time: time.ok_or_else(|| {
+                missing("time (t, time, Time, timestamp in s; t_ms, DCM/Time in ms)")
+            })?,
+            angle_x: angle_x
+                .ok_or_else(|| missing("angle X (angle_x, AngleX, AngX or the NAOqi key)"))?,
+            angle_y: angle_y
+                .ok_or_else(|| missing("angle Y (angle_y, AngleY, AngY or the NAOqi key)"))?,
+        })
+    }
+}
+
+/// `values` (at increasing `times`, at least two) linearly interpolated at k·period.
+fn resample(times: &[f64], values: &[f64], samples: usize, period: f64) -> Vec<f64> {
+    let mut segment = 0;
+    (0..samples)
+        .map(|k| {
+            let t = k as f64 * period;
+            while segment + 2 < times.len() && times[segment + 1] < t {
+                segment += 1;
+            }
+            let (t0, t1) = (times[segment], times[segment + 1]);
+            let w = ((t - t0) / (t1 - t0)).clamp(0.0, 1.0);
+            values[segment] + (values[segment + 1] - values[segment]) * w
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn close(a: &[f64], b: &[f64]) -> bool {
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
+    }
+
+    #[test]
+    fn regular_trace_is_taken_as_it_is() {
+        let text = "t,angle_x,angle_y\n0,0.1,-0.1\n0.01,0.2,-0.2\r\n\n0.02,0.3,-0.3\n";
+        let trace = parse(text, 100.0).unwrap();
+        assert_eq!(
+            trace,
+            ImuTrace {
+                angle_x: vec![0.1, 0.2, 0.3],
+                angle_y: vec![-0.1, -0.2, -0.3],
+                rows: 3,
+                resampled: false
+            }
+        );
+    }
+
+    #[test]
+    fn pandas_file_with_jittery_host_clock_is_resampled() {
+        let text = ",Time,AccX,AccY,AccZ,GryRef,GyrX,GyrY,AngX,AngY\n\
+                    0,0.0,0.1,0.2,-9.8,0,0,0,0.0,0.0\n\
+                    1,0.012,0.1,0.2,-9.8,0,0,0,0.6,-0.6\n\
+                    2,0.019,0.1,0.2,-9.8,0,0,0,0.2,-0.2\n\
+                    3,0.031,0.1,0.2,-9.8,0,0,0,0.8,-0.8\n\
+                    4,0.04,0.1,0.2,-9.8,0,0,0,1.0,-1.0\n";
+        let trace = parse(text, 100.0).unwrap();
+        assert!(trace.resampled);
+        assert_eq!(trace.rows, 5);
+        // t=0.01: 0.6·(0.01/0.012) = 0.5; t=0.02: 0.2 + 0.6·(1/12) = 0.25;
+        // t=0.03: 0.2 + 0.6·(11/12) = 0.75; t=0.04: the last row.
+        assert!(
+            close(&trace.angle_x, &[0.0, 0.5, 0.25, 0.75, 1.0]),
+            "{:?}",
+            trace.angle_x
+        );
+        assert!(close(&trace.angle_y, &[0.0, -0.5, -0.25, -0.75, -1.0]));
+    }
+
+    #[test]
+    fn naoqi_keys_with_dcm_time_in_ms() {
+        let text = "Device/SubDeviceList/InertialSensor/AngleY/Sensor/Value,DCM/Time,\
+                    Device/SubDeviceList/InertialSensor/AngleX/Sensor/Value\n\
+                    0.5,123450,0.1\n0.6,123460,0.2\n0.7,123470,0.3\n";
+        let trace = parse(text, 100.0).unwrap();
+        assert!(!trace.resampled);
+        assert_eq!(trace.angle_x, [0.1, 0.2, 0.3]);
+        assert_eq!(trace.angle_y, [0.5, 0.6, 0.7]);
+        let resampled = parse(text, 50.0).unwrap();
+        assert!(resampled.resampled);
+        assert!(close(&resampled.angle_x, &[0.1, 0.3]));
+    }
+
+    fn error(text: &str) -> String {
+        parse(text, 100.0).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn refusals_name_the_line() {
+        assert_eq!(
+            error("t,angle_x\n0,1\n"),
+            "line 1: no angle Y (angle_y, AngleY, AngY or the NAOqi key) column"
+        );
+        assert_eq!(
+            error("t,AngX,AngX,AngY\n"),
+            "line 1: column AngX appears twice"
+        );
+        assert_eq!(
+            error("t,time,AngX,AngY\n"),
+            "line 1: columns t and time hold the same quantity"
+        );
+        assert_eq!(
+            error("t,AngX,AngY\n0,1,2\n\n0.01,1\n"),
+            "line 4: 2 cells, the header has 3"
+        );
+        assert_eq!(
+            error("t,AngX,AngY\n0,1,x\n"),
+            "line 2: \"x\" is not a number in column AngY"
+        );
+        assert_eq!(
+            error("t,AngX,AngY\n0,1,NaN\n"),
+            "line 2: \"NaN\" is not a number in column AngY"
+        );
+        assert_eq!(
+            error("t,AngX,AngY\n0.02,1,1\n0.01,1,1\n"),
+            "line 3: time 0.01 s is not after 0.02 s"
+        );
+        assert_eq!(
+            error("t,AngX,AngY\n0,1,1\n10,1,1\n20,1,1\n"),
+            "the median time step is 10 s: if column t is in milliseconds, name it t_ms"
+        );
+        assert_eq!(
+            error("t,AngX,AngY\n"),
+            "the file has a header but no data row"
+        );
+        assert_eq!(error(""), "the file is empty");
+        assert_eq!(
+            parse("t,AngX,AngY\n0,1,1\n", 0.5).unwrap_err().to_string(),
+            "sample rate 0.5 Hz is outside 1..10000 Hz"
+        );
+        assert_eq!(
+            parse("t,AngX,AngY\n0,1,1\n0.5,1,1\n1,1,1\n101,1,1\n", 10_000.0)
+                .unwrap_err()
+                .to_string(),
+            "1010001 samples is more than 1000000"
+        );
+    }
+
+    #[test]
+    fn single_row_is_one_sample() {
+        let trace = parse("index,t,AngX,AngY\n0,5,0.1,0.2\n", 100.0).unwrap();
+        assert_eq!(
+            (trace.angle_x, trace.rows, trace.resampled),
+            (vec![0.1], 1, false)
+        );
+    }
+
+    proptest! {
+        #[test]
+        fn arbitrary_text_never_panics(text in "(t,AngX,AngY\n)?[0-9.,eE\n -]{0,200}", rate in 0.0..20_000.0f64) {
+            let _ = parse(&text, rate);
+        }
+
+        #[test]
+        fn arbitrary_unicode_never_panics(text in "\\PC{0,100}") {
+            let _ = parse(&text, 100.0);
+        }
+    }
+}
