@@ -572,13 +572,20 @@ paths:
         There are two body formats:
 
         * `application/json`: a RecordingUpload. The query string is ignored.
-        * `text/csv`: a file whose header is `t,angle_x,angle_y`. The columns may come in any
-          order; there must be exactly these three, and blank lines are skipped. `t` is in
-          seconds and must strictly increase. The rate it implies,
-          (samples − 1) / (last t − first t), must be within 5 % of the robot's
-          `sample_rate_hz`; a file with a single sample is not checked. The target goes into
-          the query parameters `kind`, `primitive`, `from`, `to` and `sample_rate_hz`. The
-          file must be UTF-8.
+        * `text/csv`: a body-angle log, such as one polled from the robot's ALMemory. The
+          header names the columns, in any order: the time in seconds (`t`, `time`, `Time`
+          or `timestamp`) or in milliseconds (`t_ms` or `DCM/Time`), angle X (`angle_x`,
+          `AngleX`, `AngX` or `Device/SubDeviceList/InertialSensor/AngleX/Sensor/Value`)
+          and angle Y (the same with Y). Other columns (accelerometer, gyroscope…) are
+          ignored, and a leading index column (an empty first header cell, `index` or
+          `Unnamed: 0`, as pandas writes) is accepted. Every row has as many cells as the
+          header; times strictly increase; blank lines are skipped. Times count from the
+          first row. When every step is the robot's sample period (within 1 µs) the rows
+          are the samples. Otherwise the log is resampled by linear interpolation at
+          k / `sample_rate_hz` for k = 0, 1, … up to the last row's time. A log whose median
+          step is over 1 s is refused as probably milliseconds in a seconds column. Errors
+          name the line. The target goes into the query parameters `kind`, `primitive`,
+          `from`, `to` and `sample_rate_hz`. The file must be UTF-8.
 
         Any other `Content-Type` gets 415. A `single` or `start_single` recording names
         `primitive`; an `interpolation` names `from` and `to`, which must be two different
@@ -632,9 +639,8 @@ paths:
             schema:
               type: string
               description: |
-                A CSV file with the header `t,angle_x,angle_y` (columns in any order) and
-                one row of finite numbers per sample. `t` is in seconds and strictly
-                increasing.
+                A body-angle log with a time column and angle X and Y columns (see above),
+                one row per sample.
             example: |
               t,angle_x,angle_y
               0.00,0.012,-0.031
