@@ -10,10 +10,13 @@ COPY openapi.yaml ./
 RUN cargo build --release --locked --bin profeasm
 
 FROM debian:bookworm-slim
-RUN useradd --system --uid 10001 --home-dir /data --shell /usr/sbin/nologin profeasm \
-    && mkdir -p /data && chown profeasm /data
+# A fixed uid and gid, so `USER` can name them by number (hadolint DL3066: a name may not
+# resolve on the host, e.g. for the owner of a bind-mounted /data).
+RUN groupadd --system --gid 10001 profeasm \
+    && useradd --system --uid 10001 --gid 10001 --home-dir /data --shell /usr/sbin/nologin profeasm \
+    && mkdir -p /data && chown 10001:10001 /data
 COPY --from=build /src/target/release/profeasm /usr/local/bin/profeasm
-USER profeasm
+USER 10001:10001
 VOLUME ["/data"]
 ENV PROFEASM_ADDR=0.0.0.0:8080 PROFEASM_DB=/data/profeasm.db
 EXPOSE 8080

@@ -11,17 +11,18 @@ Every step goes through the generated, typed `sync_detailed` functions and check
 code, the content type and the parsed model. Where the generated client cannot do something,
 the step says so and uses the client's own httpx client (`client.get_httpx_client()`, which
 carries the base URL and the token) instead:
-  * `text/csv` uploads: the generator drops non-JSON request bodies (it only emits the
-    application/json variant of uploadRecording).
+  * non-JSON request bodies: the generator drops them (it only emits the application/json
+    variant), so `text/csv` recordings (upload_csv()) and primitives from Webots and
+    Choregraphe files (import_primitive()) are posted with the httpx client.
   * createEvaluation/getEvaluation/listEvaluations: the generator drops the Evaluation
     schema (a name collision, see the report in README.md of this folder), so their
     responses are never parsed and EvaluationRequest.to_dict() imports a module that was
     not generated.
 
 Steps run in order, each a function registered with @step; a failing step stops the run
-(later steps build on earlier ones). New steps (a Webots .motion import with Content-Type
-text/x-webots-motion, a NAOqi CSV log upload, ...) are added as more @step functions: use
-`ctx.raw` (the httpx client) for non-JSON bodies, as upload_csv() does.
+(later steps build on earlier ones). The steps follow the README's three walk-throughs
+(curl, simulation, NAO files); new ones are added as more @step functions, with `ctx.raw`
+(the httpx client) for non-JSON bodies. Fixtures are read from tests/fixtures.
 
 The last line is "N passed, N failed"; the exit code is 0 only when every step passed.
 """
@@ -30,11 +31,13 @@ from __future__ import annotations
 
 import argparse
 import math
+import random
 import secrets
 import sys
 import time
 import traceback
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Callable
 from urllib.parse import quote
 
@@ -43,10 +46,11 @@ try:
 
     from profeasm_client import AuthenticatedClient, Client
     from profeasm_client.api.jobs import cancel_job, get_job, list_jobs
-    from profeasm_client.api.meta import get_health, get_open_api
+    from profeasm_client.api.meta import get_health, get_metrics, get_open_api
     from profeasm_client.api.predictions import plot_prediction, predict_falls
     from profeasm_client.api.primitives import (
         create_primitive,
+        export_primitive_motion,
         delete_primitive,
         get_primitive,
         list_primitives,
@@ -81,7 +85,6 @@ try:
         PrimitivePage,
         Problem,
         QueuedJobs,
-        RecordingKeyType0,
         RecordingKeyType1,
         RecordingKind,
         RecordingPage,
@@ -106,6 +109,7 @@ except ImportError as e:  # pragma: no cover - environment problem, not a test f
 
 
 PROBLEM_JSON = "application/problem+json"
+FIXTURES = Path(__file__).resolve().parent.parent / "fixtures"
 CHARADES = ["Angry1", "Angry2", "Sad1", "Sad2", "Surprised1", "Surprised2"]
 
 
@@ -543,6 +547,94 @@ def s_sim_cancel(ctx: Ctx) -> str:
     return f"job {jid} cancelled after {final.completed} of 100 iterations"
 
 
+def import_primitive(ctx: Ctx, robot: str, name: str, labels: str, content_type: str, data: bytes) -> Primitive:
+    """POST a keyframe file as a primitive. The generated create_primitive only sends JSON
+    (the generator drops the text/x-webots-motion, text/x-choregraphe-python and
+    application/x-choregraphe-xar bodies), so this goes through the httpx client; the
+    answer parses into the generated Primitive (with its ImportReport)."""
+    resp = ctx.raw.post(f"/v1/robots/{quote(robot, safe='')}/primitives", params={"name": name, "labels": labels},
+                        content=data, headers={"Content-Type": content_type})
+    expect_raw(resp, 201)
+    return Primitive.from_dict(resp.json())
+
+
+def naoqi_log(n: int, lean: float, rng: random.Random) -> str:
+    """Like the README's naoqi_log: ALMemory polled at about 100 Hz by a laptop and written by
+    pandas (an index column, a jittery clock, unused sensors)."""
+    rows = [",Time,AccX,AccZ,GyrY,AngX,AngY"]
+    t = 0.0
+    for i in range(n):
+        rows.append("%d,%.4f,0.1,-9.8,0.0,%.5f,%.5f" % (i, t, 0.005 * math.sin(i / 9), lean * (i / n) ** 3))
+        t += 0.01 + (rng.random() - 0.5) * 0.004
+    return "\n".join(rows) + "\n"
+
+
+CHOREGRAPHE_NOD = b"""# Choregraphe simplified export in Python.
+names = list()
+times = list()
+keys = list()
+names.append("HeadPitch")
+times.append([0.4, 0.8, 1.2])
+keys.append([0.3, -0.1, 0.6])
+"""
+
+
+@step("files: Webots .motion and Choregraphe imports (httpx: the client sends only JSON)")
+def s_files_import(ctx: Ctx) -> str:
+    robot = f"my-nao-{ctx.suffix}"
+    ctx.state["my_nao"] = robot
+    expect(create_robot.sync_detailed(client=ctx.client, body=NewRobot(
+        name=robot, model=Model.NAO_H25, sample_rate_hz=100)), 201, Robot)
+    motion = (FIXTURES / "webots" / "HandWave.motion").read_bytes()
+    wave = import_primitive(ctx, robot, "HandWave", "greet", "text/x-webots-motion", motion)
+    check(isinstance(wave.keyframes, list) and len(wave.keyframes) == 37, f"HandWave {wave.to_dict()}")
+    check(wave.to_dict().get("import", {}).get("format") == "webots_motion",
+          f"HandWave import report {wave.to_dict().get('import')}")
+    nod = import_primitive(ctx, robot, "Nod", "agree", "text/x-choregraphe-python", CHOREGRAPHE_NOD)
+    report = nod.to_dict().get("import", {})
+    check(isinstance(nod.keyframes, list) and len(nod.keyframes) == 3, f"Nod {nod.to_dict()}")
+    check([(c["joint"], c["from"], c["to"]) for c in report.get("clamps", [])] == [("HeadPitch", 0.6, 0.514872)],
+          f"Nod clamps {report.get('clamps')}")
+    # and back to Webots, through the generated client (a text/x-webots-motion answer is a str)
+    back = export_primitive_motion.sync_detailed(robot, "HandWave", client=ctx.client)
+    expect(back, 200, str, "text/x-webots-motion")
+    check(back.parsed.startswith("#WEBOTS_MOTION,V1.0,"), f"export starts {back.parsed[:60]!r}")
+    again = import_primitive(ctx, robot, "HandWave2", "greet", "text/x-webots-motion", back.content)
+    check([k.to_dict() for k in again.keyframes] == [k.to_dict() for k in wave.keyframes],
+          "the exported .motion does not import to the same keyframes")
+    # a file that does not parse is a 422 naming the line
+    resp = ctx.raw.post(f"/v1/robots/{robot}/primitives", params={"name": "Broken"},
+                        content=b"#WEBOTS_MOTION,V1.0,HeadPitch\n00:00:abc,Pose1,0.1\n",
+                        headers={"Content-Type": "text/x-webots-motion"})
+    expect_raw(resp, 422, PROBLEM_JSON)
+    check("line" in resp.json().get("detail", ""), f"parse error without a line: {resp.json()}")
+    return f"HandWave {len(wave.keyframes)} keyframes, Nod {len(nod.keyframes)} (1 clamp), .motion round trip"
+
+
+@step("files: NAOqi CSV logs, resampled, then predictions and metrics")
+def s_files_logs(ctx: Ctx) -> str:
+    robot = ctx.state["my_nao"]
+    rng = random.Random(7)
+    for query, n, lean in [({"kind": "single", "primitive": "HandWave"}, 500, 0.05),
+                           ({"kind": "start_single", "primitive": "HandWave"}, 500, 0.05),
+                           ({"kind": "single", "primitive": "Nod"}, 120, 0.1),
+                           ({"kind": "start_single", "primitive": "Nod"}, 120, 0.1),
+                           ({"kind": "interpolation", "from": "HandWave", "to": "Nod"}, 40, 0.02),
+                           ({"kind": "interpolation", "from": "Nod", "to": "HandWave"}, 15, 0.4)]:
+        rec = upload_csv(ctx, robot, naoqi_log(n, lean, rng), **query)
+        check(rec["sample_rate_hz"] == 100 and abs(rec["samples"] - n) <= n * 0.1 + 2,
+              f"{query}: {n} rows became {rec['samples']} samples")
+    body = {"sequences": [["HandWave", "Nod"], ["Nod", "HandWave"]]}
+    pred = expect(predict_falls.sync_detailed(robot, client=ctx.client, body=body), 200, PredictionResponse)
+    falls = [r.falls for r in pred.results]
+    check(falls == [False, True], f"falls {falls}, the README says HandWave, Nod stands and Nod, HandWave falls")
+    metrics = get_metrics.sync_detailed(client=ctx.client)
+    expect(metrics, 200, str, "text/plain")
+    check("profeasm_predicted_sequences_total" in metrics.parsed, "no profeasm_predicted_sequences_total in /metrics")
+    expect(delete_robot.sync_detailed(robot, client=ctx.client), 204, None, None)
+    return f"6 logs uploaded; falls {falls}; /metrics {len(metrics.parsed)} bytes"
+
+
 @step("clean up: delete a primitive and both robots")
 def s_cleanup(ctx: Ctx) -> str:
     expect(delete_primitive.sync_detailed(ctx.sim_nao, "Sad1", client=ctx.client), 204, None, None)
@@ -582,6 +674,7 @@ def main() -> int:
             print(f"FAIL  token required: expected 401 with WWW-Authenticate: Bearer, got {describe(r)}")
             print("0 passed, 1 failed")
             return 1
+        print("ok    without the token: 401 with WWW-Authenticate: Bearer", flush=True)
 
     passed = failed = 0
     for name, fn in STEPS:
