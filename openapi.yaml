@@ -97,9 +97,11 @@ info:
       every missing key as a RecordingKey.
 
     A JSON body that fails to deserialize gets a 422 with type
-    `urn:profeasm:problem:unprocessable-entity` and no `errors` member. This covers
-    unknown fields, missing required fields, wrong types, invalid names and unknown enum
-    values. Malformed JSON gets 400.
+    `urn:profeasm:problem:unprocessable-entity` and no `errors` member; its `detail` says
+    where (`at params.axis: …`). This covers unknown fields, missing required fields, wrong
+    types (null included: a member takes null only where its schema says so), numbers out
+    of range (`1e999`), invalid names and unknown enum values. Malformed JSON gets 400, and
+    so do query parameters sent with a JSON body (they serve only file uploads).
 
     Requests that match no route get 404 (`urn:profeasm:problem:not-found`). A known path
     called with a method it does not serve gets 405
@@ -158,11 +160,9 @@ paths:
       description: Serves this document, as compiled into the server. It needs no token.
       responses:
         '200':
-          description: The OpenAPI 3.1 contract of the service.
+          description: The OpenAPI 3.1 contract of the service (this document).
           content:
-            application/yaml:
-              schema:
-                type: string
+            application/yaml: {}
   /metrics:
     get:
       tags: [meta]
@@ -532,7 +532,8 @@ paths:
         does not name are `*`. `LHand`/`RHand` are written as the eight `LPhalanx`/`RPhalanx`
         columns of Webots' NAO. Importing the file gives the same keyframes back whenever
         the durations are whole milliseconds, which every imported Webots file has. A
-        primitive without keyframes gets 404.
+        primitive without keyframes gets 409. The path serves only GET (and HEAD); other
+        methods get 405 with `Allow: GET,HEAD`.
       responses:
         '200':
           description: The motion file.
@@ -551,6 +552,8 @@ paths:
           $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/Conflict'
         '500':
           $ref: '#/components/responses/InternalServerError'
   /v1/robots/{robot}/recordings:
@@ -571,7 +574,7 @@ paths:
 
         There are two body formats:
 
-        * `application/json`: a RecordingUpload. The query string is ignored.
+        * `application/json`: a RecordingUpload. Query parameters are refused (400).
         * `text/csv`: a body-angle log, such as one polled from the robot's ALMemory. The
           header names the columns, in any order: the time in seconds (`t`, `time`, `Time`
           or `timestamp`) or in milliseconds (`t_ms` or `DCM/Time`), angle X (`angle_x`,
@@ -1905,7 +1908,7 @@ components:
       description: |
         One iteration of a recording, uploaded as JSON. `single` and `start_single` name
         `primitive`; `interpolation` names `from` and `to` (two different primitives).
-        The server treats null like an absent field.
+       
       required: [kind, angle_x, angle_y]
       properties:
         kind:
@@ -1934,21 +1937,21 @@ components:
           description: Body angle Y per sample, in radians. It must have as many samples as angle_x.
           items:
             type: number
-      oneOf:
-        - properties:
-            kind:
-              enum: [single, start_single]
+      if:
+        required: [kind]
+        properties:
+          kind:
+            const: interpolation
+      then:
+        required: [from, to]
+        not:
           required: [primitive]
-          not:
-            anyOf:
-              - required: [from]
-              - required: [to]
-        - properties:
-            kind:
-              const: interpolation
-          required: [from, to]
-          not:
-            required: [primitive]
+      else:
+        required: [primitive]
+        not:
+          anyOf:
+            - required: [from]
+            - required: [to]
       examples:
         - kind: single
           primitive: wave
@@ -1998,21 +2001,21 @@ components:
             for an uploaded one. Simulating with the same seed gives the same samples.
         created_at:
           $ref: '#/components/schemas/Timestamp'
-      oneOf:
-        - properties:
-            kind:
-              enum: [single, start_single]
+      if:
+        required: [kind]
+        properties:
+          kind:
+            const: interpolation
+      then:
+        required: [from, to]
+        not:
           required: [primitive]
-          not:
-            anyOf:
-              - required: [from]
-              - required: [to]
-        - properties:
-            kind:
-              const: interpolation
-          required: [from, to]
-          not:
-            required: [primitive]
+      else:
+        required: [primitive]
+        not:
+          anyOf:
+            - required: [from]
+            - required: [to]
     Recording:
       type: object
       additionalProperties: false
@@ -2064,21 +2067,21 @@ components:
           description: Body angle Y per sample, in radians.
           items:
             type: number
-      oneOf:
-        - properties:
-            kind:
-              enum: [single, start_single]
+      if:
+        required: [kind]
+        properties:
+          kind:
+            const: interpolation
+      then:
+        required: [from, to]
+        not:
           required: [primitive]
-          not:
-            anyOf:
-              - required: [from]
-              - required: [to]
-        - properties:
-            kind:
-              const: interpolation
-          required: [from, to]
-          not:
-            required: [primitive]
+      else:
+        required: [primitive]
+        not:
+          anyOf:
+            - required: [from]
+            - required: [to]
     RecordingPage:
       type: object
       additionalProperties: false
@@ -2224,13 +2227,16 @@ components:
           type: integer
           minimum: 1
           maximum: 100
-          default: 10
           description: |
-            Only used with `missing: simulate`: how many recordings each missing key is
-            filled up to.
-      oneOf:
-        - required: [sequences]
-        - required: [generate]
+            Only allowed with `missing: simulate` (422 otherwise): how many recordings each
+            missing key is filled up to (10 when omitted).
+      if:
+        required: [sequences]
+      then:
+        not:
+          required: [generate]
+      else:
+        required: [generate]
     EffectiveParams:
       type: object
       additionalProperties: false
@@ -2275,9 +2281,10 @@ components:
             When the prediction first passes the threshold, in seconds from the first sample
             of `single_{P1}`. Null when the sequence does not fall.
         fall_axis:
-          type: [string, 'null']
-          enum: [x, y, null]
           description: Which axis fell first (`x` on a tie). Null when the sequence does not fall.
+          oneOf:
+            - $ref: '#/components/schemas/FallAxis'
+            - type: 'null'
         predicted:
           type: array
           description: |
@@ -2358,44 +2365,47 @@ components:
           description: |
             An unsigned 64-bit seed for the perturbations. The same seed gives the same
             recordings. Without it the server picks one.
-      oneOf:
-        - required: [fill]
-          not:
-            anyOf:
-              - required: [kind]
-              - required: [primitive]
-              - required: [from]
-              - required: [to]
-              - required: [sequence]
-        - properties:
+      if:
+        required: [fill]
+      then:
+        not:
+          anyOf:
+            - required: [kind]
+            - required: [primitive]
+            - required: [from]
+            - required: [to]
+            - required: [sequence]
+      else:
+        required: [kind]
+        if:
+          properties:
             kind:
               enum: [single, start_single]
-          required: [kind, primitive]
+        then:
+          required: [primitive]
           not:
             anyOf:
-              - required: [fill]
               - required: [from]
               - required: [to]
               - required: [sequence]
-        - properties:
-            kind:
-              const: interpolation
-          required: [kind, from, to]
-          not:
-            anyOf:
-              - required: [fill]
-              - required: [primitive]
-              - required: [sequence]
-        - properties:
-            kind:
-              const: sequence
-          required: [kind, sequence]
-          not:
-            anyOf:
-              - required: [fill]
-              - required: [primitive]
-              - required: [from]
-              - required: [to]
+        else:
+          if:
+            properties:
+              kind:
+                const: interpolation
+          then:
+            required: [from, to]
+            not:
+              anyOf:
+                - required: [primitive]
+                - required: [sequence]
+          else:
+            required: [sequence]
+            not:
+              anyOf:
+                - required: [primitive]
+                - required: [from]
+                - required: [to]
       examples:
         - {fill: missing, iterations: 10, seed: 7}
         - {kind: interpolation, from: wave, to: bow, iterations: 5}
@@ -2496,8 +2506,7 @@ components:
       type: object
       additionalProperties: false
       description: |
-        The outcome of one execution of a whole sequence. The server treats null like an
-        absent field.
+        The outcome of one execution of a whole sequence.
       required: [sequence, fell]
       properties:
         sequence:
@@ -2786,6 +2795,25 @@ components:
         fell:
           type: boolean
           description: More than half of the trials fell (runs_fell > runs / 2).
+    EffectiveEvaluationParams:
+      type: object
+      additionalProperties: false
+      description: The parameters of an evaluation besides the multiplier, with the defaults filled in.
+      required: [fallen_threshold, acc_threshold, step_multiplier_dec, axis]
+      properties:
+        fallen_threshold:
+          type: number
+        acc_threshold:
+          type: number
+        step_multiplier_dec:
+          type: number
+        axis:
+          type: string
+          enum: [x, y, both]
+    FallAxis:
+      type: string
+      enum: [x, y]
+      description: A body-angle axis a prediction fell on.
     Evaluation:
       type: object
       additionalProperties: false
@@ -2802,20 +2830,7 @@ components:
         source:
           $ref: '#/components/schemas/TrialSource'
         params:
-          type: object
-          additionalProperties: false
-          description: The parameters besides the multiplier, with the defaults filled in.
-          required: [fallen_threshold, acc_threshold, step_multiplier_dec, axis]
-          properties:
-            fallen_threshold:
-              type: number
-            acc_threshold:
-              type: number
-            step_multiplier_dec:
-              type: number
-            axis:
-              type: string
-              enum: [x, y, both]
+          $ref: '#/components/schemas/EffectiveEvaluationParams'
         target_recall:
           type: number
           exclusiveMinimum: 0

@@ -207,7 +207,10 @@ impl<P> RecordingKey<P> {
 /// One static pose of a motion primitive and the time to move into it from the previous one
 /// (paper, Definition 1). Joints not named keep their previous value.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a keyframe object with duration_s and joints"
+)]
 pub struct Keyframe {
     pub duration_s: f64,
     pub joints: std::collections::BTreeMap<String, f64>,

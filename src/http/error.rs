@@ -31,6 +31,9 @@ pub enum ApiError {
     MissingRecordings(Vec<RecordingKey>),
     #[error("a valid bearer token is required")]
     Unauthorized,
+    /// A path that serves fewer methods than its route pattern (405 with our own Allow).
+    #[error("this path serves only {allow}")]
+    MethodNotAllowed { allow: &'static str },
     #[error("internal error: {0}")]
     Internal(#[source] Box<dyn std::error::Error + Send + Sync>),
 }
@@ -98,6 +101,7 @@ impl ApiError {
             Self::Client { status, .. } => *status,
             Self::Invalid(_) | Self::MissingRecordings(_) => StatusCode::UNPROCESSABLE_ENTITY,
             Self::Unauthorized => StatusCode::UNAUTHORIZED,
+            Self::MethodNotAllowed { .. } => StatusCode::METHOD_NOT_ALLOWED,
             Self::Internal(_) => StatusCode::INTERNAL_SERVER_ERROR,
         }
     }
@@ -163,6 +167,12 @@ impl IntoResponse for ApiError {
             response
                 .headers_mut()
                 .insert(header::WWW_AUTHENTICATE, HeaderValue::from_static("Bearer"));
+        }
+        // The router adds its own Allow only where the response has none.
+        if let Self::MethodNotAllowed { allow } = self {
+            response
+                .headers_mut()
+                .insert(header::ALLOW, HeaderValue::from_static(allow));
         }
         response
     }

@@ -3,7 +3,7 @@
 //! target recall, and the stitch-only baseline.
 
 use super::error::{ApiError, ApiResult, FieldError};
-use super::extract::{JsonBody, PageBody, PageQuery, Path, Query};
+use super::extract::{JsonBody, PageBody, PageQuery, Path, Query, present};
 use super::predictions::{
     MAX_INERTIAL_MULTIPLIER, ParamsInput, load_iterations, missing_recordings, resolve_sequences,
 };
@@ -33,13 +33,15 @@ pub enum TrialSource {
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "an evaluation request object")]
 pub struct EvaluationRequest {
+    #[serde(default, deserialize_with = "present")]
     inertial_multipliers: Option<Vec<f64>>,
     #[serde(default)]
     params: ParamsInput,
     #[serde(default)]
     source: TrialSource,
+    #[serde(default, deserialize_with = "present")]
     target_recall: Option<f64>,
 }
 

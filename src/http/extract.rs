@@ -6,9 +6,60 @@ use axum::http::{HeaderMap, StatusCode, Uri, header};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
-#[derive(FromRequest)]
-#[from_request(via(axum::Json), rejection(ApiError))]
+/// A JSON body: 415 without a JSON media type, then as [`parse_json`].
 pub struct JsonBody<T>(pub T);
+
+impl<S: Send + Sync, T: DeserializeOwned> FromRequest<S> for JsonBody<T> {
+    type Rejection = ApiError;
+
+    async fn from_request(
+        request: axum::extract::Request,
+        state: &S,
+    ) -> Result<Self, Self::Rejection> {
+        if !media_type(request.headers()).is_some_and(|m| is_json(&m)) {
+            return Err(ApiError::unsupported_media_type(
+                "send the body as application/json",
+            ));
+        }
+        let RawBody(body) = RawBody::from_request(request, state).await?;
+        parse_json(&body).map(JsonBody)
+    }
+}
+
+/// Deserializes a JSON body: 400 if it is not JSON at all, else 422 naming where a value does
+/// not fit. (serde_json reports some misfits, such as `null` for an enum, as syntax errors, so
+/// well-formedness is checked on its own.)
+pub fn parse_json<T: DeserializeOwned>(body: &[u8]) -> ApiResult<T> {
+    if let Err(error) = serde_json::from_slice::<serde::de::IgnoredAny>(body) {
+        return Err(ApiError::bad_request(format!(
+            "the body is not valid JSON: {error}"
+        )));
+    }
+    serde_path_to_error::deserialize(&mut serde_json::Deserializer::from_slice(body)).map_err(
+        |error| {
+            let path = error.path().to_string();
+            let at = if path == "." {
+                String::new()
+            } else {
+                format!(" at {path}")
+            };
+            ApiError::Client {
+                status: StatusCode::UNPROCESSABLE_ENTITY,
+                detail: format!("the body does not fit the schema{at}: {}", error.inner()),
+            }
+        },
+    )
+}
+
+/// For optional members whose schema does not allow null: absent is `None` (with
+/// `#[serde(default)]`), null is refused like any other value of the wrong type.
+pub fn present<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    T::deserialize(deserializer).map(Some)
+}
 
 #[derive(FromRequestParts)]
 #[from_request(via(axum::extract::Query), rejection(ApiError))]
@@ -115,6 +166,17 @@ pub fn upload_query<T: DeserializeOwned>(uri: &Uri) -> ApiResult<T> {
             detail: rejection.body_text(),
         })?;
     Ok(fields)
+}
+
+/// Refuses query parameters on a request whose JSON body carries everything: they would
+/// otherwise be silently ignored (they only serve file uploads).
+pub fn no_query_with_json(uri: &Uri) -> ApiResult<()> {
+    match uri.query() {
+        Some(query) if !query.is_empty() => Err(ApiError::bad_request(format!(
+            "query parameters ({query}) are only for file uploads; a JSON body carries its fields itself"
+        ))),
+        _ => Ok(()),
+    }
 }
 
 /// An uploaded file's text; `what` names the file in the error.

@@ -23,6 +23,12 @@ pub async fn not_found(uri: axum::http::Uri) -> ApiError {
 }
 
 pub async fn method_not_allowed(method: axum::http::Method, uri: axum::http::Uri) -> ApiError {
+    // `<name>.motion` shares the primitive's route pattern but serves fewer methods.
+    if uri.path().ends_with(super::primitives::MOTION_SUFFIX) {
+        return ApiError::MethodNotAllowed {
+            allow: super::primitives::MOTION_METHODS,
+        };
+    }
     ApiError::Client {
         status: StatusCode::METHOD_NOT_ALLOWED,
         detail: format!("{} does not accept {method}", uri.path()),

@@ -2,7 +2,7 @@
 //! and runs the ProFeaSM core off the async executor.
 
 use super::error::{ApiError, ApiResult, FieldError};
-use super::extract::{JsonBody, Path};
+use super::extract::{JsonBody, Path, present};
 use super::simulations::{self, QueuedJobs};
 use super::{AppState, find_robot};
 use crate::domain::{Name, RecordingKey};
@@ -28,12 +28,17 @@ pub const MAX_TRAJECTORY_SAMPLES: u64 = 5_000_000;
 pub const MAX_INERTIAL_MULTIPLIER: f64 = 1_000.0;
 
 #[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "an object of prediction parameters")]
 pub struct ParamsInput {
+    #[serde(default, deserialize_with = "present")]
     inertial_multiplier: Option<f64>,
+    #[serde(default, deserialize_with = "present")]
     fallen_threshold: Option<f64>,
+    #[serde(default, deserialize_with = "present")]
     acc_threshold: Option<f64>,
+    #[serde(default, deserialize_with = "present")]
     step_multiplier_dec: Option<f64>,
+    #[serde(default, deserialize_with = "present")]
     axis: Option<Axis>,
 }
 
@@ -105,7 +110,7 @@ impl ParamsInput {
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "an object with labels and order")]
 pub struct Generate {
     labels: Vec<String>,
     #[serde(default)]
@@ -113,9 +118,11 @@ pub struct Generate {
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "a prediction request object")]
 pub struct PredictionRequest {
+    #[serde(default, deserialize_with = "present")]
     sequences: Option<Vec<Vec<Name>>>,
+    #[serde(default, deserialize_with = "present")]
     generate: Option<Generate>,
     #[serde(default)]
     params: ParamsInput,
@@ -125,6 +132,7 @@ pub struct PredictionRequest {
     #[serde(default)]
     missing: MissingPolicy,
     /// With `missing: simulate`, how many iterations each missing key is filled up to.
+    #[serde(default, deserialize_with = "present")]
     iterations: Option<i64>,
 }
 

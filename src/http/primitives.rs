@@ -1,6 +1,7 @@
 use super::error::{ApiError, ApiResult, FieldError};
 use super::extract::{
-    PageBody, PageQuery, Path, Query, RawBody, is_json, media_type, upload_query, upload_text,
+    PageBody, PageQuery, Path, Query, RawBody, is_json, media_type, no_query_with_json, parse_json,
+    upload_query, upload_text,
 };
 use super::{AppState, find_robot};
 use crate::domain::{Keyframe, Model, Name};
@@ -26,7 +27,7 @@ const MAX_KEYFRAMES: usize = 10_000;
 const MAX_KEYFRAME_DURATION_S: f64 = 600.0;
 
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "a primitive object")]
 pub struct NewPrimitive {
     name: Name,
     #[serde(default)]
@@ -161,7 +162,7 @@ fn check_keyframes(model: Model, keyframes: &[Keyframe], errors: &mut Vec<FieldE
         // The first move may be "as fast as the robot's velocity fraction allows" (0), as a
         // Webots file whose first pose is at 0 ms asks; later ones need a duration to differ
         // from the keyframe before.
-        let least = if k == 0 { "0" } else { "above 0" };
+        let least = if k == 0 { "at least 0" } else { "above 0" };
         let shortest_ok = if k == 0 {
             keyframe.duration_s >= 0.0
         } else {
@@ -170,7 +171,7 @@ fn check_keyframes(model: Model, keyframes: &[Keyframe], errors: &mut Vec<FieldE
         if !(shortest_ok && keyframe.duration_s <= MAX_KEYFRAME_DURATION_S) {
             errors.push(FieldError {
                 pointer: format!("/keyframes/{k}/duration_s"),
-                detail: format!("must be {least} to {MAX_KEYFRAME_DURATION_S} s"),
+                detail: format!("must be {least} and at most {MAX_KEYFRAME_DURATION_S} s"),
             });
         }
         check_joints(
@@ -239,7 +240,8 @@ pub async fn create(
         media.as_deref().and_then(MotionFormat::of),
     ) {
         (Some(json), _) if is_json(json) => {
-            (axum::Json::<NewPrimitive>::from_bytes(&body)?.0, None)
+            no_query_with_json(&uri)?;
+            (parse_json::<NewPrimitive>(&body)?, None)
         }
         (_, Some(format)) => {
             let query: ImportQuery = upload_query(&uri)?;
@@ -393,10 +395,12 @@ pub async fn get(
 }
 
 pub const MOTION_SUFFIX: &str = ".motion";
+/// What `<name>.motion` serves, for the Allow header of its 405s.
+pub const MOTION_METHODS: &str = "GET,HEAD";
 
 fn export_motion(primitive: Primitive) -> ApiResult<Response> {
     let keyframes = primitive.keyframes.ok_or_else(|| {
-        ApiError::not_found(format!(
+        ApiError::conflict(format!(
             "primitive {} has no keyframes to write as a motion file",
             primitive.name
         ))
@@ -419,6 +423,11 @@ pub async fn delete(
     State(state): State<AppState>,
     Path((robot, name)): Path<(String, String)>,
 ) -> ApiResult<StatusCode> {
+    if name.ends_with(MOTION_SUFFIX) {
+        return Err(ApiError::MethodNotAllowed {
+            allow: MOTION_METHODS,
+        });
+    }
     let mut tx = storage::begin_write(&state.db).await?;
     let (_, primitive) = find_primitive(&mut tx, &robot, &name).await?;
     storage::primitives::delete(&mut tx, primitive.id).await?;

@@ -1,6 +1,7 @@
 use super::error::{ApiError, ApiResult, FieldError};
 use super::extract::{
-    PageBody, PageQuery, Path, Query, RawBody, is_json, media_type, upload_query, upload_text,
+    PageBody, PageQuery, Path, Query, RawBody, is_json, media_type, no_query_with_json, parse_json,
+    present, upload_query, upload_text,
 };
 use super::primitives::invalid_file;
 use super::{AppState, find_robot};
@@ -32,12 +33,16 @@ pub struct Target {
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "a recording object")]
 pub struct JsonUpload {
     kind: RecordingKind,
+    #[serde(default, deserialize_with = "present")]
     primitive: Option<Name>,
+    #[serde(default, deserialize_with = "present")]
     from: Option<Name>,
+    #[serde(default, deserialize_with = "present")]
     to: Option<Name>,
+    #[serde(default, deserialize_with = "present")]
     sample_rate_hz: Option<f64>,
     angle_x: Vec<f64>,
     angle_y: Vec<f64>,
@@ -271,6 +276,7 @@ pub async fn create(
 ) -> ApiResult<impl IntoResponse> {
     let (target, samples) = match media_type(&headers).as_deref() {
         Some(json) if is_json(json) => {
+            no_query_with_json(&uri)?;
             let JsonUpload {
                 kind,
                 primitive,
@@ -279,7 +285,7 @@ pub async fn create(
                 sample_rate_hz,
                 angle_x,
                 angle_y,
-            } = axum::Json::<JsonUpload>::from_bytes(&body)?.0;
+            } = parse_json::<JsonUpload>(&body)?;
             let target = Target {
                 kind,
                 primitive,

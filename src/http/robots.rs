@@ -1,6 +1,6 @@
 use super::error::FieldError;
 use super::error::{ApiError, ApiResult};
-use super::extract::{JsonBody, PageBody, PageQuery, Path, Query};
+use super::extract::{JsonBody, PageBody, PageQuery, Path, Query, present};
 use super::primitives::check_joints;
 use super::{AppState, find_robot};
 use crate::domain::{InterpolationProfile, Model, Name};
@@ -20,14 +20,16 @@ pub const SAMPLE_RATES_HZ: std::ops::RangeInclusive<f64> = 1.0..=10_000.0;
 pub const DEFAULT_VELOCITY_FRACTION: f64 = 0.7;
 
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "a robot object")]
 pub struct NewRobot {
     name: Name,
     model: Model,
     sample_rate_hz: f64,
     /// Joint angles every execution starts from; StandInit when omitted.
     initial_pose: Option<BTreeMap<String, f64>>,
+    #[serde(default, deserialize_with = "present")]
     velocity_fraction: Option<f64>,
+    #[serde(default, deserialize_with = "present")]
     interpolation: Option<InterpolationProfile>,
 }
 

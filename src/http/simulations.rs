@@ -1,7 +1,7 @@
 //! Simulation requests: queue jobs that fill missing recordings or run whole sequences.
 
 use super::error::{ApiError, ApiResult, FieldError};
-use super::extract::{JsonBody, Path};
+use super::extract::{JsonBody, Path, present};
 use super::jobs::JobView;
 use super::{AppState, find_robot};
 use crate::domain::{JobKind, Name, RecordingKey};
@@ -28,16 +28,24 @@ pub enum Fill {
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "a simulation request object")]
 pub struct SimulationRequest {
+    #[serde(default, deserialize_with = "present")]
     fill: Option<Fill>,
+    #[serde(default, deserialize_with = "present")]
     kind: Option<JobKind>,
+    #[serde(default, deserialize_with = "present")]
     primitive: Option<Name>,
+    #[serde(default, deserialize_with = "present")]
     from: Option<Name>,
+    #[serde(default, deserialize_with = "present")]
     to: Option<Name>,
+    #[serde(default, deserialize_with = "present")]
     sequence: Option<Vec<Name>>,
+    #[serde(default, deserialize_with = "present")]
     iterations: Option<i64>,
     /// Seeds the per-iteration perturbations; the same seed gives the same recordings.
+    #[serde(default, deserialize_with = "present")]
     seed: Option<i64>,
 }
 

@@ -1,7 +1,7 @@
 //! Trials: what happened when a whole sequence was executed, by the simulator or on a robot.
 
 use super::error::{ApiError, ApiResult, FieldError};
-use super::extract::{JsonBody, PageBody, PageQuery, Path, Query};
+use super::extract::{JsonBody, PageBody, PageQuery, Path, Query, present};
 use super::recordings::check_samples;
 use super::{AppState, find_robot};
 use crate::domain::{Name, Source};
@@ -54,12 +54,15 @@ pub struct TrialWithAngles {
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "a trial object")]
 pub struct NewTrialBody {
     sequence: Vec<Name>,
     fell: bool,
+    #[serde(default, deserialize_with = "present")]
     fall_time_s: Option<f64>,
+    #[serde(default, deserialize_with = "present")]
     angle_x: Option<Vec<f64>>,
+    #[serde(default, deserialize_with = "present")]
     angle_y: Option<Vec<f64>>,
 }
 

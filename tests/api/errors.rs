@@ -19,13 +19,70 @@ async fn malformed_json_is_400_and_wrong_shapes_422() {
     app.post_raw("/v1/robots", Some("text/plain"), "{}")
         .await
         .problem(415);
+    // Well-formed JSON that does not fit is 422, wherever serde_json's error category puts
+    // it, and it names where; a member whose schema does not allow null refuses it.
+    for (body, at) in [
+        (
+            r#"{"name": "n", "model": null, "sample_rate_hz": 100}"#,
+            "model",
+        ),
+        (
+            r#"{"name": "n", "model": "nao-h25", "sample_rate_hz": 100, "interpolation": null}"#,
+            "interpolation",
+        ),
+        (
+            r#"{"name": "n", "model": "nao-h25", "sample_rate_hz": 100, "velocity_fraction": null}"#,
+            "velocity_fraction",
+        ),
+        (
+            r#"{"name": "n", "model": "nao-h25", "sample_rate_hz": "fast"}"#,
+            "sample_rate_hz",
+        ),
+    ] {
+        let problem = app
+            .post_raw("/v1/robots", Some("application/json"), body)
+            .await
+            .problem(422);
+        assert!(
+            problem["detail"]
+                .as_str()
+                .unwrap()
+                .contains(&format!("at {at}")),
+            "{problem}"
+        );
+    }
+    let problem = app
+        .post_raw("/v1/robots", Some("application/json"), r#"{"name": 5}"#)
+        .await
+        .problem(422);
+    assert!(
+        !problem["detail"].as_str().unwrap().contains("NewRobot"),
+        "no Rust type names: {problem}"
+    );
+    // The robot is still creatable: nothing above was stored.
+    app.post("/v1/robots", serde_json::json!({"name": "n", "model": "nao-h25", "sample_rate_hz": 100, "initial_pose": null}))
+        .await
+        .expect(201);
+    // Query parameters only serve file uploads; with a JSON body they are a mistake, not noise.
+    let problem = app
+        .post_raw(
+            "/v1/robots/n/primitives?name=Other",
+            Some("application/json"),
+            r#"{"name": "Q2"}"#,
+        )
+        .await
+        .problem(400);
+    assert!(
+        problem["detail"].as_str().unwrap().contains("name=Other"),
+        "{problem}"
+    );
     app.post_raw(
         "/v1/robots",
         Some("application/json"),
         r#"{"name": "n", "model": "nao-h25", "sample_rate_hz": 1e999}"#,
     )
     .await
-    .problem(400);
+    .problem(422);
 }
 
 #[tokio::test]

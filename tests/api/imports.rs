@@ -2,6 +2,7 @@
 //! and exported back as Webots files.
 
 use crate::helpers::TestApp;
+use axum::http::Method;
 use serde_json::{Value, json};
 
 const WEBOTS: &str = "text/x-webots-motion";
@@ -281,7 +282,22 @@ async fn exports_need_keyframes_and_round_json_durations_to_milliseconds() {
     app.create_primitive("h25", "Recorded", &[]).await;
     app.get("/v1/robots/h25/primitives/Recorded.motion")
         .await
-        .problem(404);
+        .problem(409);
+    // The export shares the primitive's route but serves only GET (and HEAD).
+    for method in [Method::DELETE, Method::POST, Method::OPTIONS] {
+        let refused = app
+            .call(
+                method.clone(),
+                "/v1/robots/h25/primitives/Recorded.motion",
+                None,
+            )
+            .await;
+        refused.problem(405);
+        assert_eq!(refused.headers["allow"], "GET,HEAD", "{method}");
+    }
+    app.get("/v1/robots/h25/primitives/Recorded")
+        .await
+        .expect(200);
     app.get("/v1/robots/h25/primitives/Ghost.motion")
         .await
         .problem(404);

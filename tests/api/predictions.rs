@@ -455,7 +455,7 @@ async fn bad_prediction_requests_are_refused() {
     let huge = r#"{"sequences": [["Sad2"]], "params": {"fallen_threshold": 1e999}}"#;
     app.post_raw(&uri, Some("application/json"), huge)
         .await
-        .problem(400);
+        .problem(422);
     app.post_raw(&uri, Some("text/plain"), "{}")
         .await
         .problem(415);

@@ -88,14 +88,14 @@ try:
         RecordingKeyType1,
         RecordingKind,
         RecordingPage,
-        RecordingSummaryType0,
-        RecordingSummaryType1,
-        RecordingType0,
-        RecordingUploadType0,
-        RecordingUploadType0Kind,
+        PredictionRequest,
+        Recording,
+        RecordingSummary,
+        RecordingUpload,
         Robot,
         RobotPage,
-        SimulationRequestType3,
+        JobKind,
+        SimulationRequest,
         Source,
         Trial,
         TrialPage,
@@ -198,17 +198,14 @@ def trace(n: int, lean: float) -> str:
     return "\n".join(rows) + "\n"
 
 
-def upload_csv(ctx: Ctx, robot: str, csv: str, **query: str) -> RecordingSummaryType0 | RecordingSummaryType1:
+def upload_csv(ctx: Ctx, robot: str, csv: str, **query: str) -> RecordingSummary:
     """POST a text/csv recording. The generated upload_recording only sends JSON bodies, so this
     goes through the generated client's httpx client and parses the answer with the generated
     models."""
     resp = ctx.raw.post(f"/v1/robots/{quote(robot, safe='')}/recordings", params=query,
                         content=csv.encode(), headers={"Content-Type": "text/csv"})
     expect_raw(resp, 201)
-    data = resp.json()
-    if data.get("kind") == "interpolation":
-        return RecordingSummaryType1.from_dict(data)
-    return RecordingSummaryType0.from_dict(data)
+    return RecordingSummary.from_dict(resp.json())
 
 
 def wait_for_jobs(ctx: Ctx, robot: str) -> list[Job]:
@@ -276,9 +273,8 @@ def s_recordings(ctx: Ctx) -> str:
     for p in CHARADES:
         for kind in ("single", "start_single"):
             rec = upload_csv(ctx, ctx.sim_nao, trace(200, 0.08), kind=kind, primitive=p)
-            check(isinstance(rec, RecordingSummaryType0) and rec.kind == kind and rec["primitive"] == p,
-                  f"summary {rec.to_dict()}")
-            check(rec["iteration"] == 1 and rec["samples"] == 200, f"summary {rec.to_dict()}")
+            check(rec.kind == kind and rec.primitive == p, f"summary {rec.to_dict()}")
+            check(rec.iteration == 1 and rec.samples == 200, f"summary {rec.to_dict()}")
             n += 1
     for a in CHARADES:
         for b in CHARADES:
@@ -287,8 +283,7 @@ def s_recordings(ctx: Ctx) -> str:
             hard = a == "Sad2" and b.startswith("Angry") or (a, b) == ("Surprised1", "Sad2")
             csv = trace(15, 0.5) if hard else trace(60, 0.05)
             rec = upload_csv(ctx, ctx.sim_nao, csv, kind="interpolation", **{"from": a, "to": b})
-            check(isinstance(rec, RecordingSummaryType1) and rec["from"] == a and rec["to"] == b,
-                  f"summary {rec.to_dict()}")
+            check(rec.from_ == a and rec.to == b, f"summary {rec.to_dict()}")
             n += 1
     ctx.state["recordings"] = n
     return f"{n} recordings uploaded"
@@ -296,18 +291,16 @@ def s_recordings(ctx: Ctx) -> str:
 
 @step("2b. a JSON recording, read back and deleted")
 def s_json_recording(ctx: Ctx) -> str:
-    # RecordingUpload's properties sit beside its oneOf, so the generated branch models carry
-    # only `kind`; the other fields go in through additional_properties.
-    body = RecordingUploadType0(kind=RecordingUploadType0Kind.SINGLE)
-    body.additional_properties.update(primitive="Angry1", angle_x=[0.0, 0.01, 0.02], angle_y=[0.0, 0.02, 0.04])
+    body = RecordingUpload(kind=RecordingKind.SINGLE, primitive="Angry1",
+                           angle_x=[0.0, 0.01, 0.02], angle_y=[0.0, 0.02, 0.04])
     resp = upload_recording.sync_detailed(ctx.sim_nao, client=ctx.client, body=body)
-    rec = expect(resp, 201, RecordingSummaryType0)
-    check(rec["iteration"] == 2 and rec["samples"] == 3 and rec["source"] == "uploaded", f"summary {rec.to_dict()}")
-    rid = rec["id"]
+    rec = expect(resp, 201, RecordingSummary)
+    check(rec.iteration == 2 and rec.samples == 3 and rec.source == Source.UPLOADED, f"summary {rec.to_dict()}")
+    rid = rec.id
     check(resp.headers.get("location") == f"/v1/robots/{ctx.sim_nao}/recordings/{rid}",
           f"Location {resp.headers.get('location')!r}")
-    full = expect(get_recording.sync_detailed(ctx.sim_nao, rid, client=ctx.client), 200, RecordingType0)
-    check(full["angle_y"] == [0.0, 0.02, 0.04], f"angle_y {full['angle_y']}")
+    full = expect(get_recording.sync_detailed(ctx.sim_nao, rid, client=ctx.client), 200, Recording)
+    check(full.angle_y == [0.0, 0.02, 0.04], f"angle_y {full.angle_y}")
     expect(delete_recording.sync_detailed(ctx.sim_nao, rid, client=ctx.client), 204, None, None)
     expect_problem(get_recording.sync_detailed(ctx.sim_nao, rid, client=ctx.client), 404, "not-found")
     return f"recording {rid} stored, read and deleted"
@@ -325,13 +318,13 @@ def s_list_recordings(ctx: Ctx) -> str:
         page = expect(list_recordings.sync_detailed(ctx.sim_nao, client=ctx.client, **kwargs), 200, RecordingPage)
         pages += 1
         seen.extend(page.items)
-        check(all("angle_x" not in r.additional_properties for r in page.items), "a list item carries samples")
+        check(all("angle_x" not in r.to_dict() for r in page.items), "a list item carries samples")
         cursor = page.next_cursor
         if cursor is None:
             break
         check(pages < 100, "paging does not end")
     check(len(seen) == ctx.state["recordings"], f"{len(seen)} recordings listed, {ctx.state['recordings']} uploaded")
-    ids = [r["id"] for r in seen]
+    ids = [r.id for r in seen]
     check(ids == sorted(ids) and len(set(ids)) == len(ids), "items not in creation order or repeated")
     singles = expect(list_recordings.sync_detailed(ctx.sim_nao, client=ctx.client, kind=RecordingKind.SINGLE,
                                                    primitive="Sad2"), 200, RecordingPage)
@@ -356,9 +349,7 @@ def s_coverage(ctx: Ctx) -> str:
 
 @step("4. predict the 48 generated charades sequences")
 def s_generate(ctx: Ctx) -> str:
-    # PredictionRequest has a oneOf beside its properties, so the generator emits no model for
-    # it (body: Any); the parts it does model are used.
-    body = {"generate": Generate(labels=["angry", "sad", "surprised"], order=GenerateOrder.ANY).to_dict()}
+    body = PredictionRequest(generate=Generate(labels=["angry", "sad", "surprised"], order=GenerateOrder.ANY))
     resp = expect(predict_falls.sync_detailed(ctx.sim_nao, client=ctx.client, body=body), 200, PredictionResponse)
     results = resp.results
     check(len(results) == 48, f"{len(results)} sequences, expected 48")
@@ -378,8 +369,8 @@ def s_generate(ctx: Ctx) -> str:
 
 @step("5. one sequence with trajectories")
 def s_one_sequence(ctx: Ctx) -> str:
-    body = {"sequences": [["Surprised1", "Sad2", "Angry2"]],
-            "params": PredictionParams(inertial_multiplier=90).to_dict(), "include_trajectories": True}
+    body = PredictionRequest(sequences=[["Surprised1", "Sad2", "Angry2"]],
+                             params=PredictionParams(inertial_multiplier=90), include_trajectories=True)
     resp = expect(predict_falls.sync_detailed(ctx.sim_nao, client=ctx.client, body=body), 200, PredictionResponse)
     check(len(resp.results) == 1, f"{len(resp.results)} results")
     r = resp.results[0]
@@ -400,13 +391,13 @@ def s_errors(ctx: Ctx) -> str:
     expect_problem(get_job.sync_detailed(2**62, client=ctx.client), 404, "not-found")
     # a batch that lacks recordings lists all of them
     p = expect_problem(predict_falls.sync_detailed(ctx.sim_nao, client=ctx.client,
-                                                   body={"sequences": [["Angry1", "Angry2", "Sad1"]]}),
+                                                   body=PredictionRequest(sequences=[["Angry1", "Angry2", "Sad1"]])),
                        422, "missing-recordings")
     check(isinstance(p.missing, list) and [k.to_dict() for k in p.missing]
           == [{"kind": "interpolation", "from": "Angry1", "to": "Angry2"}], f"missing {p.missing}")
     # consecutive repeats are invalid input with a pointer
     p = expect_problem(predict_falls.sync_detailed(ctx.sim_nao, client=ctx.client,
-                                                   body={"sequences": [["Sad1", "Sad1"]]}), 422, "invalid-input")
+                                                   body=PredictionRequest(sequences=[["Sad1", "Sad1"]])), 422, "invalid-input")
     check(isinstance(p.errors, list) and len(p.errors) >= 1 and p.errors[0].pointer.startswith("/sequences/0"),
           f"errors {p.errors}")
     # a CSV whose time column decreases: the empty pointer (the whole body)
@@ -484,7 +475,7 @@ def s_sim_robot(ctx: Ctx) -> str:
 def s_sim_fill(ctx: Ctx) -> str:
     t0 = time.monotonic()
     queued = expect(queue_simulations.sync_detailed(ctx.nao, client=ctx.client,
-                                                    body={"fill": "missing", "iterations": 3, "seed": 42}),
+                                                    body=SimulationRequest(fill="missing", iterations=3, seed=42)),
                     202, QueuedJobs)
     check(len(queued.jobs) == 6 and all(j.status == JobStatus.QUEUED for j in queued.jobs),
           f"queued {[(j.kind, j.status) for j in queued.jobs]}")
@@ -497,11 +488,11 @@ def s_sim_fill(ctx: Ctx) -> str:
     cov = expect(get_coverage.sync_detailed(ctx.nao, client=ctx.client), 200, Coverage)
     check(cov.complete and cov.missing == [], f"coverage after the fill {cov.to_dict()}")
     recs = expect(list_recordings.sync_detailed(ctx.nao, client=ctx.client), 200, RecordingPage)
-    check(len(recs.items) == 18 and all(r["source"] == "simulated" and r["seed"] is not None for r in recs.items),
+    check(len(recs.items) == 18 and all(r.source == Source.SIMULATED and r.seed is not None for r in recs.items),
           f"{len(recs.items)} recordings after the fill")
     # the same request again queues nothing: everything is filled
     again = expect(queue_simulations.sync_detailed(ctx.nao, client=ctx.client,
-                                                   body={"fill": "missing", "iterations": 3, "seed": 42}),
+                                                   body=SimulationRequest(fill="missing", iterations=3, seed=42)),
                    202, QueuedJobs)
     check(again.jobs == [], f"a second fill queued {len(again.jobs)} jobs")
     return f"{len(jobs)} jobs, 18 recordings in {time.monotonic() - t0:.1f} s"
@@ -510,12 +501,10 @@ def s_sim_fill(ctx: Ctx) -> str:
 @step("sim: predict, then a sequence trial")
 def s_sim_trial(ctx: Ctx) -> str:
     pred = expect(predict_falls.sync_detailed(ctx.nao, client=ctx.client,
-                                              body={"sequences": [["Wave", "Bow"], ["Bow", "Wave"]]}),
+                                              body=PredictionRequest(sequences=[["Wave", "Bow"], ["Bow", "Wave"]])),
                   200, PredictionResponse)
     check([r.sequence for r in pred.results] == [["Wave", "Bow"], ["Bow", "Wave"]], "results out of order")
-    # SimulationRequest's branches, like RecordingUpload's, model only `kind`.
-    body = SimulationRequestType3(kind="sequence")
-    body.additional_properties.update(sequence=["Wave", "Bow"], iterations=2)
+    body = SimulationRequest(kind=JobKind.SEQUENCE, sequence=["Wave", "Bow"], iterations=2)
     queued = expect(queue_simulations.sync_detailed(ctx.nao, client=ctx.client, body=body), 202, QueuedJobs)
     check(len(queued.jobs) == 1 and queued.jobs[0].primitives == ["Wave", "Bow"], f"queued {queued.to_dict()}")
     jobs = wait_for_jobs(ctx, ctx.nao)
@@ -531,8 +520,7 @@ def s_sim_trial(ctx: Ctx) -> str:
 
 @step("sim: cancel a queued job")
 def s_sim_cancel(ctx: Ctx) -> str:
-    body = SimulationRequestType3(kind="sequence")
-    body.additional_properties.update(sequence=["Bow", "Wave", "Bow", "Wave"], iterations=100)
+    body = SimulationRequest(kind=JobKind.SEQUENCE, sequence=["Bow", "Wave", "Bow", "Wave"], iterations=100)
     queued = expect(queue_simulations.sync_detailed(ctx.nao, client=ctx.client, body=body), 202, QueuedJobs)
     jid = queued.jobs[0].id
     job = expect(cancel_job.sync_detailed(jid, client=ctx.client), 200, Job)
@@ -622,9 +610,9 @@ def s_files_logs(ctx: Ctx) -> str:
                            ({"kind": "interpolation", "from": "HandWave", "to": "Nod"}, 40, 0.02),
                            ({"kind": "interpolation", "from": "Nod", "to": "HandWave"}, 15, 0.4)]:
         rec = upload_csv(ctx, robot, naoqi_log(n, lean, rng), **query)
-        check(rec["sample_rate_hz"] == 100 and abs(rec["samples"] - n) <= n * 0.1 + 2,
-              f"{query}: {n} rows became {rec['samples']} samples")
-    body = {"sequences": [["HandWave", "Nod"], ["Nod", "HandWave"]]}
+        check(rec.sample_rate_hz == 100 and abs(rec.samples - n) <= n * 0.1 + 2,
+              f"{query}: {n} rows became {rec.samples} samples")
+    body = PredictionRequest(sequences=[["HandWave", "Nod"], ["Nod", "HandWave"]])
     pred = expect(predict_falls.sync_detailed(robot, client=ctx.client, body=body), 200, PredictionResponse)
     falls = [r.falls for r in pred.results]
     check(falls == [False, True], f"falls {falls}, the README says HandWave, Nod stands and Nod, HandWave falls")
