@@ -394,6 +394,9 @@ pub async fn get(
     Ok(Json(PrimitiveView::from(primitive)).into_response())
 }
 
+pub const ROUTE: &str = "/v1/robots/{robot}/primitives/{primitive}";
+/// Served by [`ROUTE`]'s pattern: the router has no suffix matching.
+pub const MOTION_ROUTE: &str = "/v1/robots/{robot}/primitives/{primitive}.motion";
 pub const MOTION_SUFFIX: &str = ".motion";
 /// What `<name>.motion` serves, for the Allow header of its 405s.
 pub const MOTION_METHODS: &str = "GET,HEAD";

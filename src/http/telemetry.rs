@@ -2,8 +2,8 @@
 //! request is handled, one log line per finished request, and `GET /metrics` in the
 //! Prometheus text format.
 
-use super::AppState;
 use super::error::ApiResult;
+use super::{AppState, primitives};
 use axum::extract::{MatchedPath, Request, State};
 use axum::http::{HeaderName, HeaderValue, header};
 use axum::middleware::Next;
@@ -187,11 +187,17 @@ pub async fn observe(State(state): State<AppState>, request: Request, next: Next
     let id = metrics.request_id(request.headers().get(&REQUEST_ID));
     let method = request.method().as_str().to_owned();
     // Unrouted paths share one label so scanners cannot inflate the series.
-    let route = request
-        .extensions()
-        .get::<MatchedPath>()
-        .map_or("unmatched", MatchedPath::as_str)
-        .to_owned();
+    let route = match request.extensions().get::<MatchedPath>() {
+        None => "unmatched",
+        Some(matched)
+            if matched.as_str() == primitives::ROUTE
+                && request.uri().path().ends_with(primitives::MOTION_SUFFIX) =>
+        {
+            primitives::MOTION_ROUTE
+        }
+        Some(matched) => matched.as_str(),
+    }
+    .to_owned();
     let span = tracing::info_span!(
         "request",
         request_id = id.to_str().unwrap_or_default(),

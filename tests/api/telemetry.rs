@@ -41,6 +41,9 @@ async fn metrics_count_requests_predictions_and_jobs() {
     for missing in ["/v1/robots/ghost", "/v1/robots/ghost2", "/nowhere"] {
         app.get(missing).await.problem(404);
     }
+    app.get("/v1/robots/nao/primitives/A.motion")
+        .await
+        .expect(200);
     let queued = app
         .post(
             "/v1/robots/nao/simulations",
@@ -76,6 +79,13 @@ async fn metrics_count_requests_predictions_and_jobs() {
     assert_eq!(
         count(r#"profeasm_http_requests_total{route="unmatched",method="GET",status="404"}"#),
         1.0
+    );
+    assert_eq!(
+        count(
+            r#"profeasm_http_requests_total{route="/v1/robots/{robot}/primitives/{primitive}.motion",method="GET",status="200"}"#
+        ),
+        1.0,
+        "exports have their own label though they share the primitive's route"
     );
     assert_eq!(
         count(
