@@ -318,6 +318,12 @@ pub async fn create(
                     imu_csv::parse(upload_text(&body, "CSV file")?, rate).map_err(invalid_file)
                 })
                 .await??;
+            tracing::info!(
+                rows = trace.rows,
+                samples = trace.angle_x.len(),
+                resampled = trace.resampled,
+                "read a body-angle log"
+            );
             (trace.angle_x, trace.angle_y)
         }
     };
