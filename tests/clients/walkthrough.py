@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The README's two walk-throughs, driven through a client generated from openapi.yaml.
+"""The README's walk-throughs, driven through a client generated from openapi.yaml.
 
 Usage: walkthrough.py BASE_URL [--token TOKEN] [--suffix S] [--sim-timeout SECONDS]
 
@@ -14,10 +14,7 @@ carries the base URL and the token) instead:
   * non-JSON request bodies: the generator drops them (it only emits the application/json
     variant), so `text/csv` recordings (upload_csv()) and primitives from Webots and
     Choregraphe files (import_primitive()) are posted with the httpx client.
-  * createEvaluation/getEvaluation/listEvaluations: the generator drops the Evaluation
-    schema (a name collision, see the report in README.md of this folder), so their
-    responses are never parsed and EvaluationRequest.to_dict() imports a module that was
-    not generated.
+  * application/yaml and image/svg+xml responses are not parsed: the steps check the bytes.
 
 Steps run in order, each a function registered with @step; a failing step stops the run
 (later steps build on earlier ones). The steps follow the README's three walk-throughs
@@ -45,6 +42,12 @@ try:
     import httpx
 
     from profeasm_client import AuthenticatedClient, Client
+    from profeasm_client.api.evaluations import (
+        create_evaluation,
+        get_evaluation,
+        list_evaluations,
+        plot_evaluation,
+    )
     from profeasm_client.api.jobs import cancel_job, get_job, list_jobs
     from profeasm_client.api.meta import get_health, get_metrics, get_open_api
     from profeasm_client.api.predictions import plot_prediction, predict_falls
@@ -67,10 +70,15 @@ try:
     from profeasm_client.api.trials import create_trial, get_trial, list_trials
     from profeasm_client.models import (
         Coverage,
+        Evaluation,
+        EvaluationPage,
+        EvaluationParams,
+        EvaluationRequest,
         Generate,
         GenerateOrder,
         Health,
         Job,
+        JobKind,
         JobPage,
         JobStatus,
         Keyframe,
@@ -80,21 +88,20 @@ try:
         NewRobot,
         NewTrial,
         PredictionParams,
+        PredictionRequest,
         PredictionResponse,
         Primitive,
         PrimitivePage,
         Problem,
         QueuedJobs,
+        Recording,
         RecordingKeyType1,
         RecordingKind,
         RecordingPage,
-        PredictionRequest,
-        Recording,
         RecordingSummary,
         RecordingUpload,
         Robot,
         RobotPage,
-        JobKind,
         SimulationRequest,
         Source,
         Trial,
@@ -428,21 +435,22 @@ def s_trials(ctx: Ctx) -> str:
     return f"trial {trial.id}"
 
 
-@step("evaluation of sim-nao (httpx: the Evaluation schema is not generated)")
+@step("evaluation of sim-nao")
 def s_evaluation(ctx: Ctx) -> str:
-    # EvaluationRequest(params=...) cannot be serialized (its to_dict imports a module that
-    # was not generated), and no Evaluation model exists, so this step speaks JSON.
-    resp = expect_raw(ctx.raw.post(f"/v1/robots/{ctx.sim_nao}/evaluations",
-                                   json={"inertial_multipliers": [0, 90]}), 201)
-    ev = resp.json()
-    check([p["inertial_multiplier"] for p in ev["points"]] == [0, 90], f"points {ev['points']}")
-    check(ev["sequences"] == [{"sequence": ["Sad2", "Angry1", "Surprised1"], "runs": 1, "runs_fell": 1, "fell": True}],
-          f"sequences {ev['sequences']}")
-    got = expect_raw(ctx.raw.get(f"/v1/robots/{ctx.sim_nao}/evaluations/{ev['id']}"), 200).json()
-    check(got == ev, "GET of the evaluation differs from its POST")
-    svg = expect_raw(ctx.raw.get(f"/v1/robots/{ctx.sim_nao}/evaluations/{ev['id']}/plot.svg"), 200, "image/svg+xml")
+    body = EvaluationRequest(inertial_multipliers=[0, 90], params=EvaluationParams(fallen_threshold=1.0))
+    ev = expect(create_evaluation.sync_detailed(ctx.sim_nao, client=ctx.client, body=body), 201, Evaluation)
+    check([p.inertial_multiplier for p in ev.points] == [0, 90], f"points {[p.to_dict() for p in ev.points]}")
+    check([t.to_dict() for t in ev.sequences]
+          == [{"sequence": ["Sad2", "Angry1", "Surprised1"], "runs": 1, "runs_fell": 1, "fell": True}],
+          f"sequences {[t.to_dict() for t in ev.sequences]}")
+    got = expect(get_evaluation.sync_detailed(ctx.sim_nao, ev.id, client=ctx.client), 200, Evaluation)
+    check(got.to_dict() == ev.to_dict(), "GET of the evaluation differs from its POST")
+    page = expect(list_evaluations.sync_detailed(ctx.sim_nao, client=ctx.client), 200, EvaluationPage)
+    check([e.id for e in page.items] == [ev.id], "evaluations listed")
+    svg = plot_evaluation.sync_detailed(ctx.sim_nao, ev.id, client=ctx.client)
+    expect(svg, 200, None, "image/svg+xml")  # not parsed by the generator
     check(b"<svg" in svg.content[:200], "the evaluation plot is not an SVG")
-    return f"evaluation {ev['id']}, recommended multiplier {ev['recommended_inertial_multiplier']}"
+    return f"evaluation {ev.id}, recommended multiplier {ev.recommended_inertial_multiplier}"
 
 
 @step("sim: robot nao and primitives Wave, Bow")
