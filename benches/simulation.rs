@@ -10,36 +10,18 @@
 //! instead of CPU time.
 use profeasm::domain::{Keyframe, Model};
 use profeasm::sim::{self, Axis, Execution, Perturbation, RobotSetup, Settings};
-use std::collections::BTreeMap;
 use std::time::Instant;
 
-fn kf(duration_s: f64, joints: &[(&str, f64)]) -> Keyframe {
-    Keyframe {
-        duration_s,
-        joints: joints.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
-    }
-}
-
-/// A keyframe; a name without an L/R prefix (other than Head…) sets both sides.
-fn pose(duration_s: f64, parts: &[(&str, f64)]) -> Keyframe {
-    let mut joints = BTreeMap::new();
-    for (name, v) in parts {
-        if name.starts_with('L') || name.starts_with('R') || name.starts_with("Head") {
-            joints.insert(name.to_string(), *v);
-        } else {
-            joints.insert(format!("L{name}"), *v);
-            joints.insert(format!("R{name}"), *v);
-        }
-    }
-    Keyframe { duration_s, joints }
-}
+#[path = "../src/sim/test_motions.rs"]
+mod test_motions;
+use test_motions::{arm_wave, hip_whip, lean_back, pose};
 
 /// (name, velocity fraction, primitives executed as a sequence with a 1 s hold)
 type Motion = (&'static str, f64, Vec<Vec<Keyframe>>);
 
 fn motions() -> Vec<Motion> {
     vec![
-        ("stand", 0.7, vec![vec![kf(3.0, &[])]]),
+        ("stand", 0.7, vec![vec![pose(3.0, &[])]]),
         (
             "violent_hips",
             1.0,
@@ -51,37 +33,8 @@ fn motions() -> Vec<Motion> {
                 pose(0.0, &[("HipPitch", -1.5)]),
             ]],
         ),
-        (
-            "hip_whip",
-            1.0,
-            vec![vec![
-                pose(
-                    1.0,
-                    &[("HipPitch", -0.45), ("KneePitch", 0.0), ("AnklePitch", 0.0)],
-                ),
-                pose(0.0, &[("HipPitch", -1.5)]),
-                pose(0.0, &[("HipPitch", 0.0)]),
-            ]],
-        ),
-        (
-            "arm_wave",
-            0.7,
-            vec![vec![
-                pose(0.6, &[("LShoulderPitch", -1.0), ("LShoulderRoll", 0.6)]),
-                pose(0.4, &[("LElbowRoll", -0.4)]),
-                pose(0.4, &[("LElbowRoll", -1.3)]),
-                pose(0.4, &[("LElbowRoll", -0.4)]),
-                pose(0.4, &[("LElbowRoll", -1.3)]),
-                pose(
-                    0.6,
-                    &[
-                        ("LShoulderPitch", 1.4),
-                        ("LShoulderRoll", 0.3),
-                        ("LElbowRoll", -1.01),
-                    ],
-                ),
-            ]],
-        ),
+        ("hip_whip", 1.0, vec![hip_whip()]),
+        ("arm_wave", 0.7, vec![arm_wave()]),
         (
             "squat",
             0.7,
@@ -104,14 +57,7 @@ fn motions() -> Vec<Motion> {
                 ),
             ]],
         ),
-        (
-            "lean_back_fall",
-            0.7,
-            vec![vec![pose(
-                0.5,
-                &[("AnklePitch", 0.5), ("HipPitch", 0.2), ("KneePitch", 0.0)],
-            )]],
-        ),
+        ("lean_back_fall", 0.7, vec![lean_back()]),
         (
             "lean_forward_fall",
             0.7,

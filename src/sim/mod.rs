@@ -85,6 +85,8 @@ mod motion;
 mod noise;
 mod robot;
 #[cfg(test)]
+mod test_motions;
+#[cfg(test)]
 mod tests;
 
 use crate::domain::{Keyframe, Model};

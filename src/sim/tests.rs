@@ -1,22 +1,9 @@
 //! Behaviour tests of the simulator (issue 3 §4), at the default (fast) settings.
 
 use super::motion::joint_index;
+use super::test_motions::{arm_wave, hip_whip, lean_back, pose};
 use super::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// A keyframe; a name without an L/R prefix (other than Head…) sets both sides.
-fn pose(duration_s: f64, parts: &[(&str, f64)]) -> Keyframe {
-    let mut joints = BTreeMap::new();
-    for (name, v) in parts {
-        if name.starts_with('L') || name.starts_with('R') || name.starts_with("Head") {
-            joints.insert(name.to_string(), *v);
-        } else {
-            joints.insert(format!("L{name}"), *v);
-            joints.insert(format!("R{name}"), *v);
-        }
-    }
-    Keyframe { duration_s, joints }
-}
 
 fn quiet() -> Settings {
     Settings {
@@ -31,24 +18,6 @@ fn never() -> bool {
 
 fn h25() -> RobotSetup {
     RobotSetup::new(Model::NaoH25)
-}
-
-fn arm_wave() -> Vec<Keyframe> {
-    vec![
-        pose(0.6, &[("LShoulderPitch", -1.0), ("LShoulderRoll", 0.6)]),
-        pose(0.4, &[("LElbowRoll", -0.4)]),
-        pose(0.4, &[("LElbowRoll", -1.3)]),
-        pose(0.4, &[("LElbowRoll", -0.4)]),
-        pose(0.4, &[("LElbowRoll", -1.3)]),
-        pose(
-            0.6,
-            &[
-                ("LShoulderPitch", 1.4),
-                ("LShoulderRoll", 0.3),
-                ("LElbowRoll", -1.01),
-            ],
-        ),
-    ]
 }
 
 #[test]
@@ -86,16 +55,7 @@ fn stands_in_stand_init_for_10_s_without_tilting_or_sliding() {
 
 #[test]
 fn violent_hip_swing_falls_and_angle_y_points_where_it_fell() {
-    // Straighten the knees, swing the hips from −0.45 to −1.5 rad at full speed and straight
-    // back up: the upper body's momentum throws the robot forward onto the floor.
-    let violent = [
-        pose(
-            1.0,
-            &[("HipPitch", -0.45), ("KneePitch", 0.0), ("AnklePitch", 0.0)],
-        ),
-        pose(0.0, &[("HipPitch", -1.5)]),
-        pose(0.0, &[("HipPitch", 0.0)]),
-    ];
+    let violent = hip_whip();
     let setup = RobotSetup {
         velocity_fraction: 1.0,
         ..h25()
@@ -136,10 +96,7 @@ fn violent_hip_swing_falls_and_angle_y_points_where_it_fell() {
 
 #[test]
 fn leaning_back_falls_backwards_with_negative_angle_y() {
-    let lean = [pose(
-        0.5,
-        &[("AnklePitch", 0.5), ("HipPitch", 0.2), ("KneePitch", 0.0)],
-    )];
+    let lean = lean_back();
     let mut offset = None;
     let trace = run(
         &h25(),
