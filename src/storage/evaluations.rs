@@ -1,6 +1,6 @@
 //! Evaluation reports, stored whole as the JSON the API answered with.
 
-use super::{Page, decode_error};
+use super::{Page, json_column};
 use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
 
@@ -12,10 +12,9 @@ pub struct Evaluation {
 }
 
 fn from_row(row: &SqliteRow) -> Result<Evaluation, sqlx::Error> {
-    let report: String = row.try_get("report")?;
     Ok(Evaluation {
         id: row.try_get("id")?,
-        report: serde_json::from_str(&report).map_err(|e| decode_error("report", e))?,
+        report: json_column(row, "report")?,
         created_at: row.try_get("created_at")?,
     })
 }

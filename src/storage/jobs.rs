@@ -1,7 +1,7 @@
 //! The simulation job queue. Jobs are claimed with one atomic UPDATE and never held in a
 //! transaction while they run: claim, simulate, store each iteration in a short transaction.
 
-use super::{Page, decode_error};
+use super::{Page, enum_column, json_column};
 use crate::domain::{JobKind, JobStatus, Name};
 use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
@@ -37,18 +37,15 @@ macro_rules! columns {
 }
 
 fn from_row(row: &SqliteRow) -> Result<Job, sqlx::Error> {
-    let kind: String = row.try_get("kind")?;
-    let status: String = row.try_get("status")?;
-    let primitives: String = row.try_get("primitives")?;
     Ok(Job {
         id: row.try_get("id")?,
         robot_id: row.try_get("robot_id")?,
-        kind: JobKind::parse(&kind).ok_or_else(|| decode_error("kind", kind.clone()))?,
-        primitives: serde_json::from_str(&primitives).map_err(|e| decode_error("primitives", e))?,
+        kind: enum_column(row, "kind", JobKind::parse)?,
+        primitives: json_column(row, "primitives")?,
         iterations: row.try_get("iterations")?,
         completed: row.try_get("completed")?,
         seed: row.try_get("seed")?,
-        status: JobStatus::parse(&status).ok_or_else(|| decode_error("status", status.clone()))?,
+        status: enum_column(row, "status", JobStatus::parse)?,
         error: row.try_get("error")?,
         created_at: row.try_get("created_at")?,
         started_at: row.try_get("started_at")?,

@@ -9,8 +9,10 @@ pub mod recordings;
 pub mod robots;
 pub mod trials;
 
+use crate::domain::Name;
+use sqlx::sqlite::SqliteRow;
 use sqlx::sqlite::{SqliteConnectOptions, SqliteJournalMode, SqlitePoolOptions, SqliteSynchronous};
-use sqlx::{Sqlite, SqlitePool, Transaction};
+use sqlx::{Row, Sqlite, SqlitePool, Transaction};
 use std::path::Path;
 use std::time::Duration;
 
@@ -93,6 +95,37 @@ fn decode_error(column: &str, message: impl std::fmt::Display) -> sqlx::Error {
         index: column.to_string(),
         source: message.to_string().into(),
     }
+}
+
+/// A TEXT column holding JSON (NULL decodes when `T` is an `Option`).
+fn json_column<T: serde::de::DeserializeOwned>(
+    row: &SqliteRow,
+    column: &str,
+) -> Result<T, sqlx::Error> {
+    let text: Option<String> = row.try_get(column)?;
+    serde_json::from_str(text.as_deref().unwrap_or("null")).map_err(|e| decode_error(column, e))
+}
+
+/// A TEXT column holding one of a wire enum's spellings, read by its `parse`.
+fn enum_column<E>(
+    row: &SqliteRow,
+    column: &str,
+    parse: fn(&str) -> Option<E>,
+) -> Result<E, sqlx::Error> {
+    let text: String = row.try_get(column)?;
+    parse(&text).ok_or_else(|| decode_error(column, text))
+}
+
+/// A (possibly NULL) TEXT column holding a robot or primitive name.
+fn name_column(row: &SqliteRow, column: &str) -> Result<Option<Name>, sqlx::Error> {
+    row.try_get::<Option<String>, _>(column)?
+        .map(|n| Name::try_from(n).map_err(|e| decode_error(column, e)))
+        .transpose()
+}
+
+/// A NOT NULL name column.
+fn required_name_column(row: &SqliteRow, column: &str) -> Result<Name, sqlx::Error> {
+    name_column(row, column)?.ok_or_else(|| decode_error(column, "NULL"))
 }
 
 pub(crate) fn encode_samples(samples: &[f64]) -> Vec<u8> {

@@ -1,4 +1,4 @@
-use super::{Page, decode_error};
+use super::{Page, json_column, required_name_column};
 use crate::domain::{Keyframe, Name};
 use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
@@ -19,17 +19,11 @@ macro_rules! columns {
 }
 
 fn from_row(row: &SqliteRow) -> Result<Primitive, sqlx::Error> {
-    let labels: String = row.try_get("labels")?;
-    let keyframes: Option<String> = row.try_get("keyframes")?;
     Ok(Primitive {
         id: row.try_get("id")?,
-        name: Name::try_from(row.try_get::<String, _>("name")?)
-            .map_err(|e| decode_error("name", e))?,
-        labels: serde_json::from_str(&labels).map_err(|e| decode_error("labels", e))?,
-        keyframes: keyframes
-            .map(|k| serde_json::from_str(&k))
-            .transpose()
-            .map_err(|e| decode_error("keyframes", e))?,
+        name: required_name_column(row, "name")?,
+        labels: json_column(row, "labels")?,
+        keyframes: json_column(row, "keyframes")?,
         created_at: row.try_get("created_at")?,
     })
 }

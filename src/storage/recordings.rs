@@ -1,5 +1,5 @@
-use super::{Page, decode_error, decode_samples, encode_samples};
-use crate::domain::{Name, RecordingKey, RecordingKind, Source};
+use super::{Page, decode_error, decode_samples, encode_samples, enum_column, name_column};
+use crate::domain::{RecordingKey, RecordingKind, Source};
 use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
 
@@ -90,13 +90,8 @@ macro_rules! with_primitive_names {
 }
 
 fn summary_from_row(row: &SqliteRow) -> Result<Summary, sqlx::Error> {
-    let name = |column: &str| -> Result<Option<Name>, sqlx::Error> {
-        row.try_get::<Option<String>, _>(column)?
-            .map(|n| Name::try_from(n).map_err(|e| decode_error(column, e)))
-            .transpose()
-    };
+    let name = |column: &str| name_column(row, column);
     let kind: String = row.try_get("kind")?;
-    let source: String = row.try_get("source")?;
     Ok(Summary {
         id: row.try_get("id")?,
         key: key_from_columns(
@@ -108,7 +103,7 @@ fn summary_from_row(row: &SqliteRow) -> Result<Summary, sqlx::Error> {
         iteration: row.try_get("iteration")?,
         sample_rate_hz: row.try_get("sample_rate_hz")?,
         samples: row.try_get("samples")?,
-        source: Source::parse(&source).ok_or_else(|| decode_error("source", source.clone()))?,
+        source: enum_column(row, "source", Source::parse)?,
         seed: row.try_get("seed")?,
         created_at: row.try_get("created_at")?,
     })

@@ -1,4 +1,4 @@
-use super::{Page, decode_error};
+use super::{Page, enum_column, json_column, required_name_column};
 use crate::domain::{InterpolationProfile, Model, Name};
 use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
@@ -35,22 +35,14 @@ macro_rules! columns {
 }
 
 fn from_row(row: &SqliteRow) -> Result<Robot, sqlx::Error> {
-    let model: String = row.try_get("model")?;
-    let pose: Option<String> = row.try_get("initial_pose")?;
-    let interpolation: String = row.try_get("interpolation")?;
     Ok(Robot {
         id: row.try_get("id")?,
-        name: Name::try_from(row.try_get::<String, _>("name")?)
-            .map_err(|e| decode_error("name", e))?,
-        model: Model::parse(&model).ok_or_else(|| decode_error("model", model.clone()))?,
+        name: required_name_column(row, "name")?,
+        model: enum_column(row, "model", Model::parse)?,
         sample_rate_hz: row.try_get("sample_rate_hz")?,
-        initial_pose: pose
-            .map(|p| serde_json::from_str(&p))
-            .transpose()
-            .map_err(|e| decode_error("initial_pose", e))?,
+        initial_pose: json_column(row, "initial_pose")?,
         velocity_fraction: row.try_get("velocity_fraction")?,
-        interpolation: InterpolationProfile::parse(&interpolation)
-            .ok_or_else(|| decode_error("interpolation", interpolation.clone()))?,
+        interpolation: enum_column(row, "interpolation", InterpolationProfile::parse)?,
         created_at: row.try_get("created_at")?,
     })
 }

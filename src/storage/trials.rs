@@ -1,6 +1,6 @@
 //! Trials: the true outcome of executing a whole sequence, simulated or recorded on a robot.
 
-use super::{Page, decode_error, decode_samples, encode_samples};
+use super::{Page, decode_samples, encode_samples, enum_column, json_column};
 use crate::domain::{Name, Source};
 use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
@@ -44,14 +44,12 @@ macro_rules! columns {
 }
 
 fn from_row(row: &SqliteRow) -> Result<Trial, sqlx::Error> {
-    let sequence: String = row.try_get("sequence")?;
-    let source: String = row.try_get("source")?;
     Ok(Trial {
         id: row.try_get("id")?,
-        sequence: serde_json::from_str(&sequence).map_err(|e| decode_error("sequence", e))?,
+        sequence: json_column(row, "sequence")?,
         fell: row.try_get::<i64, _>("fell")? == 1,
         fall_time_s: row.try_get("fall_time_s")?,
-        source: Source::parse(&source).ok_or_else(|| decode_error("source", source.clone()))?,
+        source: enum_column(row, "source", Source::parse)?,
         seed: row.try_get("seed")?,
         job_id: row.try_get("job_id")?,
         sample_rate_hz: row.try_get("sample_rate_hz")?,
