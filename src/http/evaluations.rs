@@ -19,6 +19,7 @@ use axum::http::{StatusCode, header};
 use axum::response::IntoResponse;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
+use sqlx::SqliteConnection;
 use std::collections::BTreeMap;
 
 pub const MAX_MULTIPLIERS: usize = 100;
@@ -228,18 +229,24 @@ pub async fn create(
     ))
 }
 
+/// The evaluation a path names, or 404.
+pub(super) async fn find_evaluation(
+    conn: &mut SqliteConnection,
+    robot: &str,
+    id: i64,
+) -> ApiResult<storage::evaluations::Evaluation> {
+    let robot = find_robot(conn, robot).await?;
+    storage::evaluations::find(conn, robot.id, id)
+        .await?
+        .ok_or_else(|| ApiError::not_found(format!("robot {} has no evaluation {id}", robot.name)))
+}
+
 pub async fn get(
     State(state): State<AppState>,
     Path((robot, id)): Path<(String, i64)>,
 ) -> ApiResult<Json<EvaluationView>> {
     let mut conn = state.db.acquire().await?;
-    let robot = find_robot(&mut conn, &robot).await?;
-    let evaluation = storage::evaluations::find(&mut conn, robot.id, id)
-        .await?
-        .ok_or_else(|| {
-            ApiError::not_found(format!("robot {} has no evaluation {id}", robot.name))
-        })?;
-    Ok(Json(evaluation.into()))
+    Ok(Json(find_evaluation(&mut conn, &robot, id).await?.into()))
 }
 
 pub async fn list(

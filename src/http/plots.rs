@@ -123,12 +123,7 @@ pub async fn evaluation(
     Path((robot, id)): Path<(String, i64)>,
 ) -> ApiResult<impl IntoResponse> {
     let mut conn = state.db.acquire().await?;
-    let robot = find_robot(&mut conn, &robot).await?;
-    let evaluation = storage::evaluations::find(&mut conn, robot.id, id)
-        .await?
-        .ok_or_else(|| {
-            ApiError::not_found(format!("robot {} has no evaluation {id}", robot.name))
-        })?;
+    let evaluation = super::evaluations::find_evaluation(&mut conn, &robot, id).await?;
     let points: Vec<PrPoint> = evaluation.report["points"]
         .as_array()
         .into_iter()
@@ -141,10 +136,8 @@ pub async fn evaluation(
             })
         })
         .collect();
-    let title = format!(
-        "precision and recall, robot {}, evaluation {id}",
-        robot.name
-    );
+    // The robot was found by exactly this name.
+    let title = format!("precision and recall, robot {robot}, evaluation {id}");
     Ok(svg(
         plot::precision_recall_figure(&title, &points).map_err(ApiError::internal)?
     ))
