@@ -120,15 +120,13 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
     let config = ServiceConfig {
         token: args.token.filter(|t| !t.is_empty()),
         max_body_bytes: args.max_body_bytes,
-        simulation_workers: args
-            .simulation_workers
-            .unwrap_or_else(|| ServiceConfig::default().simulation_workers),
         ..ServiceConfig::default()
     };
-    let simulation_workers = config.simulation_workers;
     let state = AppState::new(db.clone(), config);
     let workers = state.workers.clone();
-    let worker_tasks = workers.start(simulation_workers).await?;
+    let worker_tasks = workers
+        .start(args.simulation_workers.unwrap_or_else(http::cores))
+        .await?;
     let app = http::router(state);
     let listener = TcpListener::bind(args.addr).await?;
     tracing::info!(addr = %listener.local_addr()?, db = %args.db.display(), "listening");

@@ -3,10 +3,8 @@
 //! transaction together with the job's progress, so a crash or restart loses no finished
 //! work and repeats none.
 
-use crate::domain::{
-    InterpolationProfile, JobKind, JobStatus, Keyframe, Name, RecordingKey, Source,
-};
-use crate::sim::{self, Execution, Profile, RobotSetup, Settings, SimError, Trace};
+use crate::domain::{JobKind, JobStatus, Keyframe, Name, RecordingKey, Source};
+use crate::sim::{self, Execution, RobotSetup, Settings, SimError, Trace};
 use crate::storage::jobs::Job;
 use crate::storage::recordings::NewRecording;
 use crate::storage::robots::Robot;
@@ -166,10 +164,7 @@ impl Workers {
             initial_pose: robot.initial_pose.clone().unwrap_or_default(),
             velocity_fraction: robot.velocity_fraction,
             sample_rate_hz: robot.sample_rate_hz,
-            profile: match robot.interpolation {
-                InterpolationProfile::Linear => Profile::Linear,
-                InterpolationProfile::MinimumJerk => Profile::MinimumJerk,
-            },
+            profile: robot.interpolation,
         };
         let keyframes: Arc<Vec<Vec<Keyframe>>> =
             Arc::new(primitives.iter().map(|(_, k)| k.clone()).collect());

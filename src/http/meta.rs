@@ -22,9 +22,13 @@ pub async fn not_found(uri: axum::http::Uri) -> ApiError {
     ApiError::not_found(format!("no route for {}", uri.path()))
 }
 
-pub async fn method_not_allowed(method: axum::http::Method, uri: axum::http::Uri) -> ApiError {
+pub async fn method_not_allowed(
+    matched: Option<axum::extract::MatchedPath>,
+    method: axum::http::Method,
+    uri: axum::http::Uri,
+) -> ApiError {
     // `<name>.motion` shares the primitive's route pattern but serves fewer methods.
-    if uri.path().ends_with(super::primitives::MOTION_SUFFIX) {
+    if matched.is_some_and(|m| super::primitives::is_motion_export(m.as_str(), uri.path())) {
         return ApiError::MethodNotAllowed {
             allow: super::primitives::MOTION_METHODS,
         };

@@ -39,9 +39,6 @@ pub struct ServiceConfig {
     pub max_body_bytes: usize,
     /// How many CPU-heavy computations (prediction batches) run at once, off the async executor.
     pub cpu_workers: usize,
-    /// How many simulation jobs run at once (0: none run in the background; tests drain the
-    /// queue themselves).
-    pub simulation_workers: usize,
     pub simulation: crate::sim::Settings,
 }
 
@@ -53,13 +50,12 @@ impl Default for ServiceConfig {
             token: None,
             max_body_bytes: DEFAULT_MAX_BODY_BYTES,
             cpu_workers: cores(),
-            simulation_workers: cores(),
             simulation: crate::sim::Settings::default(),
         }
     }
 }
 
-fn cores() -> usize {
+pub(crate) fn cores() -> usize {
     std::thread::available_parallelism().map_or(2, |n| n.get())
 }
 

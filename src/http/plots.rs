@@ -60,20 +60,19 @@ pub async fn sequence(
     if !missing.is_empty() {
         return Err(missing_recordings(&missing, &primitives));
     }
-    let mut actual = None;
-    for trial in storage::trials::all(&mut conn, robot.id)
+    // `samples` is set exactly when a trial kept its angles: only that trial's are read.
+    let latest_with_angles = storage::trials::all(&mut conn, robot.id)
         .await?
         .into_iter()
         .rev()
-        .filter(|t| t.sequence == names)
-    {
-        if let Some((_, Some(angles))) =
-            storage::trials::find(&mut conn, robot.id, trial.id).await?
-        {
-            actual = Some(angles.angle_y);
-            break;
-        }
-    }
+        .find(|t| t.sequence == names && t.samples.is_some());
+    let actual = match latest_with_angles {
+        Some(trial) => storage::trials::find(&mut conn, robot.id, trial.id)
+            .await?
+            .and_then(|(_, angles)| angles)
+            .map(|angles| angles.angle_y),
+        None => None,
+    };
     drop(conn);
     let params = Params {
         inertial_multiplier,

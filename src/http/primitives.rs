@@ -398,6 +398,11 @@ pub const ROUTE: &str = "/v1/robots/{robot}/primitives/{primitive}";
 /// Served by [`ROUTE`]'s pattern: the router has no suffix matching.
 pub const MOTION_ROUTE: &str = "/v1/robots/{robot}/primitives/{primitive}.motion";
 pub const MOTION_SUFFIX: &str = ".motion";
+
+/// Whether a request that matched `route` at `path` is for the `.motion` export.
+pub fn is_motion_export(route: &str, path: &str) -> bool {
+    route == ROUTE && path.ends_with(MOTION_SUFFIX)
+}
 /// What `<name>.motion` serves, for the Allow header of its 405s.
 pub const MOTION_METHODS: &str = "GET,HEAD";
 

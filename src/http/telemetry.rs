@@ -189,10 +189,7 @@ pub async fn observe(State(state): State<AppState>, request: Request, next: Next
     // Unrouted paths share one label so scanners cannot inflate the series.
     let route = match request.extensions().get::<MatchedPath>() {
         None => "unmatched",
-        Some(matched)
-            if matched.as_str() == primitives::ROUTE
-                && request.uri().path().ends_with(primitives::MOTION_SUFFIX) =>
-        {
+        Some(matched) if primitives::is_motion_export(matched.as_str(), request.uri().path()) => {
             primitives::MOTION_ROUTE
         }
         Some(matched) => matched.as_str(),

@@ -100,15 +100,9 @@ pub fn supports(model: Model) -> bool {
     model::links(model).is_some()
 }
 
-/// How joint targets move between two keyframes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Profile {
-    /// Constant speed (the default).
-    #[default]
-    Linear,
-    /// s(τ) = 10τ³ − 15τ⁴ + 6τ⁵: zero speed and acceleration at both keyframes.
-    MinimumJerk,
-}
+/// How joint targets move between two keyframes: `Linear` at constant speed, `MinimumJerk`
+/// along s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ (zero speed and acceleration at both keyframes).
+pub use crate::domain::InterpolationProfile as Profile;
 
 /// What is simulated: the robot's fields.
 #[derive(Debug, Clone, PartialEq)]
@@ -197,8 +191,6 @@ pub struct Settings {
     pub step_hz: f64,
     /// rapier solver iterations (TGS substeps) per step.
     pub solver_iterations: usize,
-    /// Enforce the joint position limits in the physics (targets are always clamped to them).
-    pub joint_limits: bool,
     pub fall_axis: Axis,
     /// |angle| above this (rad) is a fall.
     pub fallen_threshold: f64,
@@ -217,7 +209,6 @@ impl Default for Settings {
         Settings {
             step_hz: 100.0,
             solver_iterations: 2,
-            joint_limits: true,
             fall_axis: Axis::Y,
             fallen_threshold: 1.0,
             settle_s: 0.5,

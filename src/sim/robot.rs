@@ -157,7 +157,7 @@ impl Robot {
         let mut handles = Vec::with_capacity(links.len());
         for (i, link) in links.iter().enumerate().skip(1) {
             let parent = bodies[link.parent.expect("only the torso has no parent")];
-            let joint = Self::joint(model, link, settings, variation)?;
+            let joint = Self::joint(model, link, variation)?;
             let handle = world
                 .multibody_joints
                 .insert(parent, bodies[i], joint, true)
@@ -260,22 +260,19 @@ impl Robot {
     fn joint(
         model: Model,
         link: &LinkSpec,
-        settings: &Settings,
         variation: &Variation,
     ) -> Result<GenericJoint, SimError> {
         let limits = nao::find_joint(model, link.joint)
             .ok_or_else(|| SimError::Model(format!("no joint {}", link.joint)))?;
         let command = joint_index(model, link.joint).expect("found above");
-        let mut builder = RevoluteJointBuilder::new(v3(link.axis).normalize())
-            .local_anchor1(v3(link.origin))
-            .local_anchor2(Vec3::ZERO)
-            .contacts_enabled(false);
-        if settings.joint_limits {
-            builder = builder.limits([limits.lower as f32, limits.upper as f32]);
-        }
         let (kp, kd) = gains(link.joint, variation.gain_scale[command]);
         let effort = SERVOS[command].effort * share(link.joint);
-        builder = builder
+        // The physics enforces the position limits too (targets are clamped to them anyway).
+        let builder = RevoluteJointBuilder::new(v3(link.axis).normalize())
+            .local_anchor1(v3(link.origin))
+            .local_anchor2(Vec3::ZERO)
+            .contacts_enabled(false)
+            .limits([limits.lower as f32, limits.upper as f32])
             .motor_model(MotorModel::ForceBased)
             .motor(0.0, 0.0, kp, kd)
             .motor_max_force(effort as f32);

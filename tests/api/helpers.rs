@@ -256,13 +256,8 @@ impl TestApp {
         let db = profeasm::storage::open(db_path)
             .await
             .expect("database opens");
-        let state = AppState::new(
-            db,
-            ServiceConfig {
-                simulation_workers: 0,
-                ..config
-            },
-        );
+        // No workers are started: tests drain the job queue themselves.
+        let state = AppState::new(db, config);
         TestApp {
             workers: state.workers.clone(),
             router: router(state),
