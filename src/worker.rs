@@ -4,7 +4,7 @@
 //! work and repeats none.
 
 use crate::domain::{JobKind, JobStatus, Keyframe, Name, RecordingKey, Source};
-use crate::sim::{self, Execution, RobotSetup, Settings, SimError, Trace};
+use crate::sim::{self, Execution, RobotSetup, Settings, SimError, Trace, noise};
 use crate::storage::jobs::Job;
 use crate::storage::recordings::NewRecording;
 use crate::storage::robots::Robot;
@@ -326,8 +326,6 @@ impl From<sqlx::Error> for Stop {
 /// The seed of one iteration: distinct per iteration, and the same on every rerun of it.
 pub fn iteration_seed(job_seed: i64, iteration: i64) -> u64 {
     // splitmix64 of the pair, so neighbouring job seeds do not share iterations
-    let mut z = (job_seed as u64) ^ (iteration as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    (z ^ (z >> 31)) >> 1 // fits an i64 column
+    let z = (job_seed as u64) ^ (iteration as u64).wrapping_mul(noise::GOLDEN_GAMMA);
+    noise::mix64(z) >> 1 // fits an i64 column
 }

@@ -82,7 +82,7 @@
 
 mod model;
 mod motion;
-mod noise;
+pub(crate) mod noise;
 mod robot;
 #[cfg(test)]
 mod test_motions;
