@@ -1,7 +1,42 @@
 //! How well predictions match what happened: confusion counts, precision and recall per
 //! inertialMultiplier (the paper's Fig. 3), and the multiplier to recommend. Pure.
 
+use crate::prediction::Processed;
+use crate::profeasm::Params;
 use serde::Serialize;
+
+/// The paper's sweep of inertialMultiplier (Section 4.1): 10, 20, …, 100.
+pub const PAPER_MULTIPLIERS: [f64; 10] =
+    [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0];
+
+/// ProFeaSM's predictions of `sequences` against what happened (`actual`, one per sequence)
+/// for each multiplier, and the stitch-only baseline: multiplier 0, where exp(stepMultiplier)
+/// stays 1 and the prediction is the stitched trajectory itself.
+pub fn sweep(
+    processed: &Processed,
+    sequences: &[Vec<usize>],
+    actual: &[bool],
+    base: &Params,
+    multipliers: &[f64],
+) -> (Vec<(f64, Confusion)>, Confusion) {
+    let score = |inertial_multiplier: f64| {
+        let params = Params {
+            inertial_multiplier,
+            ..*base
+        };
+        let predicted = processed.predict(sequences, &params, false);
+        Confusion::count(
+            predicted
+                .iter()
+                .map(|p| p.first_fall.is_some())
+                .zip(actual.iter().copied()),
+        )
+    };
+    (
+        multipliers.iter().map(|&m| (m, score(m))).collect(),
+        score(0.0),
+    )
+}
 
 /// Counts of predicted against actual falls; a fall is the positive class, as in the paper.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]

@@ -4,7 +4,7 @@
 //! report and the Fig. 2 and Fig. 3 analogues. Synchronous; simulations run on every core.
 
 use crate::domain::{Axis, Keyframe, Model, Name, RecordingKey};
-use crate::evaluation::{Confusion, majority_fell, recommend};
+use crate::evaluation::{PAPER_MULTIPLIERS, majority_fell, recommend, sweep};
 use crate::plot::{self, AngleFigure, PrPoint};
 use crate::prediction::{self, Iterations};
 use crate::profeasm::{LabelOrder, Params, generate_sequences};
@@ -21,8 +21,6 @@ pub const CHARADES_LIBRARY: &str = include_str!("../examples/charades/library.js
 const LABELS: [&str; 3] = ["angry", "sad", "surprised"];
 /// Seeded runs per sequence for the truth, and per primitive for the stability check.
 pub const TRIAL_RUNS: u64 = 10;
-/// The sweep of Fig. 3.
-pub const MULTIPLIERS: [f64; 10] = [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0];
 
 #[derive(Debug, Clone, Deserialize)]
 pub struct LibraryPrimitive {
@@ -244,26 +242,14 @@ pub fn charades(
         let actual: Vec<bool> = runs_fell.iter().map(|&f| majority_fell(runs, f)).collect();
 
         // 4. ProFeaSM over the sweep, and the stitch-only baseline (multiplier 0).
-        let score = |inertial_multiplier: f64| {
-            let predicted = prediction::predict(
-                &iterations,
-                &sequences,
-                &Params {
-                    inertial_multiplier,
-                    ..Params::default()
-                },
-                Axis::Y,
-                false,
-            );
-            Confusion::count(
-                predicted
-                    .iter()
-                    .map(|p| p.first_fall.is_some())
-                    .zip(actual.iter().copied()),
-            )
-        };
-        let points: Vec<(f64, Confusion)> = MULTIPLIERS.iter().map(|&m| (m, score(m))).collect();
-        let stitch_only = score(0.0);
+        let processed = iterations.processed(Axis::Y);
+        let (points, stitch_only) = sweep(
+            &processed,
+            &sequences,
+            &actual,
+            &Params::default(),
+            &PAPER_MULTIPLIERS,
+        );
 
         // 5. Figures: Fig. 2 for one sequence that falls and one that stands, Fig. 3.
         let name = |p: usize| library[p].name.to_string();
@@ -287,12 +273,12 @@ pub fn charades(
                 continue;
             };
             let batch = [sequences[s].clone()];
-            let predicted =
-                prediction::predict(&iterations, &batch, &Params::default(), Axis::Y, true)
-                    .remove(0);
+            let predicted = processed
+                .predict(&batch, &Params::default(), true)
+                .remove(0);
             let t = predicted.trajectories.expect("asked for trajectories");
             let rate = setup.sample_rate_hz;
-            let boundaries: Vec<(f64, String)> = iterations
+            let boundaries: Vec<(f64, String)> = processed
                 .part_starts(&sequences[s], name)
                 .into_iter()
                 .map(|(i, l)| (i as f64 / rate, l))

@@ -78,27 +78,14 @@ impl Iterations {
             .sum::<usize>() as u64
     }
 
-    /// Where each part of the sequence's stitched angle-Y trajectory starts, as a sample index
-    /// and a label: single P1 at 0, then per later primitive its interpolation and its
-    /// start_single part (what Fig. 2 marks).
-    pub fn part_starts(
-        &self,
-        sequence: &[usize],
-        name: impl Fn(usize) -> String,
-    ) -> Vec<(usize, String)> {
-        let traces = Iterations::process(&self.y);
-        let mut starts = vec![(0, name(sequence[0]))];
-        let mut next = traces.single(sequence[0]).len();
-        for pair in sequence.windows(2) {
-            starts.push((next, format!("{}-{}", name(pair[0]), name(pair[1]))));
-            next += traces
-                .interpolation(pair[0], pair[1])
-                .len()
-                .saturating_sub(1);
-            starts.push((next, name(pair[1])));
-            next += traces.start_single(pair[1]).len().saturating_sub(1);
+    /// Process (Algorithm 2) of every key, for the axes `axis` watches. It depends on the
+    /// recordings alone, so a sweep over parameters, or a prediction and its figure, does it
+    /// once.
+    pub fn processed(&self, axis: Axis) -> Processed {
+        Processed {
+            x: matches!(axis, Axis::X | Axis::Both).then(|| Iterations::process(&self.x)),
+            y: matches!(axis, Axis::Y | Axis::Both).then(|| Iterations::process(&self.y)),
         }
-        starts
     }
 
     /// Process (Algorithm 2) of each key's iterations of one axis.
@@ -113,6 +100,53 @@ impl Iterations {
                 })
                 .collect(),
         )
+    }
+}
+
+/// The trace Process chose for every key, per watched axis.
+#[derive(Debug)]
+pub struct Processed {
+    x: Option<Traces>,
+    y: Option<Traces>,
+}
+
+impl Processed {
+    /// Where each part of the sequence's stitched angle-Y trajectory starts, as a sample index
+    /// and a label: single P1 at 0, then per later primitive its interpolation and its
+    /// start_single part (what Fig. 2 marks). Angle Y must be watched.
+    pub fn part_starts(
+        &self,
+        sequence: &[usize],
+        name: impl Fn(usize) -> String,
+    ) -> Vec<(usize, String)> {
+        let traces = self.y.as_ref().expect("angle Y was processed");
+        let mut starts = vec![(0, name(sequence[0]))];
+        let mut next = traces.single(sequence[0]).len();
+        for pair in sequence.windows(2) {
+            starts.push((next, format!("{}-{}", name(pair[0]), name(pair[1]))));
+            next += traces
+                .interpolation(pair[0], pair[1])
+                .len()
+                .saturating_sub(1);
+            starts.push((next, name(pair[1])));
+            next += traces.start_single(pair[1]).len().saturating_sub(1);
+        }
+        starts
+    }
+
+    /// ProFeaSM for a batch over the processed axes: every key the sequences need must have
+    /// been processed.
+    pub fn predict(
+        &self,
+        sequences: &[Vec<usize>],
+        params: &Params,
+        with_trajectories: bool,
+    ) -> Vec<SequencePrediction> {
+        let run =
+            |traces: &Traces| profeasm::predict_batch(traces, sequences, params, with_trajectories);
+        let x = self.x.as_ref().map(run);
+        let y = self.y.as_ref().map(run);
+        merge_axes(sequences.len(), x, y)
     }
 }
 
@@ -138,16 +172,18 @@ pub fn predict(
     axis: Axis,
     with_trajectories: bool,
 ) -> Vec<SequencePrediction> {
-    let run = |axis_iterations| {
-        profeasm::predict_batch(
-            &Iterations::process(axis_iterations),
-            sequences,
-            params,
-            with_trajectories,
-        )
-    };
-    let x = matches!(axis, Axis::X | Axis::Both).then(|| run(&iterations.x));
-    let y = matches!(axis, Axis::Y | Axis::Both).then(|| run(&iterations.y));
+    iterations
+        .processed(axis)
+        .predict(sequences, params, with_trajectories)
+}
+
+/// One prediction per sequence from the per-axis results: the first fall on any axis, the
+/// larger peak, and the trajectories (angle Y's first).
+fn merge_axes(
+    count: usize,
+    x: Option<Vec<(profeasm::Outcome, Option<Trajectories>)>>,
+    y: Option<Vec<(profeasm::Outcome, Option<Trajectories>)>>,
+) -> Vec<SequencePrediction> {
     let both = x.is_some() && y.is_some();
     let mut x = x.map(Vec::into_iter);
     let mut y = y.map(Vec::into_iter);
@@ -155,7 +191,7 @@ pub fn predict(
         axis.as_mut()
             .map(|it| it.next().expect("one result per sequence"))
     };
-    (0..sequences.len())
+    (0..count)
         .map(|_| {
             let (x, y) = (next(&mut x), next(&mut y));
             let watched = [(Axis::X, x.as_ref()), (Axis::Y, y.as_ref())];
@@ -250,7 +286,9 @@ mod tests {
 
     #[test]
     fn parts_start_where_stitch_appends_them() {
-        let starts = iterations().part_starts(&[0, 1], |p| ["A", "B"][p].to_string());
+        let starts = iterations()
+            .processed(Axis::Y)
+            .part_starts(&[0, 1], |p| ["A", "B"][p].to_string());
         // single 2 samples; the interpolation adds 2, start_single 1
         assert_eq!(
             starts,

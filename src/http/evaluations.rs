@@ -9,9 +9,7 @@ use super::predictions::{
 };
 use super::{AppState, find_robot};
 use crate::domain::{Name, Source};
-use crate::evaluation::{Confusion, majority_fell, recommend};
-use crate::prediction;
-use crate::profeasm::Params;
+use crate::evaluation::{Confusion, PAPER_MULTIPLIERS, majority_fell, recommend, sweep};
 use crate::storage::{self, evaluations::Evaluation};
 use axum::Json;
 use axum::extract::State;
@@ -74,7 +72,7 @@ struct Scores {
 
 /// The paper's sweep (Section 4.1): 10, 20, …, 100.
 fn default_multipliers() -> Vec<f64> {
-    (1..=10).map(|i| f64::from(i * 10)).collect()
+    PAPER_MULTIPLIERS.to_vec()
 }
 
 #[derive(Serialize)]
@@ -176,30 +174,12 @@ pub async fn create(
         .map(|&(n, fell)| majority_fell(n, fell))
         .collect();
 
-    let sweep = multipliers.clone();
     let axis = params.axis;
     let base = params.core;
     let (points, stitch_only) = state
         .run_cpu(move || {
-            let score = |inertial_multiplier: f64| {
-                let core = Params {
-                    inertial_multiplier,
-                    ..base
-                };
-                let predicted = prediction::predict(&iterations, &sequences, &core, axis, false);
-                Confusion::count(
-                    predicted
-                        .iter()
-                        .map(|p| p.first_fall.is_some())
-                        .zip(actual.iter().copied()),
-                )
-            };
-            // With a multiplier of 0, exp(stepMultiplier) stays 1: the prediction is the
-            // stitched trajectory itself, checked against the threshold.
-            (
-                sweep.iter().map(|&m| (m, score(m))).collect::<Vec<_>>(),
-                score(0.0),
-            )
+            let processed = iterations.processed(axis);
+            sweep(&processed, &sequences, &actual, &base, &multipliers)
         })
         .await?;
 

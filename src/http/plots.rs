@@ -8,7 +8,6 @@ use super::predictions::{
 use super::{AppState, find_robot};
 use crate::domain::{Axis, Name};
 use crate::plot::{self, AngleFigure, PrPoint};
-use crate::prediction;
 use crate::profeasm::Params;
 use crate::storage;
 use axum::extract::State;
@@ -81,13 +80,13 @@ pub async fn sequence(
     let rate = robot.sample_rate_hz;
     let body = state
         .run_cpu(move || {
-            let mut predictions =
-                prediction::predict(&iterations, &sequences, &params, Axis::Y, true);
-            let trajectories = predictions
+            let processed = iterations.processed(Axis::Y);
+            let trajectories = processed
+                .predict(&sequences, &params, true)
                 .remove(0)
                 .trajectories
                 .expect("asked for trajectories");
-            let starts = iterations.part_starts(&sequences[0], |i| primitives[i].name.to_string());
+            let starts = processed.part_starts(&sequences[0], |i| primitives[i].name.to_string());
             let boundaries: Vec<(f64, String)> = starts
                 .into_iter()
                 .map(|(i, label)| (i as f64 / rate, label))
