@@ -5,6 +5,42 @@ use crate::prediction::Processed;
 use crate::profeasm::Params;
 use serde::Serialize;
 
+/// Precision, recall and the counts behind them, as reports show them.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Scores {
+    pub precision: Option<f64>,
+    pub recall: Option<f64>,
+    #[serde(flatten)]
+    pub counts: Confusion,
+}
+
+impl From<Confusion> for Scores {
+    fn from(counts: Confusion) -> Self {
+        Scores {
+            precision: counts.precision(),
+            recall: counts.recall(),
+            counts,
+        }
+    }
+}
+
+/// One point of a sweep: a multiplier and its scores.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Point {
+    pub inertial_multiplier: f64,
+    #[serde(flatten)]
+    pub scores: Scores,
+}
+
+impl Point {
+    pub fn of(&(inertial_multiplier, counts): &(f64, Confusion)) -> Self {
+        Point {
+            inertial_multiplier,
+            scores: counts.into(),
+        }
+    }
+}
+
 /// The paper's sweep of inertialMultiplier (Section 4.1): 10, 20, …, 100.
 pub const PAPER_MULTIPLIERS: [f64; 10] =
     [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0];

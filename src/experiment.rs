@@ -4,7 +4,7 @@
 //! report and the Fig. 2 and Fig. 3 analogues. Synchronous; simulations run on every core.
 
 use crate::domain::{Axis, Keyframe, Model, Name, RecordingKey};
-use crate::evaluation::{PAPER_MULTIPLIERS, majority_fell, recommend, sweep};
+use crate::evaluation::{PAPER_MULTIPLIERS, Point, Scores, majority_fell, recommend, sweep};
 use crate::plot::{self, AngleFigure, PrPoint};
 use crate::prediction::{self, Iterations};
 use crate::profeasm::{LabelOrder, Params, generate_sequences};
@@ -336,9 +336,9 @@ pub fn charades(
             })).collect::<Vec<_>>(),
             "falling_sequences": falling,
             "falling_fraction": falling as f64 / sequences.len() as f64,
-            "points": points.iter().map(|&(m, c)| json!({"inertial_multiplier": m, "precision": c.precision(), "recall": c.recall(), "tp": c.tp, "fp": c.fp, "fn": c.fn_, "tn": c.tn})).collect::<Vec<_>>(),
+            "points": points.iter().map(Point::of).collect::<Vec<_>>(),
             "recommended_inertial_multiplier": recommend(&points, 1.0),
-            "stitch_only": {"precision": stitch_only.precision(), "recall": stitch_only.recall(), "tp": stitch_only.tp, "fp": stitch_only.fp, "fn": stitch_only.fn_, "tn": stitch_only.tn},
+            "stitch_only": Scores::from(stitch_only),
             "figures": figures,
             "seconds": condition_started.elapsed().as_secs_f64(),
         }));

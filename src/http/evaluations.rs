@@ -9,7 +9,7 @@ use super::predictions::{
 };
 use super::{AppState, find_robot};
 use crate::domain::{Name, Source};
-use crate::evaluation::{Confusion, PAPER_MULTIPLIERS, majority_fell, recommend, sweep};
+use crate::evaluation::{PAPER_MULTIPLIERS, Point, Scores, majority_fell, recommend, sweep};
 use crate::storage::{self, evaluations::Evaluation};
 use axum::Json;
 use axum::extract::State;
@@ -51,23 +51,6 @@ struct SequenceTruth {
     runs_fell: usize,
     /// More than half of the runs fell.
     fell: bool,
-}
-
-#[derive(Debug, Serialize)]
-struct Point {
-    inertial_multiplier: f64,
-    precision: Option<f64>,
-    recall: Option<f64>,
-    #[serde(flatten)]
-    counts: Confusion,
-}
-
-#[derive(Debug, Serialize)]
-struct Scores {
-    precision: Option<f64>,
-    recall: Option<f64>,
-    #[serde(flatten)]
-    counts: Confusion,
 }
 
 /// The paper's sweep (Section 4.1): 10, 20, …, 100.
@@ -194,9 +177,9 @@ pub async fn create(
         },
         "target_recall": target_recall,
         "sequences": runs.iter().map(|(sequence, &(n, fell))| SequenceTruth { sequence: sequence.clone(), runs: n, runs_fell: fell, fell: majority_fell(n, fell) }).collect::<Vec<_>>(),
-        "points": points.iter().map(|&(m, c)| Point { inertial_multiplier: m, precision: c.precision(), recall: c.recall(), counts: c }).collect::<Vec<_>>(),
+        "points": points.iter().map(Point::of).collect::<Vec<_>>(),
         "recommended_inertial_multiplier": recommend(&points, target_recall),
-        "stitch_only": Scores { precision: stitch_only.precision(), recall: stitch_only.recall(), counts: stitch_only },
+        "stitch_only": Scores::from(stitch_only),
     });
     let mut tx = storage::begin_write(&state.db).await?;
     let stored = storage::evaluations::insert(&mut tx, robot.id, &report).await?;
