@@ -4,9 +4,7 @@
 
 use super::error::{ApiError, ApiResult, FieldError};
 use super::extract::{JsonBody, PageBody, PageQuery, Path, Query, present};
-use super::predictions::{
-    MAX_INERTIAL_MULTIPLIER, ParamsInput, load_iterations, missing_recordings, resolve_sequences,
-};
+use super::predictions::{MAX_INERTIAL_MULTIPLIER, ParamsInput, load_complete, resolve_sequences};
 use super::{AppState, find_robot};
 use crate::domain::{Name, Source};
 use crate::evaluation::{PAPER_MULTIPLIERS, Point, Scores, majority_fell, recommend, sweep};
@@ -146,12 +144,8 @@ pub async fn create(
     }
     let named: Vec<Vec<Name>> = runs.keys().cloned().collect();
     let sequences = resolve_sequences(&named, &primitives)?;
-    let (iterations, missing) =
-        load_iterations(&mut conn, robot.id, &primitives, &sequences).await?;
+    let iterations = load_complete(&mut conn, robot.id, &primitives, &sequences).await?;
     drop(conn);
-    if !missing.is_empty() {
-        return Err(missing_recordings(&missing, &primitives));
-    }
     let actual: Vec<bool> = runs
         .values()
         .map(|&(n, fell)| majority_fell(n, fell))

@@ -2,9 +2,7 @@
 
 use super::error::{ApiError, ApiResult};
 use super::extract::{Path, Query};
-use super::predictions::{
-    MAX_INERTIAL_MULTIPLIER, load_iterations, missing_recordings, resolve_sequences,
-};
+use super::predictions::{MAX_INERTIAL_MULTIPLIER, load_complete, resolve_sequences};
 use super::{AppState, find_robot};
 use crate::domain::{Axis, Name};
 use crate::plot::{self, AngleFigure, PrPoint};
@@ -54,11 +52,7 @@ pub async fn sequence(
     let robot = find_robot(&mut conn, &robot).await?;
     let primitives = storage::primitives::all(&mut conn, robot.id).await?;
     let sequences = resolve_sequences(std::slice::from_ref(&names), &primitives)?;
-    let (iterations, missing) =
-        load_iterations(&mut conn, robot.id, &primitives, &sequences).await?;
-    if !missing.is_empty() {
-        return Err(missing_recordings(&missing, &primitives));
-    }
+    let iterations = load_complete(&mut conn, robot.id, &primitives, &sequences).await?;
     // `samples` is set exactly when a trial kept its angles: only that trial's are read.
     let latest_with_angles = storage::trials::all(&mut conn, robot.id)
         .await?

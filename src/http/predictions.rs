@@ -402,6 +402,22 @@ pub(super) fn missing_recordings(
 
 /// Every iteration of every recording the sequences need (primitives by index into
 /// `primitives`), and the needed keys that have none.
+/// [`load_iterations`] for callers that cannot use a batch with missing recordings: 422
+/// listing all of them.
+pub(super) async fn load_complete(
+    conn: &mut sqlx::SqliteConnection,
+    robot_id: i64,
+    primitives: &[Primitive],
+    sequences: &[Vec<usize>],
+) -> ApiResult<Iterations> {
+    let (iterations, missing) = load_iterations(conn, robot_id, primitives, sequences).await?;
+    if missing.is_empty() {
+        Ok(iterations)
+    } else {
+        Err(missing_recordings(&missing, primitives))
+    }
+}
+
 pub(super) async fn load_iterations(
     conn: &mut sqlx::SqliteConnection,
     robot_id: i64,
