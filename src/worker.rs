@@ -275,11 +275,6 @@ impl Workers {
                 storage::recordings::insert(&mut tx, robot.id, &recording).await?;
             }
             None => {
-                let angles = trials::Angles {
-                    sample_rate_hz: trace.sample_rate_hz,
-                    angle_x: trace.angle_x.clone(),
-                    angle_y: trace.angle_y.clone(),
-                };
                 let sequence: &[Name] = &job.primitives;
                 let trial = trials::NewTrial {
                     sequence,
@@ -288,7 +283,11 @@ impl Workers {
                     source: Source::Simulated,
                     seed,
                     job_id: Some(job.id),
-                    angles: Some(&angles),
+                    angles: Some(trials::NewAngles {
+                        sample_rate_hz: trace.sample_rate_hz,
+                        angle_x: &trace.angle_x,
+                        angle_y: &trace.angle_y,
+                    }),
                 };
                 trials::insert(&mut tx, robot.id, &trial).await?;
             }

@@ -5,7 +5,7 @@ use super::extract::{JsonBody, PageBody, PageQuery, Path, Query, present};
 use super::recordings::check_samples;
 use super::{AppState, find_robot};
 use crate::domain::{Name, Source};
-use crate::storage::trials::{Angles, NewTrial, Trial};
+use crate::storage::trials::{NewAngles, NewTrial, Trial};
 use crate::storage::{self};
 use axum::Json;
 use axum::extract::State;
@@ -146,7 +146,7 @@ pub async fn create(
     if !unknown.is_empty() {
         return Err(ApiError::Invalid(unknown));
     }
-    let angles = angles.map(|(angle_x, angle_y)| Angles {
+    let angles = angles.as_ref().map(|(angle_x, angle_y)| NewAngles {
         sample_rate_hz: robot.sample_rate_hz,
         angle_x,
         angle_y,
@@ -158,14 +158,11 @@ pub async fn create(
         source: Source::Uploaded,
         seed: None,
         job_id: None,
-        angles: angles.as_ref(),
+        angles,
     };
-    let id = storage::trials::insert(&mut tx, robot.id, &trial).await?;
-    let (stored, _) = storage::trials::find(&mut tx, robot.id, id)
-        .await?
-        .expect("inserted in this transaction");
+    let stored = storage::trials::insert(&mut tx, robot.id, &trial).await?;
     tx.commit().await?;
-    let location = format!("/v1/robots/{}/trials/{id}", robot.name);
+    let location = format!("/v1/robots/{}/trials/{}", robot.name, stored.id);
     Ok((
         StatusCode::CREATED,
         [(header::LOCATION, location)],

@@ -27,6 +27,14 @@ pub struct Angles {
     pub angle_y: Vec<f64>,
 }
 
+/// Body angles to store with a new trial, borrowed from whoever recorded them.
+#[derive(Debug, Clone, Copy)]
+pub struct NewAngles<'a> {
+    pub sample_rate_hz: f64,
+    pub angle_x: &'a [f64],
+    pub angle_y: &'a [f64],
+}
+
 pub struct NewTrial<'a> {
     pub sequence: &'a [Name],
     pub fell: bool,
@@ -34,7 +42,7 @@ pub struct NewTrial<'a> {
     pub source: Source,
     pub seed: Option<i64>,
     pub job_id: Option<i64>,
-    pub angles: Option<&'a Angles>,
+    pub angles: Option<NewAngles<'a>>,
 }
 
 macro_rules! columns {
@@ -62,12 +70,13 @@ pub async fn insert(
     conn: &mut SqliteConnection,
     robot_id: i64,
     trial: &NewTrial<'_>,
-) -> Result<i64, sqlx::Error> {
+) -> Result<Trial, sqlx::Error> {
     let angles = trial.angles;
-    let row = sqlx::query(
+    let row = sqlx::query(concat!(
         "INSERT INTO trials (robot_id, sequence, fell, fall_time_s, source, seed, job_id, sample_rate_hz, samples, angle_x, angle_y)
-         VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id",
-    )
+         VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING ",
+        columns!()
+    ))
     .bind(robot_id)
     .bind(serde_json::to_string(trial.sequence).expect("names serialize"))
     .bind(i64::from(trial.fell))
@@ -77,11 +86,11 @@ pub async fn insert(
     .bind(trial.job_id)
     .bind(angles.map(|a| a.sample_rate_hz))
     .bind(angles.map(|a| a.angle_x.len() as i64))
-    .bind(angles.map(|a| encode_samples(&a.angle_x)))
-    .bind(angles.map(|a| encode_samples(&a.angle_y)))
+    .bind(angles.map(|a| encode_samples(a.angle_x)))
+    .bind(angles.map(|a| encode_samples(a.angle_y)))
     .fetch_one(conn)
     .await?;
-    row.try_get("id")
+    from_row(&row)
 }
 
 pub async fn find(
