@@ -159,16 +159,16 @@ impl Workers {
 
     async fn run(&self, job: Job, flag: &Arc<AtomicBool>) -> Result<(), Stop> {
         let (robot, primitives) = self.load(&job).await?;
-        let setup = RobotSetup {
+        // Shared with every iteration's blocking task, not copied into each.
+        let setup = Arc::new(RobotSetup {
             model: robot.model,
             initial_pose: robot.initial_pose.clone().unwrap_or_default(),
             velocity_fraction: robot.velocity_fraction,
             sample_rate_hz: robot.sample_rate_hz,
             profile: robot.interpolation,
-        };
-        let keyframes: Arc<Vec<Vec<Keyframe>>> =
-            Arc::new(primitives.iter().map(|(_, k)| k.clone()).collect());
-        let ids: Vec<i64> = primitives.iter().map(|(id, _)| *id).collect();
+        });
+        let (ids, keyframes): (Vec<i64>, Vec<Vec<Keyframe>>) = primitives.into_iter().unzip();
+        let keyframes = Arc::new(keyframes);
         for iteration in job.completed..job.iterations {
             if flag.load(Ordering::Relaxed) {
                 return Err(Stop::Interrupted);
@@ -205,7 +205,7 @@ impl Workers {
     async fn simulate(
         &self,
         kind: JobKind,
-        setup: &RobotSetup,
+        setup: &Arc<RobotSetup>,
         keyframes: &Arc<Vec<Vec<Keyframe>>>,
         seed: u64,
         flag: &Arc<AtomicBool>,

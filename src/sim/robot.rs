@@ -41,8 +41,8 @@ struct Actuator {
     command: usize,
     /// Multibody link id of the body it moves.
     link: usize,
-    /// kp and kd.
-    motor: Option<(f32, f32)>,
+    /// The servo's kp and kd.
+    gains: (f32, f32),
 }
 
 pub(crate) struct Robot {
@@ -172,11 +172,10 @@ impl Robot {
             let command = joint_index(model, link.joint)
                 .ok_or_else(|| SimError::Model(format!("no joint {}", link.joint)))?;
             let (_, link_id) = world.multibody_joints.get(h).expect("inserted");
-            let motor = Some(gains(link.joint, variation.gain_scale[command]));
             actuators.push(Actuator {
                 command,
                 link: link_id,
-                motor,
+                gains: gains(link.joint, variation.gain_scale[command]),
             });
         }
 
@@ -190,7 +189,6 @@ impl Robot {
         // Reflected rotor inertia (the shared HipYawPitch motor's split over its two joints).
         let rotors: Vec<(usize, f32)> = actuators
             .iter()
-            .filter(|a| a.motor.is_some())
             .map(|a| {
                 let dof = mb.link(a.link).expect("link").assembly_id();
                 let leg = is_leg(nao::JOINTS[a.command].name);
@@ -338,15 +336,14 @@ impl Robot {
             .get_mut(self.handle)
             .expect("robot");
         for a in &self.actuators {
-            if let Some((kp, kd)) = a.motor {
-                mb.link_mut(a.link).expect("link").joint.data.set_motor(
-                    JointAxis::AngX,
-                    pos[a.command] as f32,
-                    vel[a.command] as f32,
-                    kp,
-                    kd,
-                );
-            }
+            let (kp, kd) = a.gains;
+            mb.link_mut(a.link).expect("link").joint.data.set_motor(
+                JointAxis::AngX,
+                pos[a.command] as f32,
+                vel[a.command] as f32,
+                kp,
+                kd,
+            );
         }
     }
 
