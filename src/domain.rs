@@ -112,6 +112,17 @@ wire_enum! {
     JobStatus { Queued => "queued", Running => "running", Succeeded => "succeeded", Failed => "failed", Cancelled => "cancelled" }
 }
 
+impl From<RecordingKind> for JobKind {
+    /// The job that records a recording of this kind.
+    fn from(kind: RecordingKind) -> Self {
+        match kind {
+            RecordingKind::Single => JobKind::Single,
+            RecordingKind::StartSingle => JobKind::StartSingle,
+            RecordingKind::Interpolation => JobKind::Interpolation,
+        }
+    }
+}
+
 impl JobKind {
     /// The recording kind a job of this kind fills; None for whole-sequence trials.
     pub fn recording_kind(self) -> Option<RecordingKind> {
@@ -176,6 +187,16 @@ impl<P> RecordingKey<P> {
             },
             _ => return None,
         })
+    }
+
+    /// Its primitives as jobs list them: [P], or [from, to] (the inverse of [`Self::of`]).
+    pub fn primitives(&self) -> Vec<&P> {
+        match self {
+            RecordingKey::Single { primitive } | RecordingKey::StartSingle { primitive } => {
+                vec![primitive]
+            }
+            RecordingKey::Interpolation { from, to } => vec![from, to],
+        }
     }
 
     /// The same key with its primitives renamed, e.g. from row ids to names.

@@ -191,21 +191,13 @@ pub(super) async fn queue_fill(
         .into_iter()
         .enumerate()
     {
-        let (kind, names) = match key {
-            RecordingKey::Single { primitive } => {
-                (JobKind::Single, vec![name_of[&primitive].clone()])
-            }
-            RecordingKey::StartSingle { primitive } => {
-                (JobKind::StartSingle, vec![name_of[&primitive].clone()])
-            }
-            RecordingKey::Interpolation { from, to } => (
-                JobKind::Interpolation,
-                vec![name_of[&from].clone(), name_of[&to].clone()],
-            ),
-        };
         let job = NewJob {
-            kind,
-            primitives: names,
+            kind: key.kind().into(),
+            primitives: key
+                .primitives()
+                .into_iter()
+                .map(|id| name_of[id].clone())
+                .collect(),
             iterations: needed,
             seed: crate::worker::iteration_seed(seed as i64, n as i64) as i64,
         };
@@ -230,12 +222,8 @@ pub(super) async fn queue_missing(
     let primitives = storage::primitives::all(&mut tx, robot.id).await?;
     let involved: BTreeSet<i64> = missing
         .iter()
-        .flat_map(|key| match *key {
-            RecordingKey::Single { primitive } | RecordingKey::StartSingle { primitive } => {
-                vec![primitive]
-            }
-            RecordingKey::Interpolation { from, to } => vec![from, to],
-        })
+        .flat_map(RecordingKey::primitives)
+        .copied()
         .collect();
     let names: Vec<(String, &Name)> = primitives
         .iter()
