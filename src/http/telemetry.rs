@@ -25,9 +25,11 @@ const LATENCY_BUCKETS_S: [f64; 12] = [
     0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 10.0,
 ];
 
+/// What is counted for one route template and method.
 #[derive(Default)]
-struct Latency {
-    /// Counts per bucket (not cumulative; rendering accumulates).
+struct RouteStats {
+    by_status: BTreeMap<u16, u64>,
+    /// Latency counts per bucket (not cumulative; rendering accumulates).
     buckets: [u64; LATENCY_BUCKETS_S.len()],
     sum_s: f64,
     count: u64,
@@ -39,8 +41,7 @@ pub struct Metrics {
     /// Distinguishes the ids of this process from those of earlier runs.
     process_tag: String,
     next_request: AtomicU64,
-    requests: Mutex<BTreeMap<(String, String, u16), u64>>,
-    latencies: Mutex<BTreeMap<(String, String), Latency>>,
+    routes: Mutex<BTreeMap<(String, String), RouteStats>>,
     predicted_sequences: AtomicU64,
     prediction_batches: AtomicU64,
 }
@@ -53,8 +54,7 @@ impl Default for Metrics {
         Metrics {
             process_tag: format!("{:x}{:x}", started.as_secs(), std::process::id()),
             next_request: AtomicU64::new(1),
-            requests: Mutex::default(),
-            latencies: Mutex::default(),
+            routes: Mutex::default(),
             predicted_sequences: AtomicU64::new(0),
             prediction_batches: AtomicU64::new(0),
         }
@@ -87,56 +87,45 @@ impl Metrics {
         }
     }
 
-    fn record(&self, method: &str, route: &str, status: u16, seconds: f64) {
-        let mut requests = self.requests.lock().unwrap_or_else(|e| e.into_inner());
-        *requests
-            .entry((route.to_owned(), method.to_owned(), status))
-            .or_default() += 1;
-        drop(requests);
-        let mut latencies = self.latencies.lock().unwrap_or_else(|e| e.into_inner());
-        let latency = latencies
-            .entry((route.to_owned(), method.to_owned()))
-            .or_default();
+    fn record(&self, method: String, route: String, status: u16, seconds: f64) {
+        let mut routes = self.routes.lock().unwrap_or_else(|e| e.into_inner());
+        let stats = routes.entry((route, method)).or_default();
+        *stats.by_status.entry(status).or_default() += 1;
         if let Some(bucket) = LATENCY_BUCKETS_S.iter().position(|&le| seconds <= le) {
-            latency.buckets[bucket] += 1;
+            stats.buckets[bucket] += 1;
         }
-        latency.sum_s += seconds;
-        latency.count += 1;
+        stats.sum_s += seconds;
+        stats.count += 1;
     }
 
     /// The Prometheus text exposition (format 0.0.4) of every series, with `jobs` the number
     /// of simulation jobs per status.
     fn render(&self, jobs: &[(String, i64)]) -> String {
+        let routes = self.routes.lock().unwrap_or_else(|e| e.into_inner());
+        let labels =
+            |route: &str, method: &str| format!("route=\"{}\",method=\"{method}\"", escape(route));
         let mut out = String::new();
         out.push_str(
             "# HELP profeasm_http_requests_total HTTP requests answered, by route template, method and status.\n\
              # TYPE profeasm_http_requests_total counter\n",
         );
-        for ((route, method, status), count) in self
-            .requests
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .iter()
-        {
-            let _ = writeln!(
-                out,
-                "profeasm_http_requests_total{{route=\"{}\",method=\"{method}\",status=\"{status}\"}} {count}",
-                escape(route)
-            );
+        for ((route, method), stats) in routes.iter() {
+            let labels = labels(route, method);
+            for (status, count) in &stats.by_status {
+                let _ = writeln!(
+                    out,
+                    "profeasm_http_requests_total{{{labels},status=\"{status}\"}} {count}"
+                );
+            }
         }
         out.push_str(
             "# HELP profeasm_http_request_duration_seconds Time from receiving a request to its response head, by route template and method.\n\
              # TYPE profeasm_http_request_duration_seconds histogram\n",
         );
-        for ((route, method), latency) in self
-            .latencies
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .iter()
-        {
-            let labels = format!("route=\"{}\",method=\"{method}\"", escape(route));
+        for ((route, method), stats) in routes.iter() {
+            let labels = labels(route, method);
             let mut cumulative = 0;
-            for (le, count) in LATENCY_BUCKETS_S.iter().zip(latency.buckets) {
+            for (le, count) in LATENCY_BUCKETS_S.iter().zip(stats.buckets) {
                 cumulative += count;
                 let _ = writeln!(
                     out,
@@ -148,9 +137,10 @@ impl Metrics {
                 "profeasm_http_request_duration_seconds_bucket{{{labels},le=\"+Inf\"}} {}\n\
                  profeasm_http_request_duration_seconds_sum{{{labels}}} {}\n\
                  profeasm_http_request_duration_seconds_count{{{labels}}} {}",
-                latency.count, latency.sum_s, latency.count
+                stats.count, stats.sum_s, stats.count
             );
         }
+        drop(routes);
         let _ = write!(
             out,
             "# HELP profeasm_predicted_sequences_total Sequences predicted, over all batches.\n\
@@ -204,7 +194,7 @@ pub async fn observe(State(state): State<AppState>, request: Request, next: Next
     let mut response = next.run(request).instrument(span.clone()).await;
     let seconds = started.elapsed().as_secs_f64();
     let status = response.status();
-    metrics.record(&method, &route, status.as_u16(), seconds);
+    metrics.record(method, route, status.as_u16(), seconds);
     span.in_scope(|| {
         let latency_ms = seconds * 1000.0;
         if status.is_server_error() {
@@ -253,9 +243,10 @@ mod tests {
     #[test]
     fn the_histogram_is_cumulative_and_counts_every_request() {
         let metrics = Metrics::default();
-        metrics.record("GET", "/a", 200, 0.0005);
-        metrics.record("GET", "/a", 404, 0.03);
-        metrics.record("GET", "/a", 200, 99.0);
+        let record = |status, seconds| metrics.record("GET".into(), "/a".into(), status, seconds);
+        record(200, 0.0005);
+        record(404, 0.03);
+        record(200, 99.0);
         let text = metrics.render(&[("queued".into(), 2)]);
         let line = |prefix: &str| {
             text.lines()
