@@ -5,7 +5,6 @@ use crate::domain::{JobKind, JobStatus, Name};
 use crate::storage::{self, jobs::Job};
 use axum::Json;
 use axum::extract::State;
-use axum::http::StatusCode;
 use serde::Serialize;
 
 #[derive(Debug, Serialize)]
@@ -85,7 +84,7 @@ pub async fn list(
 pub async fn cancel(
     State(state): State<AppState>,
     Path(id): Path<i64>,
-) -> ApiResult<(StatusCode, Json<JobView>)> {
+) -> ApiResult<Json<JobView>> {
     let mut tx = storage::begin_write(&state.db).await?;
     let before = find_job(&mut tx, id).await?;
     if matches!(before.status, JobStatus::Succeeded | JobStatus::Failed) {
@@ -94,11 +93,10 @@ pub async fn cancel(
             before.status
         )));
     }
-    let job = storage::jobs::cancel(&mut tx, id)
-        .await?
-        .expect("found in this transaction");
+    // Nothing changes for a job that was cancelled already.
+    let job = storage::jobs::cancel(&mut tx, id).await?.unwrap_or(before);
+    let view = view(&mut tx, job).await?;
     tx.commit().await?;
     state.workers.cancel(id);
-    let mut conn = state.db.acquire().await?;
-    Ok((StatusCode::OK, Json(view(&mut conn, job).await?)))
+    Ok(Json(view))
 }

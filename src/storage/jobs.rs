@@ -168,16 +168,18 @@ pub async fn finish(
     Ok(())
 }
 
-/// Cancels a job that has not ended; returns the job as it is afterwards, None if unknown.
+/// Cancels a job that has not ended and returns it as it is afterwards; None when the job is
+/// unknown or had ended already.
 pub async fn cancel(conn: &mut SqliteConnection, id: i64) -> Result<Option<Job>, sqlx::Error> {
-    sqlx::query(
+    let row = sqlx::query(concat!(
         "UPDATE jobs SET status = 'cancelled', finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')
-         WHERE id = ? AND status IN ('queued', 'running')",
-    )
+         WHERE id = ? AND status IN ('queued', 'running') RETURNING ",
+        columns!()
+    ))
     .bind(id)
-    .execute(&mut *conn)
+    .fetch_optional(conn)
     .await?;
-    get(conn, id).await
+    row.as_ref().map(from_row).transpose()
 }
 
 /// Puts back in the queue the jobs a previous process left running when it stopped or crashed;
