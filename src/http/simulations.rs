@@ -74,24 +74,30 @@ pub fn fresh_seed() -> u64 {
     crate::worker::iteration_seed(nanos as i64, 0)
 }
 
-/// The primitives a simulation executes must exist and have keyframes; the robot's model must
-/// be one the simulator knows.
-pub(super) fn check_simulatable<'a>(
-    robot: &Robot,
-    primitives: &'a [Primitive],
-    names: &[(String, &Name)],
-) -> ApiResult<Vec<&'a Primitive>> {
-    if !sim::supports(robot.model) {
-        return Err(ApiError::invalid(
+/// The robot's model must be one the simulator knows.
+fn check_model(robot: &Robot) -> ApiResult<()> {
+    if sim::supports(robot.model) {
+        Ok(())
+    } else {
+        Err(ApiError::invalid(
             "",
             format!(
                 "robot {} is a {} robot, which the simulator has no model of (it knows nao-h25 and nao-h21)",
                 robot.name, robot.model
             ),
-        ));
+        ))
     }
+}
+
+/// The primitives a simulation executes (with the pointer that named each) must exist and
+/// have keyframes, on a robot whose model the simulator knows.
+fn check_simulatable(
+    robot: &Robot,
+    primitives: &[Primitive],
+    names: &[(String, &Name)],
+) -> ApiResult<()> {
+    check_model(robot)?;
     let mut errors = Vec::new();
-    let mut found = Vec::new();
     for (pointer, name) in names {
         match primitives.iter().find(|p| &p.name == *name) {
             None => errors.push(FieldError {
@@ -102,11 +108,11 @@ pub(super) fn check_simulatable<'a>(
                 pointer: pointer.clone(),
                 detail: format!("primitive {name} has no keyframes, so it cannot be simulated"),
             }),
-            Some(p) => found.push(p),
+            Some(_) => {}
         }
     }
     if errors.is_empty() {
-        Ok(found)
+        Ok(())
     } else {
         Err(ApiError::Invalid(errors))
     }
@@ -217,7 +223,7 @@ pub(super) async fn queue_missing(
     missing: &BTreeSet<RecordingKey<i64>>,
     iterations: i64,
 ) -> ApiResult<Vec<JobView>> {
-    check_iterations(iterations)?;
+    // `iterations` was checked with the prediction request.
     let mut tx = storage::begin_write(&state.db).await?;
     let primitives = storage::primitives::all(&mut tx, robot.id).await?;
     let involved: BTreeSet<i64> = missing
@@ -268,7 +274,7 @@ pub async fn create(
     let jobs = match (&request.fill, request.kind) {
         (Some(Fill::Missing), None) => {
             check_no_target(&request)?;
-            check_simulatable(&robot, &primitives, &[])?;
+            check_model(&robot)?;
             queue_fill(&mut tx, &robot, &primitives, iterations, seed, |_| true).await?
         }
         (None, Some(kind)) => {
