@@ -269,48 +269,6 @@ pub enum SimError {
     Cancelled,
 }
 
-/// The initial pose NAOqi calls StandInit (facts §6), for any simulated model.
-pub fn stand_init(model: Model) -> BTreeMap<String, f64> {
-    model::STAND_INIT
-        .iter()
-        .filter(|(name, _)| crate::nao::find_joint(model, name).is_some())
-        .map(|(name, v)| (name.to_string(), *v))
-        .collect()
-}
-
-/// T(from, to): the time to move from the pose `from` (joints it does not name: StandInit)
-/// into keyframe `to`, i.e. max(`to.duration_s`, the least time every joint named in `to`
-/// needs at `velocity_fraction` × its maximum velocity under `profile`). Unknown joints are
-/// ignored here; [`simulate`] rejects them.
-pub fn interpolation_time(
-    model: Model,
-    from: &BTreeMap<String, f64>,
-    to: &Keyframe,
-    velocity_fraction: f64,
-    profile: Profile,
-) -> f64 {
-    let known = |m: &BTreeMap<String, f64>| -> BTreeMap<String, f64> {
-        m.iter()
-            .filter(|(k, _)| crate::nao::find_joint(model, k).is_some())
-            .map(|(k, v)| (k.clone(), *v))
-            .collect()
-    };
-    let start =
-        motion::initial_pose(model, &known(from)).unwrap_or_else(|_| motion::stand_init_pose());
-    let mut end = start;
-    if motion::overlay(model, &mut end, &known(&to.joints)).is_err() {
-        return to.duration_s;
-    }
-    motion::segment_time(
-        model,
-        &start,
-        &end,
-        to.duration_s,
-        velocity_fraction,
-        profile,
-    )
-}
-
 /// Draws of one run, in a fixed order so a seed always means the same perturbation.
 struct Draws {
     variation: Variation,

@@ -229,11 +229,24 @@ fn same_seed_is_bit_identical_and_other_seeds_differ_a_little() {
 
 #[test]
 fn interpolation_time_is_the_longer_of_duration_and_speed_limit() {
-    let from = stand_init(Model::NaoH25);
+    // From StandInit into one keyframe: the timeline's length is that move's time.
+    let time = |k: &Keyframe, velocity_fraction, profile| {
+        let single = [k.clone()];
+        let start = motion::stand_init_pose();
+        Timeline::new(
+            Model::NaoH25,
+            &start,
+            &Execution::Single(&single),
+            velocity_fraction,
+            profile,
+        )
+        .unwrap()
+        .duration_s
+    };
     let hip = |d| pose(d, &[("LHipPitch", -0.45 - 0.7)]);
     // 0.7 rad at 0.7 × 6.40239 rad/s.
     let least = 0.7 / (0.7 * 6.40239);
-    let t = |k: &Keyframe, p| interpolation_time(Model::NaoH25, &from, k, 0.7, p);
+    let t = |k: &Keyframe, p| time(k, 0.7, p);
     assert!((t(&hip(0.1), Profile::Linear) - least).abs() < 1e-12);
     assert_eq!(t(&hip(1.0), Profile::Linear), 1.0);
     assert!((t(&hip(0.1), Profile::MinimumJerk) - least * 15.0 / 8.0).abs() < 1e-12);
@@ -243,7 +256,7 @@ fn interpolation_time_is_the_longer_of_duration_and_speed_limit() {
     assert!((t(&both, Profile::Linear) - expected).abs() < 1e-12);
     assert_eq!(t(&pose(0.3, &[("HeadYaw", 0.0)]), Profile::Linear), 0.3);
     // Velocity fraction 1.0 is faster.
-    let full = interpolation_time(Model::NaoH25, &from, &hip(0.0), 1.0, Profile::Linear);
+    let full = time(&hip(0.0), 1.0, Profile::Linear);
     assert!((full - 0.7 / 6.40239).abs() < 1e-12);
 }
 
