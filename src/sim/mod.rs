@@ -8,8 +8,6 @@
 //!   places the robot, settles it, runs the execution and samples the body angles.
 //!   `cancelled` is polled every [`Settings::cancel_check_steps`] physics steps; when it returns
 //!   true the call ends with [`SimError::Cancelled`].
-//! - [`interpolation_time`]: the paper's T between a pose and a keyframe.
-//! - [`stand_init`]: the default initial pose.
 //!
 //! # Executions (paper, Section 3.2)
 //! "Placed in a pose" means: the initial pose overlaid with the keyframes up to that point (a
