@@ -168,7 +168,7 @@ impl<P> RecordingKey<P> {
         }
     }
 
-    /// The key of a recording of this kind of these primitives ([P] or [from, to], as jobs
+    /// The key of a recording of this kind of these primitives (`[P]` or `[from, to]`, as jobs
     /// list them); None when their number does not fit the kind.
     pub fn of(kind: RecordingKind, primitives: &[P]) -> Option<Self>
     where
@@ -189,7 +189,7 @@ impl<P> RecordingKey<P> {
         })
     }
 
-    /// Its primitives as jobs list them: [P], or [from, to] (the inverse of [`Self::of`]).
+    /// Its primitives as jobs list them: `[P]`, or `[from, to]` (the inverse of [`Self::of`]).
     pub fn primitives(&self) -> Vec<&P> {
         match self {
             RecordingKey::Single { primitive } | RecordingKey::StartSingle { primitive } => {

@@ -12,7 +12,7 @@ pub struct JobView {
     id: i64,
     robot: Name,
     kind: JobKind,
-    /// [P] for single/start_single, [from, to] for interpolation, the sequence for sequence.
+    /// `[P]` for single/start_single, `[from, to]` for interpolation, the sequence for sequence.
     primitives: Vec<Name>,
     iterations: i64,
     completed: i64,

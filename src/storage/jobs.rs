@@ -11,7 +11,7 @@ pub struct Job {
     pub id: i64,
     pub robot_id: i64,
     pub kind: JobKind,
-    /// [P] for single/start_single, [from, to] for interpolation, the sequence for sequence.
+    /// `[P]` for single/start_single, `[from, to]` for interpolation, the sequence for sequence.
     pub primitives: Vec<Name>,
     pub iterations: i64,
     pub completed: i64,
