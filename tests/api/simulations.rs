@@ -24,6 +24,13 @@ async fn gentle_library(app: &TestApp) {
     }
 }
 
+/// Queues simulations of the robot; the 202's body.
+async fn queue(app: &TestApp, body: Value) -> Value {
+    app.post(&format!("/v1/robots/{ROBOT}/simulations"), body)
+        .await
+        .expect(202)
+}
+
 fn jobs_of(answer: &Value) -> Vec<Value> {
     answer["jobs"].as_array().expect("jobs").clone()
 }
@@ -36,11 +43,7 @@ async fn job(app: &TestApp, id: &Value) -> Value {
 async fn fill_missing_records_every_key_by_simulation() {
     let app = TestApp::new().await;
     gentle_library(&app).await;
-    let uri = format!("/v1/robots/{ROBOT}/simulations");
-    let queued = app
-        .post(&uri, json!({"fill": "missing", "iterations": 2, "seed": 7}))
-        .await
-        .expect(202);
+    let queued = queue(&app, json!({"fill": "missing", "iterations": 2, "seed": 7})).await;
     let jobs = jobs_of(&queued);
     assert_eq!(
         jobs.len(),
@@ -53,12 +56,7 @@ async fn fill_missing_records_every_key_by_simulation() {
     );
     // What is queued counts: asking again queues nothing.
     assert_eq!(
-        jobs_of(
-            &app.post(&uri, json!({"fill": "missing", "iterations": 2}))
-                .await
-                .expect(202)
-        )
-        .len(),
+        jobs_of(&queue(&app, json!({"fill": "missing", "iterations": 2})).await).len(),
         0
     );
 
@@ -93,12 +91,7 @@ async fn fill_missing_records_every_key_by_simulation() {
         "every iteration is perturbed differently"
     );
     assert_eq!(
-        jobs_of(
-            &app.post(&uri, json!({"fill": "missing", "iterations": 2}))
-                .await
-                .expect(202)
-        )
-        .len(),
+        jobs_of(&queue(&app, json!({"fill": "missing", "iterations": 2})).await).len(),
         0
     );
     let answer = app
@@ -118,13 +111,11 @@ async fn fill_missing_records_every_key_by_simulation() {
 async fn a_sequence_trial_records_its_outcome_and_body_angles() {
     let app = TestApp::new().await;
     gentle_library(&app).await;
-    let queued = app
-        .post(
-            &format!("/v1/robots/{ROBOT}/simulations"),
-            json!({"kind": "sequence", "sequence": ["RaiseLeft", "RaiseRight"], "seed": 3}),
-        )
-        .await
-        .expect(202);
+    let queued = queue(
+        &app,
+        json!({"kind": "sequence", "sequence": ["RaiseLeft", "RaiseRight"], "seed": 3}),
+    )
+    .await;
     assert_eq!(jobs_of(&queued)[0]["iterations"], 1, "one run unless asked");
     app.drain_jobs().await;
     let trials = app
@@ -153,21 +144,17 @@ async fn a_sequence_trial_records_its_outcome_and_body_angles() {
 async fn single_kinds_and_predictions_that_simulate_what_they_miss() {
     let app = TestApp::new().await;
     gentle_library(&app).await;
-    let uri = format!("/v1/robots/{ROBOT}/simulations");
-    let one = app
-        .post(
-            &uri,
-            json!({"kind": "single", "primitive": "RaiseLeft", "iterations": 1}),
-        )
-        .await
-        .expect(202);
+    let one = queue(
+        &app,
+        json!({"kind": "single", "primitive": "RaiseLeft", "iterations": 1}),
+    )
+    .await;
     assert_eq!(jobs_of(&one)[0]["primitives"], json!(["RaiseLeft"]));
-    app.post(
-        &uri,
+    queue(
+        &app,
         json!({"kind": "interpolation", "from": "RaiseLeft", "to": "RaiseRight", "iterations": 1}),
     )
-    .await
-    .expect(202);
+    .await;
     app.drain_jobs().await;
 
     let predict = format!("/v1/robots/{ROBOT}/predictions");
@@ -279,14 +266,11 @@ async fn simulations_that_cannot_run_are_refused() {
 async fn a_cancelled_job_stops_and_stores_nothing_more() {
     let app = TestApp::new().await;
     gentle_library(&app).await;
-    let uri = format!("/v1/robots/{ROBOT}/simulations");
-    let queued = app
-        .post(
-            &uri,
-            json!({"kind": "single", "primitive": "RaiseLeft", "iterations": 3}),
-        )
-        .await
-        .expect(202);
+    let queued = queue(
+        &app,
+        json!({"kind": "single", "primitive": "RaiseLeft", "iterations": 3}),
+    )
+    .await;
     let id = jobs_of(&queued)[0]["id"].clone();
     let cancelled = app.delete(&format!("/v1/jobs/{id}")).await.expect(200);
     assert_eq!(cancelled["status"], "cancelled");
@@ -298,13 +282,11 @@ async fn a_cancelled_job_stops_and_stores_nothing_more() {
     );
 
     // Cancelling while it runs: the worker stops at its next check.
-    let queued = app
-        .post(
-            &uri,
-            json!({"kind": "sequence", "sequence": ["RaiseLeft", "RaiseRight"], "iterations": 100}),
-        )
-        .await
-        .expect(202);
+    let queued = queue(
+        &app,
+        json!({"kind": "sequence", "sequence": ["RaiseLeft", "RaiseRight"], "iterations": 100}),
+    )
+    .await;
     let id = jobs_of(&queued)[0]["id"].clone();
     let workers = app.workers.clone();
     let running = tokio::spawn(async move { workers.run_next().await });
@@ -330,13 +312,11 @@ async fn a_cancelled_job_stops_and_stores_nothing_more() {
         completed,
         "one trial per counted iteration"
     );
-    let finished = app
-        .post(
-            &uri,
-            json!({"kind": "single", "primitive": "RaiseLeft", "iterations": 1}),
-        )
-        .await
-        .expect(202);
+    let finished = queue(
+        &app,
+        json!({"kind": "single", "primitive": "RaiseLeft", "iterations": 1}),
+    )
+    .await;
     app.drain_jobs().await;
     app.delete(&format!("/v1/jobs/{}", jobs_of(&finished)[0]["id"]))
         .await
@@ -349,21 +329,16 @@ async fn a_cancelled_job_stops_and_stores_nothing_more() {
 async fn queued_and_interrupted_jobs_survive_a_restart() {
     let app = TestApp::new().await;
     gentle_library(&app).await;
-    let uri = format!("/v1/robots/{ROBOT}/simulations");
-    let queued = app
-        .post(
-            &uri,
-            json!({"kind": "single", "primitive": "RaiseLeft", "iterations": 1}),
-        )
-        .await
-        .expect(202);
-    let interrupted = app
-        .post(
-            &uri,
-            json!({"kind": "single", "primitive": "RaiseRight", "iterations": 1}),
-        )
-        .await
-        .expect(202);
+    let queued = queue(
+        &app,
+        json!({"kind": "single", "primitive": "RaiseLeft", "iterations": 1}),
+    )
+    .await;
+    let interrupted = queue(
+        &app,
+        json!({"kind": "single", "primitive": "RaiseRight", "iterations": 1}),
+    )
+    .await;
     // A job a crash left running: claimed, never finished.
     let db = profeasm::storage::open(&app.db_path).await.unwrap();
     let claimed = profeasm::storage::jobs::claim_next(&mut db.acquire().await.unwrap())
