@@ -393,22 +393,16 @@ async fn lists_filter_and_records_can_be_deleted() {
         .await
         .problem(404);
     // Numbering continues from the highest iteration a key has; ids are never reused.
-    let b1 = app
-        .record(
+    let record_b = || {
+        app.record(
             "nao",
             json!({"kind": "single", "primitive": "B"}),
             &[0.0],
             &[0.0],
         )
-        .await;
-    let b2 = app
-        .record(
-            "nao",
-            json!({"kind": "single", "primitive": "B"}),
-            &[0.0],
-            &[0.0],
-        )
-        .await;
+    };
+    let b1 = record_b().await;
+    let b2 = record_b().await;
     assert_eq!(
         (b1["iteration"].clone(), b2["iteration"].clone()),
         (json!(2), json!(3))
@@ -416,14 +410,7 @@ async fn lists_filter_and_records_can_be_deleted() {
     app.delete(&format!("/v1/robots/nao/recordings/{}", b2["id"]))
         .await
         .expect(204);
-    let b3 = app
-        .record(
-            "nao",
-            json!({"kind": "single", "primitive": "B"}),
-            &[0.0],
-            &[0.0],
-        )
-        .await;
+    let b3 = record_b().await;
     assert_eq!(b3["iteration"], 3);
     assert!(
         b3["id"].as_i64() > b2["id"].as_i64(),
@@ -432,14 +419,7 @@ async fn lists_filter_and_records_can_be_deleted() {
     app.delete(&format!("/v1/robots/nao/recordings/{}", b1["id"]))
         .await
         .expect(204);
-    let b4 = app
-        .record(
-            "nao",
-            json!({"kind": "single", "primitive": "B"}),
-            &[0.0],
-            &[0.0],
-        )
-        .await;
+    let b4 = record_b().await;
     assert_eq!(
         b4["iteration"], 4,
         "a gap below the highest is not refilled"
