@@ -6,10 +6,10 @@
 //! - library: 20 primitives, 10,000 random sequences of 3–5 primitives, m = 1, every recording
 //!   2–4 s at 100 Hz.
 
-use profeasm::domain::RecordingKey;
 use profeasm::http::{AppState, ServiceConfig, router};
-use profeasm::prediction::Traces;
-use profeasm::profeasm::{Library, Params, Segment, feasibility, predict_batch};
+use profeasm_core::algorithms::{Library, Params, Segment, feasibility, predict_batch};
+use profeasm_core::batch::Traces;
+use profeasm_core::domain::RecordingKey;
 use serde_json::{Value, json};
 use std::io::{Read, Write};
 use std::net::{SocketAddr, TcpStream};
@@ -82,10 +82,10 @@ fn random_sequences(n: usize, count: usize, rng: &mut Lcg) -> Vec<Vec<usize>> {
 fn charades_sequences() -> Vec<Vec<usize>> {
     let labels = ["angry", "sad", "surprised"].map(String::from);
     let primitive_labels: Vec<Vec<String>> = (0..6).map(|p| vec![labels[p / 2].clone()]).collect();
-    profeasm::profeasm::generate_sequences(
+    profeasm_core::algorithms::generate_sequences(
         &labels,
         &primitive_labels,
-        profeasm::profeasm::LabelOrder::Any,
+        profeasm_core::algorithms::LabelOrder::Any,
         1000,
     )
     .unwrap()

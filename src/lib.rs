@@ -2,25 +2,16 @@
 //! sequence of motion primitives, from body angles recorded while executing each primitive
 //! and each interpolation between two (Tay, Chen & Veloso, 2014).
 //!
-//! Pure, synchronous modules: [`profeasm`] (the paper's Algorithms 2–5), [`prediction`]
-//! (Algorithm 1 over a robot's keyed recordings), [`sim`] (the NAO in rapier3d),
-//! [`evaluation`] and [`plot`] (scoring and figures), [`formats`] (Webots, Choregraphe and
-//! robot-log files), [`nao`] (the robot's joint table) and [`domain`] (the vocabulary).
-//! Around them the I/O layers: [`storage`] (SQLite), [`worker`] (the simulation job queue),
-//! [`http`] (the REST API), [`server`] (process, signals) and [`experiment`] (the paper's
-//! experiment from the command line).
+//! The pure work lives in the workspace's member crates: `profeasm_core` (vocabulary,
+//! Algorithms 1–5, scoring, figures), `profeasm_sim` (the NAO in rapier3d) and
+//! `profeasm_formats` (NAO users' files). This crate is the service around them
+//! (ARCHITECTURE.md): [`app`] (one function per use case), [`storage`] (SQLite), [`worker`]
+//! (the simulation job queue), [`http`] (the REST API) and [`server`] (process, signals,
+//! command line).
 
-pub mod domain;
-pub mod evaluation;
-pub mod experiment;
-pub mod formats;
+pub mod app;
 pub mod http;
-pub mod nao;
-pub mod plot;
-pub mod prediction;
-pub mod profeasm;
 pub mod server;
-pub mod sim;
 pub mod storage;
 pub mod worker;
 

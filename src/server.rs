@@ -1,5 +1,6 @@
 //! Process-level concerns: command line, logging, binding, and graceful shutdown.
 
+use crate::app;
 use crate::http::{self, AppState, ServiceConfig};
 use crate::storage;
 use clap::{Parser, Subcommand, ValueEnum};
@@ -64,8 +65,9 @@ pub fn experiment(which: Experiment) -> Result<(), Box<dyn std::error::Error>> {
             if iterations == 0 {
                 return Err("--iterations must be at least 1".into());
             }
-            let report =
-                crate::experiment::charades(&out, iterations, &|line| tracing::info!("{line}"))?;
+            let report = crate::app::experiment::charades(&out, iterations, &|line| {
+                tracing::info!("{line}")
+            })?;
             tracing::info!(out = %out.display(), seconds = report["seconds"].as_f64().unwrap_or(0.0), "wrote report.json and the figures");
             Ok(())
         }
@@ -123,9 +125,9 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
         ..ServiceConfig::default()
     };
     let state = AppState::new(db.clone(), config);
-    let workers = state.workers.clone();
+    let workers = state.app.workers().clone();
     let worker_tasks = workers
-        .start(args.simulation_workers.unwrap_or_else(http::cores))
+        .start(args.simulation_workers.unwrap_or_else(app::cores))
         .await?;
     let app = http::router(state);
     let listener = TcpListener::bind(args.addr).await?;

@@ -3,12 +3,12 @@
 //! transaction together with the job's progress, so a crash or restart loses no finished
 //! work and repeats none.
 
-use crate::domain::{JobKind, JobStatus, Keyframe, Name, RecordingKey, Source};
-use crate::sim::{self, Execution, RobotSetup, Settings, SimError, Trace, noise};
 use crate::storage::jobs::Job;
 use crate::storage::recordings::NewRecording;
 use crate::storage::robots::Robot;
 use crate::storage::{self, trials};
+use profeasm_core::domain::{JobKind, JobStatus, Keyframe, Name, RecordingKey, Source};
+use profeasm_sim::{Execution, RobotSetup, Settings, SimError, Trace, iteration_seed};
 use sqlx::SqlitePool;
 use std::collections::HashMap;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -230,7 +230,7 @@ impl Workers {
                     hold_s: 1.0,
                 },
             };
-            sim::simulate(&setup, &execution, seed, &inner.settings, &|| {
+            profeasm_sim::simulate(&setup, &execution, seed, &inner.settings, &|| {
                 flag.load(Ordering::Relaxed)
             })
         };
@@ -320,11 +320,4 @@ impl From<sqlx::Error> for Stop {
             Stop::Database(error)
         }
     }
-}
-
-/// The seed of one iteration: distinct per iteration, and the same on every rerun of it.
-pub fn iteration_seed(job_seed: i64, iteration: i64) -> u64 {
-    // splitmix64 of the pair, so neighbouring job seeds do not share iterations
-    let z = (job_seed as u64) ^ (iteration as u64).wrapping_mul(noise::GOLDEN_GAMMA);
-    noise::mix64(z) >> 1 // fits an i64 column
 }

@@ -1,47 +1,38 @@
-//! The HTTP layer: routing, authentication, error format, and thin handlers that validate
-//! input, call storage and the pure ProFeaSM core, and shape the answer.
+//! The HTTP layer: routing, and thin handlers (one module per resource under [`handlers`])
+//! that extract the request, call one use case of [`crate::app`], and shape its answer. What
+//! handlers share lives in [`helpers`]; handlers never import each other.
 
-mod auth;
-pub mod error;
-mod evaluations;
-mod extract;
-mod jobs;
-mod meta;
-mod plots;
-mod predictions;
-mod primitives;
-mod recordings;
-mod robots;
-mod simulations;
-mod telemetry;
-mod trials;
+pub mod handlers;
+pub mod helpers;
 
-use crate::storage::robots::Robot;
-use crate::storage::{self};
-use crate::worker::Workers;
+use crate::app::{self, App};
 use axum::Router;
-use axum::extract::DefaultBodyLimit;
+use axum::extract::{DefaultBodyLimit, FromRef};
 use axum::handler::Handler;
 use axum::http::Method;
 use axum::routing::{MethodFilter, on};
-use error::{ApiError, ApiResult};
-use sqlx::{SqliteConnection, SqlitePool};
+use handlers::{
+    evaluations, figures, jobs, meta, predictions, primitives, recordings, robots, simulations,
+    trials,
+};
+use helpers::telemetry::Metrics;
+use helpers::{auth, telemetry};
+use sqlx::SqlitePool;
 use std::sync::Arc;
-use tokio::sync::Semaphore;
 use tower_http::catch_panic::CatchPanicLayer;
 
-/// Settings of the HTTP service itself (where it listens and stores are the server's business).
+/// Settings of the HTTP service and of the use cases behind it.
 #[derive(Debug, Clone)]
 pub struct ServiceConfig {
     /// When set, every `/v1` request needs `Authorization: Bearer <token>`.
     pub token: Option<String>,
     /// Larger request bodies are refused with 413.
     pub max_body_bytes: usize,
-    /// How many CPU-heavy computations (prediction batches) run at once, off the async executor.
-    pub cpu_workers: usize,
-    pub simulation: crate::sim::Settings,
+    /// The use cases' own settings.
+    pub app: app::Config,
 }
 
+/// The largest request body by default: 16 MiB.
 pub const DEFAULT_MAX_BODY_BYTES: usize = 16 * 1024 * 1024;
 
 impl Default for ServiceConfig {
@@ -49,58 +40,42 @@ impl Default for ServiceConfig {
         ServiceConfig {
             token: None,
             max_body_bytes: DEFAULT_MAX_BODY_BYTES,
-            cpu_workers: cores(),
-            simulation: crate::sim::Settings::default(),
+            app: app::Config::default(),
         }
     }
 }
 
-pub(crate) fn cores() -> usize {
-    std::thread::available_parallelism().map_or(2, |n| n.get())
-}
-
+/// What the router shares with every handler; handlers extract the part they need
+/// ([`App`], the configuration or the metrics).
 #[derive(Clone)]
 pub struct AppState {
-    pub db: SqlitePool,
-    pub config: Arc<ServiceConfig>,
-    pub workers: Workers,
-    metrics: Arc<telemetry::Metrics>,
-    cpu: Arc<Semaphore>,
+    /// The use cases.
+    pub app: App,
+    config: Arc<ServiceConfig>,
+    metrics: Arc<Metrics>,
 }
 
 impl AppState {
-    /// The state of a service whose simulation workers the caller starts ([`Workers::start`]).
+    /// The state of a service whose simulation workers the caller starts
+    /// ([`crate::worker::Workers::start`] through [`App::workers`]).
     pub fn new(db: SqlitePool, config: ServiceConfig) -> Self {
-        let cpu = Arc::new(Semaphore::new(config.cpu_workers.max(1)));
-        let workers = Workers::new(db.clone(), config.simulation.clone());
         AppState {
-            db,
+            app: App::new(db, config.app.clone()),
             config: Arc::new(config),
-            workers,
             metrics: Arc::default(),
-            cpu,
         }
     }
+}
 
-    /// Runs CPU-bound work on the blocking pool, at most `cpu_workers` at a time, so the
-    /// executor keeps serving requests.
-    pub async fn run_cpu<T: Send + 'static>(
-        &self,
-        work: impl FnOnce() -> T + Send + 'static,
-    ) -> ApiResult<T> {
-        let permit = self
-            .cpu
-            .clone()
-            .acquire_owned()
-            .await
-            .map_err(ApiError::internal)?;
-        // The permit moves into the task: a client that hangs up does not free a slot while
-        // its computation still runs.
-        Ok(tokio::task::spawn_blocking(move || {
-            let _permit = permit;
-            work()
-        })
-        .await?)
+impl FromRef<AppState> for App {
+    fn from_ref(state: &AppState) -> Self {
+        state.app.clone()
+    }
+}
+
+impl FromRef<AppState> for Arc<Metrics> {
+    fn from_ref(state: &AppState) -> Self {
+        state.metrics.clone()
     }
 }
 
@@ -142,7 +117,7 @@ fn public_routes() -> Routes {
     Routes::new()
         .add(Method::GET, "/healthz", meta::healthz)
         .add(Method::GET, "/openapi.yaml", meta::openapi)
-        .add(Method::GET, "/metrics", telemetry::metrics)
+        .add(Method::GET, "/metrics", meta::metrics)
 }
 
 #[rustfmt::skip] // one route a line reads as the table it is
@@ -155,9 +130,9 @@ fn api_routes() -> Routes {
         .add(M::DELETE, "/v1/robots/{robot}", robots::delete)
         .add(M::POST,   "/v1/robots/{robot}/primitives", primitives::create)
         .add(M::GET,    "/v1/robots/{robot}/primitives", primitives::list)
-        .add(M::GET,    primitives::ROUTE, primitives::get)
-        .served_by_pattern_above(M::GET, primitives::MOTION_ROUTE)
-        .add(M::DELETE, primitives::ROUTE, primitives::delete)
+        .add(M::GET,    helpers::PRIMITIVE_ROUTE, primitives::get)
+        .served_by_pattern_above(M::GET, helpers::MOTION_ROUTE)
+        .add(M::DELETE, helpers::PRIMITIVE_ROUTE, primitives::delete)
         .add(M::POST,   "/v1/robots/{robot}/recordings", recordings::create)
         .add(M::GET,    "/v1/robots/{robot}/recordings", recordings::list)
         .add(M::GET,    "/v1/robots/{robot}/recordings/{id}", recordings::get)
@@ -174,8 +149,8 @@ fn api_routes() -> Routes {
         .add(M::POST,   "/v1/robots/{robot}/evaluations", evaluations::create)
         .add(M::GET,    "/v1/robots/{robot}/evaluations", evaluations::list)
         .add(M::GET,    "/v1/robots/{robot}/evaluations/{id}", evaluations::get)
-        .add(M::GET,    "/v1/robots/{robot}/evaluations/{id}/plot.svg", plots::evaluation)
-        .add(M::GET,    "/v1/robots/{robot}/predictions/plot.svg", plots::sequence)
+        .add(M::GET,    "/v1/robots/{robot}/evaluations/{id}/plot.svg", figures::evaluation)
+        .add(M::GET,    "/v1/robots/{robot}/predictions/plot.svg", figures::sequence)
 }
 
 /// Every (method, path template) the service routes.
@@ -183,11 +158,12 @@ pub fn route_table() -> Vec<(Method, &'static str)> {
     [public_routes().table, api_routes().table].concat()
 }
 
+/// The service's routes, with authentication, body limits, panics as 500s, and telemetry.
 pub fn router(state: AppState) -> Router {
     let api = api_routes()
         .router
         .route_layer(axum::middleware::from_fn_with_state(
-            state.clone(),
+            state.config.clone(),
             auth::require_token,
         ));
     Router::new()
@@ -198,15 +174,8 @@ pub fn router(state: AppState) -> Router {
         .layer(DefaultBodyLimit::max(state.config.max_body_bytes))
         .layer(CatchPanicLayer::custom(meta::panic_response))
         .layer(axum::middleware::from_fn_with_state(
-            state.clone(),
+            state.metrics.clone(),
             telemetry::observe,
         ))
         .with_state(state)
-}
-
-/// The robot a path names, or 404.
-async fn find_robot(conn: &mut SqliteConnection, name: &str) -> ApiResult<Robot> {
-    storage::robots::find(conn, name)
-        .await?
-        .ok_or_else(|| ApiError::not_found(format!("there is no robot named {name:?}")))
 }

@@ -2,7 +2,7 @@
 //! transaction while they run: claim, simulate, store each iteration in a short transaction.
 
 use super::{Page, enum_column, json_column};
-use crate::domain::{JobKind, JobStatus, Name};
+use profeasm_core::domain::{JobKind, JobStatus, Name};
 use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
 

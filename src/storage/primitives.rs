@@ -1,5 +1,5 @@
 use super::{Page, json_column, required_name_column};
-use crate::domain::{Keyframe, Name};
+use profeasm_core::domain::{Keyframe, Name};
 use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
 

@@ -1,5 +1,5 @@
 use super::{Page, decode_error, decode_samples, encode_samples, enum_column, name_column};
-use crate::domain::{RecordingKey, RecordingKind, Source};
+use profeasm_core::domain::{RecordingKey, RecordingKind, Source};
 use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
 
@@ -26,7 +26,7 @@ pub struct Recording {
 
 /// The samples of one recording, addressed by primitive row ids, for prediction.
 #[derive(Debug, Clone)]
-pub struct Trace {
+pub struct KeyedSamples {
     pub key: RecordingKey<i64>,
     pub angle_x: Vec<f64>,
     pub angle_y: Vec<f64>,
@@ -259,11 +259,11 @@ pub async fn counts(
 /// The samples of every recording of the given keys, iterations of a key in iteration order.
 /// The keys travel as one JSON parameter and the join walks the key index, so only the rows
 /// asked for are read, however large the robot's library is.
-pub async fn traces(
+pub async fn samples_of(
     conn: &mut SqliteConnection,
     robot_id: i64,
     keys: &[RecordingKey<i64>],
-) -> Result<Vec<Trace>, sqlx::Error> {
+) -> Result<Vec<KeyedSamples>, sqlx::Error> {
     let wanted: Vec<serde_json::Value> = keys
         .iter()
         .map(|key| {
@@ -293,7 +293,7 @@ pub async fn traces(
     .await?;
     rows.iter()
         .map(|row| {
-            Ok(Trace {
+            Ok(KeyedSamples {
                 key: key_from_columns(
                     &row.try_get::<String, _>("kind")?,
                     row.try_get("primitive_id")?,

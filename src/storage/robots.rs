@@ -1,5 +1,5 @@
 use super::{Page, enum_column, json_column, required_name_column};
-use crate::domain::{InterpolationProfile, Model, Name};
+use profeasm_core::domain::{InterpolationProfile, Model, Name};
 use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
 use std::collections::BTreeMap;

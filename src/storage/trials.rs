@@ -1,7 +1,7 @@
 //! Trials: the true outcome of executing a whole sequence, simulated or recorded on a robot.
 
 use super::{Page, decode_samples, encode_samples, enum_column, json_column};
-use crate::domain::{Name, Source};
+use profeasm_core::domain::{Name, Source};
 use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
 

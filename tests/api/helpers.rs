@@ -259,7 +259,7 @@ impl TestApp {
         // No workers are started: tests drain the job queue themselves.
         let state = AppState::new(db, config);
         TestApp {
-            workers: state.workers.clone(),
+            workers: state.app.workers().clone(),
             router: router(state),
             db_path: db_path.to_path_buf(),
             keep_db: false,

@@ -1,0 +1,441 @@
+//! Property tests against literal transcriptions of the paper's pseudocode.
+
+use super::*;
+use proptest::prelude::*;
+use proptest::sample::Index;
+
+/// A recorded library: `single[p]`, `start[p]`, `interp[from][to]`.
+#[derive(Debug, Clone)]
+struct TestLibrary {
+    single: Vec<Vec<f64>>,
+    start: Vec<Vec<f64>>,
+    interp: Vec<Vec<Vec<f64>>>,
+}
+
+impl Library for TestLibrary {
+    fn single(&self, primitive: usize) -> &[f64] {
+        &self.single[primitive]
+    }
+    fn start_single(&self, primitive: usize) -> &[f64] {
+        &self.start[primitive]
+    }
+    fn interpolation(&self, from: usize, to: usize) -> &[f64] {
+        &self.interp[from][to]
+    }
+}
+
+impl TestLibrary {
+    fn segments(&self, sequence: &[usize]) -> Vec<Segment<'_>> {
+        sequence
+            .windows(2)
+            .map(|w| Segment {
+                interpolation: &self.interp[w[0]][w[1]],
+                start_single: &self.start[w[1]],
+            })
+            .collect()
+    }
+}
+
+// ---- Algorithms 2–5 as the paper writes them: the transcription the integration tests use too ----
+
+#[path = "../../../../tests/common/reference.rs"]
+mod reference;
+
+fn reference_params(p: &Params) -> reference::ReferenceParams {
+    reference::ReferenceParams {
+        inertial_multiplier: p.inertial_multiplier,
+        fallen_threshold: p.fallen_threshold,
+        acc_threshold: p.acc_threshold,
+        step_multiplier_dec: p.step_multiplier_dec,
+    }
+}
+
+/// The paper's 1-based per-primitive inputs of Stitch (slots 0 and 1 unused).
+fn reference_inputs(s: &[usize], lib: &TestLibrary) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+    let mut interpolation = vec![Vec::new(), Vec::new()];
+    let mut start_single = vec![Vec::new(), Vec::new()];
+    for w in s.windows(2) {
+        interpolation.push(lib.interp[w[0]][w[1]].clone());
+        start_single.push(lib.start[w[1]].clone());
+    }
+    (interpolation, start_single)
+}
+
+fn reference_stitch(s: &[usize], lib: &TestLibrary) -> Vec<f64> {
+    let (interpolation, start_single) = reference_inputs(s, lib);
+    reference::stitch(&lib.single[s[0]], &interpolation, &start_single)
+}
+
+fn reference_feasibility(
+    s: &[usize],
+    lib: &TestLibrary,
+    params: &Params,
+) -> (Outcome, Trajectories) {
+    let single = &lib.single[s[0]];
+    let expected =
+        reference::feasibility(single, &reference_stitch(s, lib), &reference_params(params));
+    let peak = expected
+        .predict_traj
+        .iter()
+        .fold(0.0, |m: f64, x| m.max(x.abs()));
+    let outcome = Outcome {
+        falls: expected.has_fallen,
+        first_fall_index: expected.first_fall_index,
+        peak_abs_angle: peak,
+    };
+    (
+        outcome,
+        Trajectories {
+            predicted: expected.predict_traj,
+            stitched: expected.data,
+        },
+    )
+}
+
+// ---- comparison to 1e-9 (relative for large values; equal infinities match) ----
+
+fn close(x: f64, y: f64) -> bool {
+    x == y || (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1.0)
+}
+
+fn assert_same_outcome(actual: &Outcome, expected: &Outcome) {
+    assert_eq!(actual.falls, expected.falls, "{actual:?} vs {expected:?}");
+    assert_eq!(
+        actual.first_fall_index, expected.first_fall_index,
+        "{actual:?} vs {expected:?}"
+    );
+    assert!(
+        close(actual.peak_abs_angle, expected.peak_abs_angle),
+        "{actual:?} vs {expected:?}"
+    );
+}
+
+fn assert_same_trace(actual: &[f64], expected: &[f64]) {
+    assert_eq!(actual.len(), expected.len());
+    for (i, (&x, &y)) in actual.iter().zip(expected).enumerate() {
+        assert!(close(x, y), "sample {i}: {x} vs {y}");
+    }
+}
+
+fn assert_same_trajectories(actual: &Trajectories, expected: &Trajectories) {
+    assert_same_trace(&actual.predicted, &expected.predicted);
+    assert_same_trace(&actual.stitched, &expected.stitched);
+}
+
+// ---- strategies ----
+
+/// A body-angle trace: a random walk whose step size is drawn per trace, from almost
+/// still (predictions stay low) to jerky (stepMultiplier grows, predictions fall).
+fn trace(min_len: usize) -> impl Strategy<Value = Vec<f64>> {
+    (
+        -0.3f64..0.3,
+        prop_oneof![Just(0.002), Just(0.01), Just(0.05), Just(0.2)],
+        prop::collection::vec(-1.0f64..1.0, min_len.saturating_sub(1)..8),
+    )
+        .prop_map(move |(start, scale, steps)| {
+            let mut angle = start;
+            let mut out = Vec::with_capacity(steps.len() + 1);
+            if min_len > 0 || !steps.is_empty() {
+                out.push(angle);
+            }
+            for step in steps {
+                angle += step * scale;
+                out.push(angle);
+            }
+            out
+        })
+}
+
+fn library() -> impl Strategy<Value = TestLibrary> {
+    (1usize..=4).prop_flat_map(|n| {
+        (
+            prop::collection::vec(trace(1), n),
+            prop::collection::vec(trace(0), n),
+            prop::collection::vec(prop::collection::vec(trace(0), n), n),
+        )
+            .prop_map(|(single, start, interp)| TestLibrary {
+                single,
+                start,
+                interp,
+            })
+    })
+}
+
+fn params() -> impl Strategy<Value = Params> {
+    (0.0f64..120.0, 0.2f64..1.5, 0.0f64..0.02, 0.0f64..0.01).prop_map(|(im, ft, at, dec)| Params {
+        inertial_multiplier: im,
+        fallen_threshold: ft,
+        acc_threshold: at,
+        step_multiplier_dec: dec,
+    })
+}
+
+/// A sequence over `n` primitives, 1 to 6 long, with no primitive repeated back to back.
+fn sequence(n: usize) -> impl Strategy<Value = Vec<usize>> {
+    prop::collection::vec(0..n, 1..7).prop_map(|mut s| {
+        s.dedup();
+        s
+    })
+}
+
+fn case() -> impl Strategy<Value = (TestLibrary, Params, Vec<usize>)> {
+    (library(), params()).prop_flat_map(|(lib, p)| {
+        let n = lib.single.len();
+        (Just(lib), Just(p), sequence(n))
+    })
+}
+
+/// A batch of sequences with shared prefixes and duplicates, in random order.
+fn batch() -> impl Strategy<Value = (TestLibrary, Params, Vec<Vec<usize>>)> {
+    (library(), params()).prop_flat_map(|(lib, p)| {
+        let n = lib.single.len();
+        let sequences = prop::collection::vec((sequence(n), any::<Index>(), any::<bool>()), 1..6)
+            .prop_map(|picks| {
+                let mut all = Vec::new();
+                for (s, cut, twice) in picks {
+                    all.push(s[..=cut.index(s.len())].to_vec());
+                    if twice {
+                        all.push(s.clone());
+                    }
+                    all.push(s);
+                }
+                all
+            })
+            .prop_shuffle();
+        (Just(lib), Just(p), sequences)
+    })
+}
+
+proptest! {
+    #[test]
+    fn feasibility_matches_the_paper((lib, p, s) in case()) {
+        let (outcome, trajectories) = feasibility(&lib.single[s[0]], &lib.segments(&s), &p);
+        let (e_outcome, e_trajectories) = reference_feasibility(&s, &lib, &p);
+        assert_same_outcome(&outcome, &e_outcome);
+        assert_same_trajectories(&trajectories, &e_trajectories);
+        prop_assert_eq!(trajectories.predicted.len(), trajectories.stitched.len());
+    }
+
+    #[test]
+    fn stitch_matches_the_paper((lib, p, s) in case()) {
+        let stitched = stitch(&lib.single[s[0]], &lib.segments(&s));
+        assert_same_trace(&stitched, &reference_stitch(&s, &lib));
+        // and is exactly what feasibility reports
+        let (_, trajectories) = feasibility(&lib.single[s[0]], &lib.segments(&s), &p);
+        prop_assert_eq!(stitched, trajectories.stitched);
+    }
+
+    #[test]
+    fn batch_matches_the_paper((lib, p, sequences) in batch(), with_trajectories in any::<bool>()) {
+        let results = predict_batch(&lib, &sequences, &p, with_trajectories);
+        prop_assert_eq!(results.len(), sequences.len());
+        for (s, (outcome, trajectories)) in sequences.iter().zip(&results) {
+            let (e_outcome, e_trajectories) = reference_feasibility(s, &lib, &p);
+            assert_same_outcome(outcome, &e_outcome);
+            match trajectories {
+                Some(t) => assert_same_trajectories(t, &e_trajectories),
+                None => prop_assert!(!with_trajectories),
+            }
+        }
+    }
+
+    #[test]
+    fn batch_with_and_without_trajectories_agree((lib, p, sequences) in batch()) {
+        let with = predict_batch(&lib, &sequences, &p, true);
+        let without = predict_batch(&lib, &sequences, &p, false);
+        for ((o1, t1), (o2, t2)) in with.iter().zip(&without) {
+            prop_assert_eq!(o1, o2);
+            prop_assert!(t1.is_some() && t2.is_none());
+        }
+    }
+
+    #[test]
+    fn one_primitive_never_falls(
+        single in prop::collection::vec(-10.0f64..10.0, 1..20),
+        p in params(),
+    ) {
+        let (outcome, trajectories) = feasibility(&single, &[], &p);
+        prop_assert!(!outcome.falls);
+        prop_assert_eq!(outcome.first_fall_index, None);
+        let peak = single.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+        prop_assert_eq!(outcome.peak_abs_angle, peak);
+        prop_assert_eq!(&trajectories.predicted, &single);
+        prop_assert_eq!(&trajectories.stitched, &single);
+    }
+
+    #[test]
+    fn extensions_keep_prefix_and_fall((lib, p, s) in case(), cut in any::<Index>()) {
+        let prefix = &s[..=cut.index(s.len())];
+        let (short, short_t) = feasibility(&lib.single[s[0]], &lib.segments(prefix), &p);
+        let (long, long_t) = feasibility(&lib.single[s[0]], &lib.segments(&s), &p);
+        prop_assert_eq!(&long_t.predicted[..short_t.predicted.len()], &short_t.predicted[..]);
+        prop_assert_eq!(&long_t.stitched[..short_t.stitched.len()], &short_t.stitched[..]);
+        prop_assert!(long.peak_abs_angle >= short.peak_abs_angle);
+        if short.falls {
+            prop_assert!(long.falls);
+            prop_assert_eq!(long.first_fall_index, short.first_fall_index);
+        }
+    }
+}
+
+// ---- Algorithm 2 ----
+
+use reference::{process as reference_process, process_distances as reference_distances};
+
+fn slices(iterations: &[Vec<f64>]) -> Vec<&[f64]> {
+    iterations.iter().map(Vec::as_slice).collect()
+}
+
+fn iterations() -> impl Strategy<Value = Vec<Vec<f64>>> {
+    // few distinct values, so that ties and equal medians happen
+    let value = prop_oneof![(-4i32..4).prop_map(|x| f64::from(x) / 4.0), -1.0f64..1.0];
+    prop::collection::vec(prop::collection::vec(value, 0..8), 0..7)
+}
+
+proptest! {
+    #[test]
+    fn process_matches_definition(its in iterations()) {
+        let chosen = process(&slices(&its));
+        prop_assert_eq!(chosen, reference_process(&its));
+        prop_assert_eq!(chosen.is_some(), !its.is_empty());
+        if let Some(j) = chosen {
+            prop_assert!(j < its.len());
+        }
+    }
+
+    #[test]
+    fn process_of_one_iteration_is_it(it in prop::collection::vec(-1.0f64..1.0, 0..10)) {
+        prop_assert_eq!(process(&[&it]), Some(0));
+    }
+
+    #[test]
+    fn process_ignores_samples_beyond_the_common_prefix(its in iterations()) {
+        let shortest = its.iter().map(Vec::len).min().unwrap_or(0);
+        let truncated: Vec<Vec<f64>> = its.iter().map(|it| it[..shortest].to_vec()).collect();
+        prop_assert_eq!(process(&slices(&its)), process(&slices(&truncated)));
+    }
+
+    #[test]
+    fn process_is_invariant_to_sign_and_binary_scale(its in iterations()) {
+        // negation and scaling by 2 are exact and commute with median and |x − m|
+        let negated: Vec<Vec<f64>> = its.iter().map(|it| it.iter().map(|x| -x).collect()).collect();
+        let doubled: Vec<Vec<f64>> = its.iter().map(|it| it.iter().map(|x| x * 2.0).collect()).collect();
+        let chosen = process(&slices(&its));
+        prop_assert_eq!(process(&slices(&negated)), chosen);
+        prop_assert_eq!(process(&slices(&doubled)), chosen);
+    }
+
+    #[test]
+    fn process_picks_the_same_recording_in_any_order(
+        (its, order) in iterations().prop_flat_map(|its| {
+            let n = its.len();
+            (Just(its), Just((0..n).collect::<Vec<usize>>()).prop_shuffle())
+        })
+    ) {
+        // distances do not depend on the order of the iterations, so the chosen one is
+        // as close as before, and is the same recording when the minimum is unique
+        let shuffled: Vec<Vec<f64>> = order.iter().map(|&j| its[j].clone()).collect();
+        if let (Some(a), Some(b)) = (process(&slices(&its)), process(&slices(&shuffled))) {
+            let distances = reference_distances(&its);
+            prop_assert_eq!(distances[order[b]], distances[a]);
+            if distances.iter().filter(|&&d| d == distances[a]).count() == 1 {
+                prop_assert_eq!(order[b], a);
+            }
+        }
+    }
+}
+
+// ---- sequence generation against brute force ----
+
+fn lexicographic_permutations(n: usize) -> Vec<Vec<usize>> {
+    if n == 0 {
+        return vec![Vec::new()];
+    }
+    let mut out = Vec::new();
+    for first in 0..n {
+        for rest in lexicographic_permutations(n - 1) {
+            let mut p = vec![first];
+            p.extend(rest.into_iter().map(|x| if x >= first { x + 1 } else { x }));
+            out.push(p);
+        }
+    }
+    out
+}
+
+/// Every order × every choice of primitives, filtered by the adjacency rule.
+fn brute_force(
+    labels: &[String],
+    primitive_labels: &[Vec<String>],
+    order: LabelOrder,
+) -> (usize, Vec<Vec<usize>>) {
+    if labels.is_empty() {
+        return (0, Vec::new());
+    }
+    let orders = match order {
+        LabelOrder::Fixed => vec![(0..labels.len()).collect()],
+        LabelOrder::Any => lexicographic_permutations(labels.len()),
+    };
+    let share = |p: usize, q: usize| {
+        primitive_labels[p]
+            .iter()
+            .any(|l| primitive_labels[q].contains(l))
+    };
+    let mut pairs = Vec::new();
+    for permutation in orders {
+        let mut partial: Vec<Vec<usize>> = vec![Vec::new()];
+        for &j in &permutation {
+            let carriers: Vec<usize> = (0..primitive_labels.len())
+                .filter(|&p| primitive_labels[p].contains(&labels[j]))
+                .collect();
+            partial = partial
+                .into_iter()
+                .flat_map(|s| carriers.iter().map(move |&p| [s.clone(), vec![p]].concat()))
+                .collect();
+        }
+        pairs.extend(
+            partial
+                .into_iter()
+                .filter(|s| s.windows(2).all(|w| !share(w[0], w[1]))),
+        );
+    }
+    let count = pairs.len();
+    let mut distinct: Vec<Vec<usize>> = Vec::new();
+    for s in pairs {
+        if !distinct.contains(&s) {
+            distinct.push(s);
+        }
+    }
+    (count, distinct)
+}
+
+fn label_problem() -> impl Strategy<Value = (Vec<String>, Vec<Vec<String>>, LabelOrder)> {
+    let alphabet = ["a", "b", "c", "d", "e"];
+    let label = prop::sample::select(alphabet.to_vec()).prop_map(str::to_owned);
+    (
+        prop::sample::subsequence(alphabet.to_vec(), 0..=4).prop_shuffle(),
+        prop::collection::vec(prop::collection::vec(label, 0..3), 0..7),
+        prop_oneof![Just(LabelOrder::Fixed), Just(LabelOrder::Any)],
+    )
+        .prop_map(|(labels, primitives, order)| {
+            (
+                labels.into_iter().map(str::to_owned).collect(),
+                primitives,
+                order,
+            )
+        })
+}
+
+proptest! {
+    #[test]
+    fn generation_matches_brute_force((labels, primitives, order) in label_problem()) {
+        let (count, expected) = brute_force(&labels, &primitives, order);
+        prop_assert_eq!(count_sequences(&labels, &primitives, order), Ok(count as u128));
+        prop_assert_eq!(generate_sequences(&labels, &primitives, order, count), Ok(expected));
+        if count > 0 {
+            prop_assert_eq!(
+                generate_sequences(&labels, &primitives, order, count - 1),
+                Err(GenerateError::TooMany { count: count as u128, limit: count - 1 })
+            );
+        }
+    }
+}

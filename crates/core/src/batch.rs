@@ -1,0 +1,314 @@
+//! ProFeaSM over a robot's recordings (Algorithm 1): which recordings a batch needs, Process
+//! per recording key and axis, Feasibility per axis, and the axes combined. Pure: the HTTP
+//! layer loads the recordings and shapes the answer.
+
+use crate::algorithms::{self, Library, Params, Trajectories};
+use crate::domain::{Axis, RecordingKey};
+use std::collections::HashMap;
+
+/// The recordings a sequence needs: single of its first primitive, then per later primitive
+/// the interpolation into it and its start_single (Algorithm 4).
+pub fn needed_keys(sequence: &[usize]) -> impl Iterator<Item = RecordingKey<usize>> + '_ {
+    let first = sequence
+        .first()
+        .map(|&p| RecordingKey::Single { primitive: p });
+    let rest = sequence.windows(2).flat_map(|pair| {
+        [
+            RecordingKey::Interpolation {
+                from: pair[0],
+                to: pair[1],
+            },
+            RecordingKey::StartSingle { primitive: pair[1] },
+        ]
+    });
+    first.into_iter().chain(rest)
+}
+
+/// One trace per recording key, addressed by primitive index: what Feasibility reads.
+#[derive(Debug, Default)]
+pub struct Traces(pub HashMap<RecordingKey<usize>, Vec<f64>>);
+
+impl Library for Traces {
+    fn single(&self, primitive: usize) -> &[f64] {
+        &self.0[&RecordingKey::Single { primitive }]
+    }
+    fn start_single(&self, primitive: usize) -> &[f64] {
+        &self.0[&RecordingKey::StartSingle { primitive }]
+    }
+    fn interpolation(&self, from: usize, to: usize) -> &[f64] {
+        &self.0[&RecordingKey::Interpolation { from, to }]
+    }
+}
+
+/// Every iteration of every key, both axes, in iteration order.
+#[derive(Debug, Default)]
+pub struct Iterations {
+    x: HashMap<RecordingKey<usize>, Vec<Vec<f64>>>,
+    y: HashMap<RecordingKey<usize>, Vec<Vec<f64>>>,
+}
+
+impl Iterations {
+    pub fn push(&mut self, key: RecordingKey<usize>, angle_x: Vec<f64>, angle_y: Vec<f64>) {
+        self.x.entry(key).or_default().push(angle_x);
+        self.y.entry(key).or_default().push(angle_y);
+    }
+
+    pub fn contains(&self, key: &RecordingKey<usize>) -> bool {
+        self.y.contains_key(key)
+    }
+
+    /// An upper bound of the length of the sequence's stitched trajectory (the longest
+    /// iteration of every key it needs): what predicting it costs, per axis.
+    pub fn stitched_length_bound(&self, sequence: &[usize]) -> u64 {
+        needed_keys(sequence)
+            .enumerate()
+            .map(|(i, key)| {
+                let longest = self
+                    .y
+                    .get(&key)
+                    .map_or(0, |runs| runs.iter().map(Vec::len).max().unwrap_or(0));
+                // Stitch keeps single_{P1} whole and appends the deltas of the rest.
+                if i == 0 {
+                    longest
+                } else {
+                    longest.saturating_sub(1)
+                }
+            })
+            .sum::<usize>() as u64
+    }
+
+    /// Process (Algorithm 2) of every key, for the axes `axis` watches. It depends on the
+    /// recordings alone, so a sweep over parameters, or a prediction and its figure, does it
+    /// once.
+    pub fn processed(&self, axis: Axis) -> Processed {
+        Processed {
+            x: matches!(axis, Axis::X | Axis::Both).then(|| Iterations::process(&self.x)),
+            y: matches!(axis, Axis::Y | Axis::Both).then(|| Iterations::process(&self.y)),
+        }
+    }
+
+    /// Process (Algorithm 2) of each key's iterations of one axis.
+    fn process(iterations: &HashMap<RecordingKey<usize>, Vec<Vec<f64>>>) -> Traces {
+        Traces(
+            iterations
+                .iter()
+                .map(|(key, runs)| {
+                    let slices: Vec<&[f64]> = runs.iter().map(Vec::as_slice).collect();
+                    let chosen =
+                        algorithms::process(&slices).expect("a stored key has an iteration");
+                    (*key, runs[chosen].clone())
+                })
+                .collect(),
+        )
+    }
+}
+
+/// The trace Process chose for every key, per watched axis.
+#[derive(Debug)]
+pub struct Processed {
+    x: Option<Traces>,
+    y: Option<Traces>,
+}
+
+impl Processed {
+    /// Where each part of the sequence's stitched angle-Y trajectory starts, as a sample index
+    /// and a label: single P1 at 0, then per later primitive its interpolation and its
+    /// start_single part (what Fig. 2 marks). Angle Y must be watched.
+    pub fn part_starts(
+        &self,
+        sequence: &[usize],
+        name: impl Fn(usize) -> String,
+    ) -> Vec<(usize, String)> {
+        let traces = self.y.as_ref().expect("angle Y was processed");
+        let mut starts = vec![(0, name(sequence[0]))];
+        let mut next = traces.single(sequence[0]).len();
+        for pair in sequence.windows(2) {
+            starts.push((next, format!("{}-{}", name(pair[0]), name(pair[1]))));
+            next += traces
+                .interpolation(pair[0], pair[1])
+                .len()
+                .saturating_sub(1);
+            starts.push((next, name(pair[1])));
+            next += traces.start_single(pair[1]).len().saturating_sub(1);
+        }
+        starts
+    }
+
+    /// ProFeaSM for a batch over the processed axes: every key the sequences need must have
+    /// been processed.
+    pub fn predict(
+        &self,
+        sequences: &[Vec<usize>],
+        params: &Params,
+        with_trajectories: bool,
+    ) -> Vec<SequencePrediction> {
+        let run = |traces: &Traces| {
+            algorithms::predict_batch(traces, sequences, params, with_trajectories)
+        };
+        let x = self.x.as_ref().map(run);
+        let y = self.y.as_ref().map(run);
+        merge_axes(sequences.len(), x, y)
+    }
+}
+
+/// The prediction of one sequence, both axes merged.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SequencePrediction {
+    /// The first predicted sample past the threshold on any watched axis, and that axis.
+    pub first_fall: Option<(usize, Axis)>,
+    /// Largest |angle| of the predicted trajectories of the watched axes (infinite when
+    /// exp(stepMultiplier) overflowed: such a sequence falls).
+    pub peak_abs_angle: f64,
+    /// The watched axis' trajectories; with both axes, angle Y's.
+    pub trajectories: Option<Trajectories>,
+    /// With both axes, angle X's trajectories.
+    pub trajectories_x: Option<Trajectories>,
+}
+
+/// ProFeaSM for a batch: every key the sequences need must be in `iterations`.
+pub fn predict(
+    iterations: &Iterations,
+    sequences: &[Vec<usize>],
+    params: &Params,
+    axis: Axis,
+    with_trajectories: bool,
+) -> Vec<SequencePrediction> {
+    iterations
+        .processed(axis)
+        .predict(sequences, params, with_trajectories)
+}
+
+/// One prediction per sequence from the per-axis results: the first fall on any axis, the
+/// larger peak, and the trajectories (angle Y's first).
+fn merge_axes(
+    count: usize,
+    x: Option<Vec<(algorithms::Outcome, Option<Trajectories>)>>,
+    y: Option<Vec<(algorithms::Outcome, Option<Trajectories>)>>,
+) -> Vec<SequencePrediction> {
+    let both = x.is_some() && y.is_some();
+    let mut x = x.map(Vec::into_iter);
+    let mut y = y.map(Vec::into_iter);
+    let next = |axis: &mut Option<std::vec::IntoIter<_>>| {
+        axis.as_mut()
+            .map(|it| it.next().expect("one result per sequence"))
+    };
+    (0..count)
+        .map(|_| {
+            let (x, y) = (next(&mut x), next(&mut y));
+            let watched = [(Axis::X, x.as_ref()), (Axis::Y, y.as_ref())];
+            let first_fall = watched
+                .iter()
+                .filter_map(|&(axis, result)| Some((result?.0.first_fall_index?, axis)))
+                .min_by_key(|&(index, _)| index);
+            let peak_abs_angle = watched
+                .iter()
+                .filter_map(|&(_, result)| result.map(|(outcome, _)| outcome.peak_abs_angle))
+                .fold(0.0, f64::max);
+            let (trajectories, trajectories_x) = match (x, y) {
+                (x, Some(y)) => (y.1, if both { x.and_then(|x| x.1) } else { None }),
+                (Some(x), None) => (x.1, None),
+                (None, None) => unreachable!("at least one axis is watched"),
+            };
+            SequencePrediction {
+                first_fall,
+                peak_abs_angle,
+                trajectories,
+                trajectories_x,
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn iterations() -> Iterations {
+        let mut iterations = Iterations::default();
+        iterations.push(
+            RecordingKey::Single { primitive: 0 },
+            vec![0.0, 0.0],
+            vec![0.0, 0.0],
+        );
+        // X swings hard and falls; Y barely moves.
+        iterations.push(
+            RecordingKey::Interpolation { from: 0, to: 1 },
+            vec![0.0, 0.5, 1.5],
+            vec![0.0, 0.01, 0.02],
+        );
+        iterations.push(
+            RecordingKey::StartSingle { primitive: 1 },
+            vec![0.0, 0.1],
+            vec![0.0, 0.01],
+        );
+        iterations
+    }
+
+    #[test]
+    fn needed_keys_follow_stitch() {
+        let keys: Vec<_> = needed_keys(&[2, 0, 1]).collect();
+        assert_eq!(
+            keys,
+            [
+                RecordingKey::Single { primitive: 2 },
+                RecordingKey::Interpolation { from: 2, to: 0 },
+                RecordingKey::StartSingle { primitive: 0 },
+                RecordingKey::Interpolation { from: 0, to: 1 },
+                RecordingKey::StartSingle { primitive: 1 },
+            ]
+        );
+    }
+
+    #[test]
+    fn both_axes_fall_when_either_falls_and_keep_y_trajectories_first() {
+        let params = Params::default();
+        let sequences = [vec![0, 1]];
+        let y = predict(&iterations(), &sequences, &params, Axis::Y, true);
+        let x = predict(&iterations(), &sequences, &params, Axis::X, true);
+        let both = predict(&iterations(), &sequences, &params, Axis::Both, true);
+        assert_eq!(y[0].first_fall, None);
+        assert_eq!(x[0].first_fall.map(|(_, axis)| axis), Some(Axis::X));
+        assert_eq!(both[0].first_fall, x[0].first_fall);
+        assert_eq!(
+            both[0].peak_abs_angle,
+            x[0].peak_abs_angle.max(y[0].peak_abs_angle)
+        );
+        assert_eq!(both[0].trajectories, y[0].trajectories);
+        assert_eq!(both[0].trajectories_x, x[0].trajectories);
+        assert_eq!(y[0].trajectories_x, None);
+    }
+
+    #[test]
+    fn the_length_bound_counts_what_stitch_appends() {
+        // single 2 + (interpolation 3 − 1) + (start_single 2 − 1)
+        assert_eq!(iterations().stitched_length_bound(&[0, 1]), 5);
+        assert_eq!(iterations().stitched_length_bound(&[0]), 2);
+    }
+
+    #[test]
+    fn parts_start_where_stitch_appends_them() {
+        let starts = iterations()
+            .processed(Axis::Y)
+            .part_starts(&[0, 1], |p| ["A", "B"][p].to_string());
+        // single 2 samples; the interpolation adds 2, start_single 1
+        assert_eq!(
+            starts,
+            [
+                (0, "A".to_string()),
+                (2, "A-B".to_string()),
+                (4, "B".to_string())
+            ]
+        );
+    }
+
+    #[test]
+    fn process_picks_the_median_iteration_per_axis() {
+        let mut iterations = Iterations::default();
+        let key = RecordingKey::Single { primitive: 0 };
+        for (x, y) in [(0.0, 3.0), (1.0, 2.0), (2.0, 1.0)] {
+            iterations.push(key, vec![x], vec![y]);
+        }
+        assert_eq!(Iterations::process(&iterations.x).0[&key], vec![1.0]);
+        assert_eq!(Iterations::process(&iterations.y).0[&key], vec![2.0]);
+    }
+}

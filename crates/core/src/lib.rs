@@ -1,0 +1,18 @@
+//! ProFeaSM's pure core (Tay, Chen & Veloso 2014): everything the service computes that
+//! needs no I/O, so it is tested directly and reused by the simulator, the file formats and
+//! the service alike.
+//!
+//! - [`domain`]: the vocabulary (names, recording keys, keyframes, the stored enums).
+//! - [`nao`]: the NAO's joint table.
+//! - [`algorithms`]: the paper's Algorithms 2–5 and sequence generation.
+//! - [`batch`]: Algorithm 1 over a robot's keyed recordings, for a batch of sequences.
+//! - [`scoring`]: precision and recall of predictions against trials (Fig. 3).
+//! - [`figures`]: the paper's Fig. 2 and Fig. 3 as SVG.
+#![warn(missing_docs)]
+
+pub mod algorithms;
+pub mod batch;
+pub mod domain;
+pub mod figures;
+pub mod nao;
+pub mod scoring;

@@ -1,0 +1,407 @@
+//! The NAO as a rapier3d world: a floating multibody rooted at the torso on a flat floor, with
+//! position servos, and the inertial unit's body angles.
+
+use super::model::{self, LinkSpec, SERVOS, SOLE_BELOW_ANKLE, Shape, TORSO_LINK};
+use super::motion::{JointAngles, joint_index};
+use super::{Settings, SimError};
+use profeasm_core::domain::Model;
+use profeasm_core::nao::{self, COUPLED_HIP_YAW_PITCH};
+use rapier3d::glamx::{Mat3, Quat, Vec3};
+use rapier3d::prelude::*;
+
+/// Servo gains (ForceBased PD: τ = kp·(q* − q) + kd·(q̇* − q̇), capped at the joint's torque
+/// limit). NAO's motor-board gains are not published (facts §12); these are ours, chosen so the
+/// legs hold StandInit within a few milliradians and the arms track 0.7 × their maximum speed
+/// with little lag. The probe in RAPIER_NOTES §4 stood with kp 30–10 000 and kd 0.5–50.
+pub(crate) const LEG_GAINS: (f64, f64) = (100.0, 2.0);
+/// Head and arm joints move light links; lower gains keep them well damped.
+pub(crate) const ARM_GAINS: (f64, f64) = (40.0, 0.6);
+/// Viscous damping on every joint (N·m·s/rad): rapier's default for multibody joints, kept
+/// explicit. The free root joint gets none, so the falling robot meets no air drag.
+const JOINT_DAMPING: f32 = 0.1;
+/// Reflected rotor inertia (armature, kg·m²) of the leg motors (motor type 1, reductions 201.3
+/// and 130.85) and of the head and arm motors (type 3, 150.27 and 173.22), added to each
+/// joint's generalized inertia. NAO's rotor inertias are not published (facts §12 lists no
+/// motor inertia); these are our estimates of J_rotor·N² for ~2–5·10⁻⁷ kg·m² rotors, well below
+/// the 0.045 a public MuJoCo NAO V6 model uses (facts §8). Besides being physical they make the
+/// light links less sensitive to the step size.
+pub(crate) const LEG_ARMATURE: f32 = 0.02;
+pub(crate) const ARM_ARMATURE: f32 = 0.005;
+/// Natural frequency (Hz) of the floor contacts. rapier's default, 60 Hz, let a toe sink 6 mm
+/// into the floor when the robot rocks onto it; 200 Hz keeps it under 2 mm.
+const STATIC_CONTACT_HZ: f32 = 200.0;
+/// Friction coefficient of the floor and of every robot collider before perturbation, between
+/// the 0.5 of the ROS Gazebo model (facts §8) and the 1.0 of the rapier probe (RAPIER_NOTES §4).
+pub(crate) const FRICTION: f64 = 0.8;
+
+/// One simulated joint with its servo.
+#[derive(Debug, Clone, Copy)]
+struct Actuator {
+    /// Index in [`nao::JOINTS`] of the commanded value it follows.
+    command: usize,
+    /// Multibody link id of the body it moves.
+    link: usize,
+    /// The servo's kp and kd.
+    gains: (f32, f32),
+}
+
+pub(crate) struct World {
+    pub world: PhysicsWorld,
+    pub torso: RigidBodyHandle,
+    pub feet: [RigidBodyHandle; 2],
+    /// Any joint handle of the robot, to reach its multibody.
+    handle: MultibodyJointHandle,
+    actuators: Vec<Actuator>,
+    foot_corners: [[Vec3; 4]; 2],
+}
+
+/// Per-run changes to the nominal robot (see [`super::Perturbation`]).
+#[derive(Debug, Clone)]
+pub(crate) struct Variation {
+    /// Factor on kp and kd of each commanded joint, by [`nao::JOINTS`] index.
+    pub gain_scale: JointAngles,
+    /// Factor on the friction coefficient.
+    pub friction_scale: f64,
+}
+
+fn v3(v: [f64; 3]) -> Vec3 {
+    Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32)
+}
+
+fn is_leg(name: &str) -> bool {
+    ["Hip", "Knee", "Ankle"].iter().any(|p| name.contains(p))
+}
+
+fn collider(shape: &Shape) -> ColliderBuilder {
+    match *shape {
+        Shape::Cuboid { half, center } => {
+            ColliderBuilder::cuboid(half[0] as f32, half[1] as f32, half[2] as f32)
+                .translation(v3(center))
+        }
+        Shape::Capsule { a, b, radius } => {
+            ColliderBuilder::capsule_from_endpoints(v3(a), v3(b), radius as f32)
+        }
+        Shape::Ball { center, radius } => {
+            ColliderBuilder::ball(radius as f32).translation(v3(center))
+        }
+    }
+}
+
+fn inertia_matrix(i: [f64; 6]) -> Mat3 {
+    let [ixx, iyy, izz, ixy, ixz, iyz] = i.map(|v| v as f32);
+    Mat3::from_cols(
+        Vec3::new(ixx, ixy, ixz),
+        Vec3::new(ixy, iyy, iyz),
+        Vec3::new(ixz, iyz, izz),
+    )
+}
+
+impl World {
+    pub(crate) fn new(
+        model: Model,
+        settings: &Settings,
+        variation: &Variation,
+    ) -> Result<World, SimError> {
+        let links = model::links(model).ok_or(SimError::UnsupportedModel(model))?;
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vec3::new(0.0, 0.0, -9.81);
+        let p = &mut world.integration_parameters;
+        p.dt = (1.0 / settings.step_hz) as f32;
+        p.num_solver_iterations = settings.solver_iterations.max(1);
+        p.friction_in_bias_pass = true;
+        p.static_contact_softness.natural_frequency = STATIC_CONTACT_HZ;
+
+        let mu = (FRICTION * variation.friction_scale) as f32;
+        let robot_groups =
+            InteractionGroups::new(Group::GROUP_1, Group::GROUP_2, InteractionTestMode::And);
+        let floor_groups =
+            InteractionGroups::new(Group::GROUP_2, Group::GROUP_1, InteractionTestMode::And);
+        let floor = world.insert_body(RigidBodyBuilder::fixed());
+        world.insert_collider(
+            ColliderBuilder::new(SharedShape::halfspace(Vec3::Z))
+                .friction(mu)
+                .collision_groups(floor_groups),
+            Some(floor),
+        );
+
+        // Bodies at their q = 0 places: every link frame is parallel to the torso's.
+        let mut origins: Vec<Vec3> = Vec::with_capacity(links.len());
+        let mut bodies = Vec::with_capacity(links.len());
+        for link in &links {
+            let at = link.parent.map_or(Vec3::ZERO, |p| origins[p]) + v3(link.origin);
+            origins.push(at);
+            let mprops = MassProperties::with_inertia_matrix(
+                v3(link.inertial.com),
+                link.inertial.mass as f32,
+                inertia_matrix(link.inertial.inertia),
+            );
+            let body = world.insert_body(
+                RigidBodyBuilder::dynamic()
+                    .translation(at)
+                    .can_sleep(false)
+                    .additional_mass_properties(mprops),
+            );
+            for shape in link.shapes {
+                world.insert_collider(
+                    collider(shape)
+                        .density(0.0)
+                        .friction(mu)
+                        .restitution(0.0)
+                        .collision_groups(robot_groups),
+                    Some(body),
+                );
+            }
+            bodies.push(body);
+        }
+
+        let mut handles = Vec::with_capacity(links.len());
+        for (i, link) in links.iter().enumerate().skip(1) {
+            let parent = bodies[link.parent.expect("only the torso has no parent")];
+            let joint = Self::joint(model, link, variation)?;
+            let handle = world
+                .multibody_joints
+                .insert(parent, bodies[i], joint, true)
+                .ok_or_else(|| SimError::Model(format!("cannot attach {}", link.name)))?;
+            handles.push((i, handle));
+        }
+        let handle = handles[0].1;
+
+        let mut actuators = Vec::new();
+        for &(i, h) in &handles {
+            let link = &links[i];
+            let command = joint_index(model, link.joint)
+                .ok_or_else(|| SimError::Model(format!("no joint {}", link.joint)))?;
+            let (_, link_id) = world.multibody_joints.get(h).expect("inserted");
+            actuators.push(Actuator {
+                command,
+                link: link_id,
+                gains: gains(link.joint, variation.gain_scale[command]),
+            });
+        }
+
+        let (mb, _) = world.multibody_joints.get_mut(handle).expect("inserted");
+        mb.set_self_contacts_enabled(false);
+        // The free root's 6 DoFs come first; only the joints get damping.
+        let damping = mb.damping_mut();
+        for k in 0..damping.len() {
+            damping[k] = if k < 6 { 0.0 } else { JOINT_DAMPING };
+        }
+        // Reflected rotor inertia (the shared HipYawPitch motor's split over its two joints).
+        let rotors: Vec<(usize, f32)> = actuators
+            .iter()
+            .map(|a| {
+                let dof = mb.link(a.link).expect("link").assembly_id();
+                let leg = is_leg(nao::JOINTS[a.command].name);
+                let armature = if leg { LEG_ARMATURE } else { ARM_ARMATURE };
+                (dof, armature * share(nao::JOINTS[a.command].name) as f32)
+            })
+            .collect();
+        let armature = mb.armature_mut();
+        for (dof, value) in rotors {
+            armature[dof] = value;
+        }
+        let coupled: Vec<usize> = [COUPLED_HIP_YAW_PITCH.0, COUPLED_HIP_YAW_PITCH.1]
+            .iter()
+            .map(|name| {
+                let command = joint_index(model, name).expect("both models have HipYawPitch");
+                actuators
+                    .iter()
+                    .find(|a| a.command == command)
+                    .expect("HipYawPitch is simulated")
+                    .link
+            })
+            .collect();
+        // q(RHipYawPitch) = q(LHipYawPitch): one motor drives both (facts §2).
+        mb.add_dof_coupling(MultibodyDofCoupling {
+            link1: coupled[0],
+            dof1: 0,
+            axis1: 3,
+            link2: coupled[1],
+            dof2: 0,
+            axis2: 3,
+            coeff: 1.0,
+            offset: 0.0,
+        });
+
+        let foot_box = |name: &str| -> Result<[Vec3; 4], SimError> {
+            let link = links
+                .iter()
+                .find(|l| l.name == name)
+                .ok_or_else(|| SimError::Model(format!("no link {name}")))?;
+            match link.shapes.first() {
+                Some(Shape::Cuboid { half, center }) => {
+                    let (c, h) = (v3(*center), v3(*half));
+                    Ok([(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0)]
+                        .map(|(sx, sy)| c + Vec3::new(sx * h.x, sy * h.y, -h.z)))
+                }
+                _ => Err(SimError::Model(format!("{name} has no sole box"))),
+            }
+        };
+        let foot_corners = [foot_box("l_ankle")?, foot_box("r_ankle")?];
+        let foot_body =
+            |name: &str| bodies[links.iter().position(|l| l.name == name).expect("foot")];
+        debug_assert!(
+            foot_corners[0]
+                .iter()
+                .all(|c| { (c.z + SOLE_BELOW_ANKLE as f32).abs() < 1e-6 })
+        );
+        Ok(World {
+            torso: bodies[TORSO_LINK],
+            feet: [foot_body("l_ankle"), foot_body("r_ankle")],
+            world,
+            handle,
+            actuators,
+            foot_corners,
+        })
+    }
+
+    fn joint(
+        model: Model,
+        link: &LinkSpec,
+        variation: &Variation,
+    ) -> Result<GenericJoint, SimError> {
+        let limits = nao::find_joint(model, link.joint)
+            .ok_or_else(|| SimError::Model(format!("no joint {}", link.joint)))?;
+        let command = joint_index(model, link.joint).expect("found above");
+        let (kp, kd) = gains(link.joint, variation.gain_scale[command]);
+        let effort = SERVOS[command].effort * share(link.joint);
+        // The physics enforces the position limits too (targets are clamped to them anyway).
+        let builder = RevoluteJointBuilder::new(v3(link.axis).normalize())
+            .local_anchor1(v3(link.origin))
+            .local_anchor2(Vec3::ZERO)
+            .contacts_enabled(false)
+            .limits([limits.lower as f32, limits.upper as f32])
+            .motor_model(MotorModel::ForceBased)
+            .motor(0.0, 0.0, kp, kd)
+            .motor_max_force(effort as f32);
+        Ok(builder.build().into())
+    }
+
+    /// Puts the robot in `pose` at rest, the lower foot's sole flat on the floor and facing +X.
+    pub(crate) fn place(&mut self, pose: &JointAngles) {
+        let world = &mut self.world;
+        let (mb, _) = world.multibody_joints.get_mut(self.handle).expect("robot");
+        for a in &self.actuators {
+            let joint = &mut mb.link_mut(a.link).expect("link").joint;
+            let now = joint.coords()[3];
+            joint.apply_displacement(&[pose[a.command] as f32 - now]);
+        }
+        mb.generalized_velocity_mut().fill(0.0);
+        world.bodies[self.torso].set_position(Pose3::IDENTITY, true);
+        mb.forward_kinematics(&world.bodies, true);
+        mb.update_rigid_bodies(&mut world.bodies, false);
+
+        // Try each foot as the support: rotate the robot so that sole is flat, and keep the
+        // choice that leaves the other foot highest above the floor.
+        let feet: Vec<Pose3> = self
+            .feet
+            .iter()
+            .map(|f| *world.bodies[*f].position())
+            .collect();
+        let corners_z = |root: &Pose3| -> [f32; 2] {
+            let mut low = [f32::MAX; 2];
+            for (k, foot) in feet.iter().enumerate() {
+                for c in &self.foot_corners[k] {
+                    low[k] = low[k].min((*root * *foot * *c).z);
+                }
+            }
+            low
+        };
+        let mut best: Option<(f32, Pose3)> = None;
+        for (k, foot) in feet.iter().enumerate() {
+            let root = Pose3::from_rotation(foot.rotation.inverse());
+            let low = corners_z(&root);
+            let clearance = low[1 - k] - low[k];
+            if best.as_ref().is_none_or(|(c, _)| clearance > *c + 1e-6) {
+                let lift = -low[0].min(low[1]);
+                best = Some((clearance, Pose3::from_translation(Vec3::Z * lift) * root));
+            }
+        }
+        let root = best.expect("two feet").1;
+        let (mb, _) = world.multibody_joints.get_mut(self.handle).expect("robot");
+        world.bodies[self.torso].set_position(root, true);
+        mb.forward_kinematics(&world.bodies, true);
+        mb.update_rigid_bodies(&mut world.bodies, false);
+        for (_, body) in world.bodies.iter_mut() {
+            body.set_linvel(Vec3::ZERO, true);
+            body.set_angvel(Vec3::ZERO, true);
+        }
+    }
+
+    /// Sets every servo's target angle and velocity.
+    pub(crate) fn command(&mut self, pos: &JointAngles, vel: &JointAngles) {
+        let (mb, _) = self
+            .world
+            .multibody_joints
+            .get_mut(self.handle)
+            .expect("robot");
+        for a in &self.actuators {
+            let (kp, kd) = a.gains;
+            mb.link_mut(a.link).expect("link").joint.data.set_motor(
+                JointAxis::AngX,
+                pos[a.command] as f32,
+                vel[a.command] as f32,
+                kp,
+                kd,
+            );
+        }
+    }
+
+    pub(crate) fn step(&mut self) {
+        self.world.step();
+    }
+
+    #[cfg(test)]
+    /// The angle of every simulated joint, by [`nao::JOINTS`] index (others left at 0).
+    pub(crate) fn joint_angles(&self) -> JointAngles {
+        let (mb, _) = self.world.multibody_joints.get(self.handle).expect("robot");
+        let mut out = [0.0; super::motion::N];
+        for a in &self.actuators {
+            out[a.command] = mb.link(a.link).expect("link").joint().coords()[3] as f64;
+        }
+        out
+    }
+
+    /// Body angles as NAO's inertial unit reports them (facts §7): AngleX = atan2(R21, R22),
+    /// AngleY = atan2(−R20, √(R21² + R22²)) with R the torso's rotation (world ← torso).
+    /// AngleY > 0 leaning forward, AngleX > 0 leaning to the robot's right.
+    pub(crate) fn body_angles(&self) -> (f64, f64) {
+        body_angles(*self.world.bodies[self.torso].rotation())
+    }
+
+    /// Where each foot's sole centre is in the world (for tests).
+    #[cfg(test)]
+    pub(crate) fn sole_positions(&self) -> [Vec3; 2] {
+        [0, 1].map(|k| {
+            let pose = self.world.bodies[self.feet[k]].position();
+            let c = self.foot_corners[k];
+            *pose * ((c[0] + c[3]) * 0.5)
+        })
+    }
+}
+
+pub(crate) fn body_angles(q: Quat) -> (f64, f64) {
+    let x = q * Vec3::X;
+    let y = q * Vec3::Y;
+    let z = q * Vec3::Z;
+    let (r20, r21, r22) = (x.z as f64, y.z as f64, z.z as f64);
+    let angle_x = r21.atan2(r22);
+    let angle_y = (-r20).atan2((r21 * r21 + r22 * r22).sqrt());
+    (angle_x, angle_y)
+}
+
+/// The share of a motor a joint carries: the one HipYawPitch motor drives both hips, so each
+/// joint gets half its gains, torque and rotor inertia, and the coupling keeps them together.
+fn share(joint: &str) -> f64 {
+    if joint == COUPLED_HIP_YAW_PITCH.0 || joint == COUPLED_HIP_YAW_PITCH.1 {
+        0.5
+    } else {
+        1.0
+    }
+}
+
+fn gains(joint: &str, scale: f64) -> (f32, f32) {
+    let (kp, kd) = if is_leg(joint) { LEG_GAINS } else { ARM_GAINS };
+    let s = scale * share(joint);
+    ((kp * s) as f32, (kd * s) as f32)
+}

@@ -1,0 +1,400 @@
+//! Behaviour tests of the simulator (issue 3 §4), at the default (fast) settings.
+
+use super::motion::joint_index;
+use super::test_motions::{arm_wave, hip_whip, lean_back, pose};
+use super::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+fn quiet() -> Settings {
+    Settings {
+        perturbation: Perturbation::NONE,
+        ..Settings::default()
+    }
+}
+
+fn never() -> bool {
+    false
+}
+
+fn h25() -> RobotSetup {
+    RobotSetup::new(Model::NaoH25)
+}
+
+#[test]
+fn stands_in_stand_init_for_10_s_without_tilting_or_sliding() {
+    let hold = [pose(10.0, &[])];
+    let mut soles = Vec::new();
+    let trace = run(
+        &h25(),
+        &Execution::Single(&hold),
+        1,
+        &quiet(),
+        &never,
+        &mut |t, robot| {
+            if t >= 0.0 {
+                soles.push(robot.sole_positions());
+            }
+        },
+    )
+    .unwrap();
+    assert_eq!(trace.angle_y.len(), 1001);
+    assert!(!trace.fell);
+    let (x0, y0) = (trace.angle_x[0], trace.angle_y[0]);
+    // StandInit leans the torso forward by about 0.10 rad (facts §6).
+    assert!((0.07..0.14).contains(&y0), "settled AngleY {y0}");
+    for (x, y) in trace.angle_x.iter().zip(&trace.angle_y) {
+        assert!((x - x0).abs() < 0.05 && (y - y0).abs() < 0.05, "{x} {y}");
+    }
+    let (first, last) = (soles[0], soles[soles.len() - 1]);
+    for k in 0..2 {
+        let slide = (last[k] - first[k]).truncate().length();
+        assert!(slide < 0.001, "foot {k} slid {slide} m");
+        assert!(first[k].z.abs() < 0.003, "sole {k} at z {}", first[k].z);
+    }
+}
+
+#[test]
+fn violent_hip_swing_falls_and_angle_y_points_where_it_fell() {
+    let violent = hip_whip();
+    let setup = RobotSetup {
+        velocity_fraction: 1.0,
+        ..h25()
+    };
+    let settings = Settings {
+        stop_after_fall_s: 2.0,
+        ..quiet()
+    };
+    let mut last = None;
+    let trace = run(
+        &setup,
+        &Execution::Single(&violent),
+        1,
+        &settings,
+        &never,
+        &mut |_, robot| {
+            let head = robot.world.bodies[robot.torso].position().translation;
+            let feet = (robot.sole_positions()[0] + robot.sole_positions()[1]) * 0.5;
+            last = Some((head - feet, head.z));
+        },
+    )
+    .unwrap();
+    assert!(trace.fell);
+    let t = trace.fall_time_s.unwrap();
+    assert!(t > 1.0 && t < 1.5, "fell at {t}");
+    let (offset, torso_z) = last.unwrap();
+    // Lying on the floor: the torso is down, and ahead of the feet where AngleY said so.
+    assert!(torso_z < 0.2, "torso still at {torso_z} m");
+    assert!(offset.x.abs() > 0.15, "torso only {offset:?} from the feet");
+    let at_fall = trace.angle_y[(t * trace.sample_rate_hz).round() as usize];
+    assert!(at_fall.abs() > 1.0);
+    assert_eq!(
+        at_fall > 0.0,
+        offset.x > 0.0,
+        "AngleY {at_fall}, torso {offset:?} from the feet"
+    );
+}
+
+#[test]
+fn leaning_back_falls_backwards_with_negative_angle_y() {
+    let lean = lean_back();
+    let mut offset = None;
+    let trace = run(
+        &h25(),
+        &Execution::Single(&lean),
+        1,
+        &quiet(),
+        &never,
+        &mut |_, robot| {
+            let torso = robot.world.bodies[robot.torso].position().translation;
+            offset = Some(torso - (robot.sole_positions()[0] + robot.sole_positions()[1]) * 0.5);
+        },
+    )
+    .unwrap();
+    assert!(trace.fell);
+    assert!(*trace.angle_y.last().unwrap() < -1.0);
+    assert!(offset.unwrap().x < 0.0);
+}
+
+#[test]
+fn gentle_arm_wave_does_not_fall() {
+    let wave = arm_wave();
+    let trace = simulate(
+        &h25(),
+        &Execution::Single(&wave),
+        3,
+        &Settings::default(),
+        &never,
+    )
+    .unwrap();
+    assert!(!trace.fell);
+    let y0 = trace.angle_y[0];
+    assert!(trace.angle_y.iter().all(|y| (y - y0).abs() < 0.1));
+    assert!(trace.angle_x.iter().all(|x| x.abs() < 0.1));
+}
+
+#[test]
+fn hip_yaw_pitch_joints_stay_coupled() {
+    // A keyframe naming only the right joint moves the shared motor.
+    let keys = [
+        pose(0.5, &[("RHipYawPitch", -0.4)]),
+        pose(0.5, &[("LHipYawPitch", 0.0)]),
+    ];
+    let (l, r) = (
+        joint_index(Model::NaoH25, "LHipYawPitch").unwrap(),
+        joint_index(Model::NaoH25, "RHipYawPitch").unwrap(),
+    );
+    let mut worst = 0.0f64;
+    let mut deepest = 0.0f64;
+    run(
+        &h25(),
+        &Execution::Single(&keys),
+        1,
+        &Settings::default(),
+        &never,
+        &mut |_, robot| {
+            let q = robot.joint_angles();
+            worst = worst.max((q[l] - q[r]).abs());
+            deepest = deepest.min(q[l]);
+        },
+    )
+    .unwrap();
+    assert!(deepest < -0.3, "the motor reached {deepest}");
+    // The coupling is a stiff but soft constraint: a few milliradians while the motor moves
+    // 0.4 rad in 0.5 s (NAO's own gear backlash is of that order).
+    assert!(worst < 5e-3, "joints drifted apart by {worst} rad");
+}
+
+#[test]
+fn a_recording_has_d_f_plus_1_samples() {
+    let keys = [pose(1.5, &[("HeadYaw", 0.2)])];
+    let exec = Execution::Single(&keys);
+    for (rate, samples) in [(100.0, 151), (50.0, 76)] {
+        let setup = RobotSetup {
+            sample_rate_hz: rate,
+            ..h25()
+        };
+        let trace = simulate(&setup, &exec, 1, &quiet(), &never).unwrap();
+        assert_eq!(trace.duration_s, 1.5);
+        assert_eq!(trace.angle_x.len(), samples);
+        assert_eq!(trace.angle_y.len(), samples);
+    }
+    // A sequence: P1 (1.5 s), the interpolation into P2 (0.4 s), P2's rest (0.6 s), hold 1 s.
+    let p2 = [
+        pose(0.4, &[("HeadYaw", 0.0)]),
+        pose(0.6, &[("HeadPitch", 0.1)]),
+    ];
+    let seq = Execution::Sequence {
+        primitives: vec![&keys, &p2],
+        hold_s: 1.0,
+    };
+    let trace = simulate(&h25(), &seq, 1, &quiet(), &never).unwrap();
+    assert!((trace.duration_s - 3.5).abs() < 1e-12);
+    assert_eq!(trace.angle_y.len(), 351);
+    assert_eq!(trace.boundaries_s.len(), 4);
+    for (got, want) in trace.boundaries_s.iter().zip([0.0, 1.5, 1.9, 2.5]) {
+        assert!((got - want).abs() < 1e-12, "{:?}", trace.boundaries_s);
+    }
+}
+
+#[test]
+fn same_seed_is_bit_identical_and_other_seeds_differ_a_little() {
+    let wave = arm_wave();
+    let exec = Execution::Single(&wave);
+    let s = Settings::default();
+    let a = simulate(&h25(), &exec, 7, &s, &never).unwrap();
+    let b = simulate(&h25(), &exec, 7, &s, &never).unwrap();
+    let c = simulate(&h25(), &exec, 8, &s, &never).unwrap();
+    let bits = |t: &Trace| -> Vec<u64> {
+        t.angle_x
+            .iter()
+            .chain(&t.angle_y)
+            .map(|v| v.to_bits())
+            .collect()
+    };
+    assert_eq!(bits(&a), bits(&b));
+    assert_ne!(bits(&a), bits(&c));
+    assert_eq!(a.angle_y.len(), c.angle_y.len());
+    let gap = a
+        .angle_y
+        .iter()
+        .zip(&c.angle_y)
+        .chain(a.angle_x.iter().zip(&c.angle_x))
+        .map(|(p, q)| (p - q).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        gap > 1e-4 && gap < 0.03,
+        "seeds 7 and 8 differ by {gap} rad"
+    );
+}
+
+#[test]
+fn interpolation_time_is_the_longer_of_duration_and_speed_limit() {
+    // From StandInit into one keyframe: the timeline's length is that move's time.
+    let time = |k: &Keyframe, velocity_fraction, profile| {
+        let single = [k.clone()];
+        let start = motion::stand_init_pose();
+        Timeline::new(
+            Model::NaoH25,
+            &start,
+            &Execution::Single(&single),
+            velocity_fraction,
+            profile,
+        )
+        .unwrap()
+        .duration_s
+    };
+    let hip = |d| pose(d, &[("LHipPitch", -0.45 - 0.7)]);
+    // 0.7 rad at 0.7 × 6.40239 rad/s.
+    let least = 0.7 / (0.7 * 6.40239);
+    let t = |k: &Keyframe, p| time(k, 0.7, p);
+    assert!((t(&hip(0.1), InterpolationProfile::Linear) - least).abs() < 1e-12);
+    assert_eq!(t(&hip(1.0), InterpolationProfile::Linear), 1.0);
+    assert!((t(&hip(0.1), InterpolationProfile::MinimumJerk) - least * 15.0 / 8.0).abs() < 1e-12);
+    // The slowest joint decides; joints that do not move cost nothing.
+    let both = pose(0.0, &[("HeadYaw", 0.5), ("LKneePitch", 0.7 + 0.2)]);
+    let expected = (0.5f64 / (0.7 * 8.26797)).max(0.2 / (0.7 * 6.40239));
+    assert!((t(&both, InterpolationProfile::Linear) - expected).abs() < 1e-12);
+    assert_eq!(
+        t(
+            &pose(0.3, &[("HeadYaw", 0.0)]),
+            InterpolationProfile::Linear
+        ),
+        0.3
+    );
+    // Velocity fraction 1.0 is faster.
+    let full = time(&hip(0.0), 1.0, InterpolationProfile::Linear);
+    assert!((full - 0.7 / 6.40239).abs() < 1e-12);
+}
+
+#[test]
+fn executions_start_where_the_paper_says() {
+    let model = Model::NaoH25;
+    let initial = motion::stand_init_pose();
+    let yaw = joint_index(model, "HeadYaw").unwrap();
+    let pitch = joint_index(model, "HeadPitch").unwrap();
+    let p = [
+        pose(0.5, &[("HeadYaw", 0.4)]),
+        pose(0.5, &[("HeadPitch", 0.2)]),
+    ];
+    let q = [
+        pose(0.5, &[("HeadYaw", -0.3)]),
+        pose(0.5, &[("HeadYaw", 0.0)]),
+    ];
+    let tl = |e: &Execution| {
+        Timeline::new(model, &initial, e, 0.7, InterpolationProfile::Linear).unwrap()
+    };
+
+    let single = tl(&Execution::Single(&p));
+    assert_eq!(single.start, initial);
+    assert_eq!(single.segments.len(), 2);
+
+    let start_single = tl(&Execution::StartSingle(&p));
+    assert_eq!(start_single.start[yaw], 0.4);
+    assert_eq!(start_single.start[pitch], 0.0);
+    assert_eq!(start_single.segments.len(), 1);
+    assert_eq!(start_single.end_pose()[pitch], 0.2);
+
+    let interpolation = tl(&Execution::Interpolation { from: &p, to: &q });
+    assert_eq!(
+        (interpolation.start[yaw], interpolation.start[pitch]),
+        (0.4, 0.2)
+    );
+    assert_eq!(interpolation.segments.len(), 1);
+    // Joints q's first keyframe does not name keep P's last values.
+    assert_eq!(interpolation.end_pose()[yaw], -0.3);
+    assert_eq!(interpolation.end_pose()[pitch], 0.2);
+    // 0.7 rad of head yaw at 0.7 × 8.26797 rad/s takes 0.12 s: the 0.5 s duration wins.
+    assert_eq!(interpolation.duration_s, 0.5);
+
+    let sequence = tl(&Execution::Sequence {
+        primitives: vec![&p, &q],
+        hold_s: 1.0,
+    });
+    assert_eq!(sequence.start, initial);
+    assert_eq!(sequence.segments.len(), 4);
+    assert!((sequence.duration_s - 3.0).abs() < 1e-12);
+
+    // The targets move linearly between keyframes, with the matching velocity.
+    let (mut pos, mut vel) = ([0.0; motion::N], [0.0; motion::N]);
+    single.target(0.25, &initial, &mut pos, &mut vel);
+    assert!((pos[yaw] - 0.2).abs() < 1e-12 && (vel[yaw] - 0.8).abs() < 1e-12);
+    single.target(5.0, &initial, &mut pos, &mut vel);
+    assert_eq!((pos[yaw], pos[pitch], vel[yaw]), (0.4, 0.2, 0.0));
+}
+
+#[test]
+fn rejects_what_it_cannot_simulate() {
+    let p = [pose(0.5, &[("LHand", 0.5)])];
+    let none: [Keyframe; 0] = [];
+    let s = quiet();
+    assert!(supports(Model::NaoH25) && supports(Model::NaoH21) && !supports(Model::Other));
+    let other = RobotSetup::new(Model::Other);
+    assert_eq!(
+        simulate(&other, &Execution::Single(&p), 1, &s, &never),
+        Err(SimError::UnsupportedModel(Model::Other))
+    );
+    let h21 = RobotSetup::new(Model::NaoH21);
+    assert_eq!(
+        simulate(&h21, &Execution::Single(&p), 1, &s, &never),
+        Err(SimError::UnknownJoint("LHand".into()))
+    );
+    assert_eq!(
+        simulate(&h25(), &Execution::Single(&none), 1, &s, &never),
+        Err(SimError::NoKeyframes)
+    );
+    let bad = [pose(0.5, &[("HeadYaw", f64::NAN)])];
+    assert!(matches!(
+        simulate(&h25(), &Execution::Single(&bad), 1, &s, &never),
+        Err(SimError::InvalidValue(_))
+    ));
+}
+
+#[test]
+fn cancellation_stops_the_run() {
+    let wave = arm_wave();
+    let polls = AtomicUsize::new(0);
+    let cancel_on_third = || polls.fetch_add(1, Ordering::Relaxed) >= 2;
+    let result = simulate(
+        &h25(),
+        &Execution::Single(&wave),
+        1,
+        &Settings::default(),
+        &cancel_on_third,
+    );
+    assert_eq!(result, Err(SimError::Cancelled));
+    assert_eq!(polls.load(Ordering::Relaxed), 3);
+}
+
+#[test]
+fn h21_stands_and_waves_too() {
+    let wave = arm_wave();
+    let setup = RobotSetup::new(Model::NaoH21);
+    let trace = simulate(
+        &setup,
+        &Execution::Single(&wave),
+        1,
+        &Settings::default(),
+        &never,
+    )
+    .unwrap();
+    assert!(!trace.fell);
+    assert!(
+        (0.07..0.14).contains(&trace.angle_y[0]),
+        "{}",
+        trace.angle_y[0]
+    );
+}
+
+#[test]
+fn body_angles_follow_the_nao_signs() {
+    use rapier3d::glamx::{Quat, Vec3};
+    // Pitching the top forward (+X) is a rotation about +Y: AngleY > 0.
+    let (x, y) = robot::body_angles(Quat::from_axis_angle(Vec3::Y, 0.3));
+    assert!(x.abs() < 1e-6 && (y - 0.3).abs() < 1e-6);
+    // Leaning right (left side up) is a rotation about +X: AngleX > 0.
+    let (x, y) = robot::body_angles(Quat::from_axis_angle(Vec3::X, 0.2));
+    assert!((x - 0.2).abs() < 1e-6 && y.abs() < 1e-6);
+    // Yaw does not change either.
+    let q = Quat::from_axis_angle(Vec3::Z, 1.0) * Quat::from_axis_angle(Vec3::Y, 0.3);
+    assert!((robot::body_angles(q).1 - 0.3).abs() < 1e-6);
+}

@@ -1,0 +1,268 @@
+//! Evaluations: ProFeaSM run over a robot's trials for several inertial multipliers, with
+//! precision and recall per multiplier (the paper's Fig. 3), the multiplier to use for a
+//! target recall, and the stitch-only baseline. The report is typed once and serves the API
+//! and the experiment alike.
+
+use super::error::{Error, FieldError, Result};
+use super::predictions::{MAX_INERTIAL_MULTIPLIER, ParamsInput};
+use super::sequences::{load_complete, resolve_sequences};
+use super::{App, find_robot, present};
+use crate::storage::{self, Page};
+use profeasm_core::domain::{Axis, Name, Source};
+use profeasm_core::scoring::{PAPER_MULTIPLIERS, Point, Scores, majority_fell, recommend, sweep};
+use serde::{Deserialize, Serialize};
+use sqlx::SqliteConnection;
+use std::collections::BTreeMap;
+
+/// The most multipliers one evaluation may sweep.
+pub const MAX_MULTIPLIERS: usize = 100;
+
+/// Which trials are the truth.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TrialSource {
+    /// Only the simulator's.
+    Simulated,
+    /// Only those reported from a robot.
+    Uploaded,
+    /// Both.
+    #[default]
+    Any,
+}
+
+/// An evaluation to run.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields, expecting = "an evaluation request object")]
+pub struct EvaluationRequest {
+    /// The sweep; the paper's 10, 20, …, 100 when absent.
+    #[serde(default, deserialize_with = "present")]
+    pub inertial_multipliers: Option<Vec<f64>>,
+    #[serde(default)]
+    params: ParamsInput,
+    /// Which trials are the truth.
+    #[serde(default)]
+    pub source: TrialSource,
+    /// The recall the recommended multiplier must reach (1 when absent).
+    #[serde(default, deserialize_with = "present")]
+    pub target_recall: Option<f64>,
+}
+
+/// What happened to one sequence over its trials.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct SequenceTruth {
+    /// The sequence.
+    pub sequence: Vec<Name>,
+    /// Its trials.
+    pub runs: usize,
+    /// How many of them fell.
+    pub runs_fell: usize,
+    /// More than half of the runs fell.
+    pub fell: bool,
+}
+
+/// The parameters an evaluation held fixed while it swept inertialMultiplier.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub struct SweepParams {
+    /// fallenThresh (rad).
+    pub fallen_threshold: f64,
+    /// accThres.
+    pub acc_threshold: f64,
+    /// stepMultiplierDec.
+    pub step_multiplier_dec: f64,
+    /// The body angle, or both, that decides a fall.
+    pub axis: Axis,
+}
+
+/// An evaluation's findings, stored whole.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct EvaluationReport {
+    /// The robot evaluated.
+    pub robot: Name,
+    /// Which trials were the truth.
+    pub source: TrialSource,
+    /// What stayed fixed.
+    pub params: SweepParams,
+    /// The recall the recommendation had to reach.
+    pub target_recall: f64,
+    /// The truth per distinct sequence, in the order of their names.
+    pub sequences: Vec<SequenceTruth>,
+    /// Precision and recall per multiplier, in the order swept.
+    pub points: Vec<Point>,
+    /// The multiplier with the best precision at the target recall, if any reaches it.
+    pub recommended_inertial_multiplier: Option<f64>,
+    /// Multiplier 0: the stitched trajectory alone.
+    pub stitch_only: Scores,
+}
+
+/// A stored evaluation.
+#[derive(Debug, Serialize)]
+pub struct EvaluationView {
+    /// Its id, in the robot's evaluations.
+    pub id: i64,
+    created_at: String,
+    /// What it found.
+    #[serde(flatten)]
+    pub report: EvaluationReport,
+}
+
+impl TryFrom<storage::evaluations::Evaluation> for EvaluationView {
+    type Error = Error;
+
+    fn try_from(e: storage::evaluations::Evaluation) -> Result<Self> {
+        Ok(EvaluationView {
+            id: e.id,
+            created_at: e.created_at,
+            report: serde_json::from_value(e.report).map_err(Error::internal)?,
+        })
+    }
+}
+
+/// Checks a request's own fields (the stored data is checked later).
+fn check(request: &EvaluationRequest, multipliers: &[f64], target_recall: f64) -> Result<()> {
+    let mut errors = Vec::new();
+    if multipliers.is_empty() || multipliers.len() > MAX_MULTIPLIERS {
+        errors.push(FieldError {
+            pointer: "/inertial_multipliers".into(),
+            detail: format!("give 1 to {MAX_MULTIPLIERS} multipliers"),
+        });
+    }
+    for (i, m) in multipliers.iter().enumerate() {
+        if !(0.0..=MAX_INERTIAL_MULTIPLIER).contains(m) {
+            errors.push(FieldError {
+                pointer: format!("/inertial_multipliers/{i}"),
+                detail: format!("{m} is not between 0 and {MAX_INERTIAL_MULTIPLIER}"),
+            });
+        }
+    }
+    if request.params.names_inertial_multiplier() {
+        errors.push(FieldError {
+            pointer: "/params/inertial_multiplier".into(),
+            detail: "an evaluation sweeps inertial_multipliers; give them there".into(),
+        });
+    }
+    if !(target_recall > 0.0 && target_recall <= 1.0) {
+        errors.push(FieldError {
+            pointer: "/target_recall".into(),
+            detail: "must be above 0 and at most 1".into(),
+        });
+    }
+    Error::check(errors)
+}
+
+/// Evaluates ProFeaSM against the robot's trials and stores the report.
+#[tracing::instrument(skip(app, request))]
+pub async fn evaluate(
+    app: &App,
+    robot: &str,
+    request: EvaluationRequest,
+) -> Result<EvaluationView> {
+    let multipliers = request
+        .inertial_multipliers
+        .clone()
+        .unwrap_or_else(|| PAPER_MULTIPLIERS.to_vec());
+    let target_recall = request.target_recall.unwrap_or(1.0);
+    check(&request, &multipliers, target_recall)?;
+    let params = request.params.resolve()?;
+
+    let mut conn = app.db.acquire().await?;
+    let robot = find_robot(&mut conn, robot).await?;
+    let primitives = storage::primitives::all(&mut conn, robot.id).await?;
+    // The truth per distinct sequence: the majority of its trials of the chosen source.
+    let mut runs: BTreeMap<Vec<Name>, (usize, usize)> = BTreeMap::new();
+    for trial in storage::trials::all(&mut conn, robot.id).await? {
+        let wanted = match request.source {
+            TrialSource::Any => true,
+            TrialSource::Simulated => trial.source == Source::Simulated,
+            TrialSource::Uploaded => trial.source == Source::Uploaded,
+        };
+        if wanted {
+            let entry = runs.entry(trial.sequence).or_default();
+            entry.0 += 1;
+            entry.1 += usize::from(trial.fell);
+        }
+    }
+    if runs.is_empty() {
+        return Err(Error::invalid(
+            "/source",
+            format!(
+                "robot {} has no trials of source {:?} to evaluate against",
+                robot.name, request.source
+            ),
+        ));
+    }
+    let named: Vec<Vec<Name>> = runs.keys().cloned().collect();
+    let sequences = resolve_sequences(&named, &primitives)?;
+    let iterations = load_complete(&mut conn, robot.id, &primitives, &sequences).await?;
+    drop(conn);
+    let actual: Vec<bool> = runs
+        .values()
+        .map(|&(n, fell)| majority_fell(n, fell))
+        .collect();
+
+    let axis = params.axis;
+    let base = params.core;
+    let (points, stitch_only) = app
+        .run_cpu(move || {
+            let processed = iterations.processed(axis);
+            sweep(&processed, &sequences, &actual, &base, &multipliers)
+        })
+        .await?;
+
+    let report = EvaluationReport {
+        robot: robot.name.clone(),
+        source: request.source,
+        params: SweepParams {
+            fallen_threshold: base.fallen_threshold,
+            acc_threshold: base.acc_threshold,
+            step_multiplier_dec: base.step_multiplier_dec,
+            axis,
+        },
+        target_recall,
+        sequences: runs
+            .into_iter()
+            .map(|(sequence, (n, fell))| SequenceTruth {
+                sequence,
+                runs: n,
+                runs_fell: fell,
+                fell: majority_fell(n, fell),
+            })
+            .collect(),
+        points: points.iter().map(Point::of).collect(),
+        recommended_inertial_multiplier: recommend(&points, target_recall),
+        stitch_only: Scores::from(stitch_only),
+    };
+    let stored_report = serde_json::to_value(&report).map_err(Error::internal)?;
+    let mut tx = storage::begin_write(&app.db).await?;
+    let stored = storage::evaluations::insert(&mut tx, robot.id, &stored_report).await?;
+    tx.commit().await?;
+    stored.try_into()
+}
+
+/// The evaluation a robot and an id address, or [`Error::NotFound`].
+pub(super) async fn find_evaluation(
+    conn: &mut SqliteConnection,
+    robot: &str,
+    id: i64,
+) -> Result<EvaluationView> {
+    let robot = find_robot(conn, robot).await?;
+    storage::evaluations::find(conn, robot.id, id)
+        .await?
+        .ok_or_else(|| Error::NotFound(format!("robot {} has no evaluation {id}", robot.name)))?
+        .try_into()
+}
+
+/// One evaluation.
+#[tracing::instrument(skip(app))]
+pub async fn get(app: &App, robot: &str, id: i64) -> Result<EvaluationView> {
+    let mut conn = app.db.acquire().await?;
+    find_evaluation(&mut conn, robot, id).await
+}
+
+/// A page of a robot's evaluations, oldest first.
+#[tracing::instrument(skip(app))]
+pub async fn list(app: &App, robot: &str, after: i64, limit: u32) -> Result<Page<EvaluationView>> {
+    let mut conn = app.db.acquire().await?;
+    let robot = find_robot(&mut conn, robot).await?;
+    let page = storage::evaluations::list(&mut conn, robot.id, after, limit).await?;
+    page.try_map(EvaluationView::try_from)
+}

@@ -1,0 +1,489 @@
+//! Recordings: storing one iteration of a recording (given as JSON or read from a robot's
+//! CSV log), reading, listing and deleting them, and a robot's coverage of what its library
+//! needs.
+
+use super::error::{Error, FieldError, Result};
+use super::primitives::invalid_file;
+use super::{App, file_text, find_robot, present};
+use crate::storage::recordings::{NewRecording, Recording, Summary};
+use crate::storage::robots::Robot;
+use crate::storage::{self, Page};
+use profeasm_core::domain::{Name, RecordingKey, RecordingKind, Source};
+use profeasm_formats::imu_csv;
+use serde::{Deserialize, Serialize};
+use sqlx::SqliteConnection;
+use std::collections::{BTreeMap, HashMap};
+
+/// The most samples one recording may hold (over two hours at 100 Hz).
+pub const MAX_SAMPLES: usize = 1_000_000;
+
+/// What a recording is of, given in the JSON body or, for CSV uploads, as query parameters.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Target {
+    kind: RecordingKind,
+    primitive: Option<Name>,
+    from: Option<Name>,
+    to: Option<Name>,
+    sample_rate_hz: Option<f64>,
+}
+
+/// A recording given as JSON: its target and its samples.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, expecting = "a recording object")]
+pub struct JsonUpload {
+    kind: RecordingKind,
+    #[serde(default, deserialize_with = "present")]
+    primitive: Option<Name>,
+    #[serde(default, deserialize_with = "present")]
+    from: Option<Name>,
+    #[serde(default, deserialize_with = "present")]
+    to: Option<Name>,
+    #[serde(default, deserialize_with = "present")]
+    sample_rate_hz: Option<f64>,
+    angle_x: Vec<f64>,
+    angle_y: Vec<f64>,
+}
+
+impl Target {
+    /// The recording key the target names, checking that exactly the fields its kind needs are given.
+    fn key(self) -> Result<RecordingKey> {
+        let mut errors = Vec::new();
+        let mut error = |field: &str, detail: String| {
+            errors.push(FieldError {
+                pointer: format!("/{field}"),
+                detail,
+            })
+        };
+        let kind = self.kind;
+        let key = match kind {
+            RecordingKind::Single | RecordingKind::StartSingle => {
+                for (field, value) in [("from", &self.from), ("to", &self.to)] {
+                    if value.is_some() {
+                        error(
+                            field,
+                            format!("a {kind} recording names a primitive, not from/to"),
+                        );
+                    }
+                }
+                match self.primitive {
+                    Some(primitive) if kind == RecordingKind::Single => {
+                        Some(RecordingKey::Single { primitive })
+                    }
+                    Some(primitive) => Some(RecordingKey::StartSingle { primitive }),
+                    None => {
+                        error(
+                            "primitive",
+                            format!("a {kind} recording needs the primitive it records"),
+                        );
+                        None
+                    }
+                }
+            }
+            RecordingKind::Interpolation => {
+                if self.primitive.is_some() {
+                    error(
+                        "primitive",
+                        "an interpolation recording names from and to, not primitive".into(),
+                    );
+                }
+                match (self.from, self.to) {
+                    (Some(from), Some(to)) if from == to => {
+                        error(
+                            "to",
+                            format!(
+                                "an interpolation is between two different primitives, not {from} and itself"
+                            ),
+                        );
+                        None
+                    }
+                    (Some(from), Some(to)) => Some(RecordingKey::Interpolation { from, to }),
+                    (from, to) => {
+                        if from.is_none() {
+                            error(
+                                "from",
+                                "an interpolation recording needs from and to".into(),
+                            );
+                        }
+                        if to.is_none() {
+                            error("to", "an interpolation recording needs from and to".into());
+                        }
+                        None
+                    }
+                }
+            }
+        };
+        match key {
+            Some(key) if errors.is_empty() => Ok(key),
+            _ => Err(Error::Invalid(errors)),
+        }
+    }
+}
+
+pub(super) fn check_samples(angle_x: &[f64], angle_y: &[f64]) -> Result<()> {
+    let mut errors = Vec::new();
+    for (field, samples) in [("angle_x", angle_x), ("angle_y", angle_y)] {
+        if samples.is_empty() {
+            errors.push(FieldError {
+                pointer: format!("/{field}"),
+                detail: "needs at least one sample".into(),
+            });
+        }
+        if samples.len() > MAX_SAMPLES {
+            errors.push(FieldError {
+                pointer: format!("/{field}"),
+                detail: format!("at most {MAX_SAMPLES} samples"),
+            });
+        }
+        if let Some(i) = samples.iter().position(|s| !s.is_finite()) {
+            errors.push(FieldError {
+                pointer: format!("/{field}/{i}"),
+                detail: "must be a finite number".into(),
+            });
+        }
+    }
+    if angle_x.len() != angle_y.len() {
+        errors.push(FieldError {
+            pointer: "/angle_y".into(),
+            detail: format!(
+                "has {} samples but angle_x has {}",
+                angle_y.len(),
+                angle_x.len()
+            ),
+        });
+    }
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(Error::Invalid(errors))
+    }
+}
+
+fn check_rate(robot: &Robot, given: Option<f64>) -> Result<()> {
+    match given {
+        Some(rate) if rate != robot.sample_rate_hz => Err(Error::invalid(
+            "/sample_rate_hz",
+            format!(
+                "{rate} Hz differs from robot {}'s {} Hz; record at the robot's rate",
+                robot.name, robot.sample_rate_hz
+            ),
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// Maps a key's primitive names to row ids; unknown names are reported together.
+async fn resolve_key(
+    conn: &mut SqliteConnection,
+    robot: &Robot,
+    key: &RecordingKey,
+) -> Result<RecordingKey<i64>> {
+    let mut ids = HashMap::new();
+    let mut errors = Vec::new();
+    let names: Vec<(&str, &Name)> = match key {
+        RecordingKey::Single { primitive } | RecordingKey::StartSingle { primitive } => {
+            vec![("primitive", primitive)]
+        }
+        RecordingKey::Interpolation { from, to } => vec![("from", from), ("to", to)],
+    };
+    for (field, name) in names {
+        match storage::primitives::find(conn, robot.id, name.as_str()).await? {
+            Some(primitive) => {
+                ids.insert(name.clone(), primitive.id);
+            }
+            None => errors.push(FieldError {
+                pointer: format!("/{field}"),
+                detail: format!("robot {} has no primitive named {name}", robot.name),
+            }),
+        }
+    }
+    if !errors.is_empty() {
+        return Err(Error::Invalid(errors));
+    }
+    Ok(key.map(|name| ids[name]))
+}
+
+/// A recording without its samples, as lists show it.
+#[derive(Debug, Serialize)]
+pub struct SummaryView {
+    /// Its id, in the robot\'s list.
+    pub id: i64,
+    #[serde(flatten)]
+    key: RecordingKey,
+    iteration: i64,
+    sample_rate_hz: f64,
+    samples: i64,
+    /// b = d·f + 1 samples span d seconds.
+    duration_s: f64,
+    source: Source,
+    /// The simulation seed of a simulated recording; null for uploads.
+    seed: Option<i64>,
+    created_at: String,
+}
+
+impl From<Summary> for SummaryView {
+    fn from(s: Summary) -> Self {
+        SummaryView {
+            id: s.id,
+            key: s.key,
+            iteration: s.iteration,
+            sample_rate_hz: s.sample_rate_hz,
+            samples: s.samples,
+            duration_s: (s.samples - 1) as f64 / s.sample_rate_hz,
+            source: s.source,
+            seed: s.seed,
+            created_at: s.created_at,
+        }
+    }
+}
+
+/// A recording with its samples.
+#[derive(Debug, Serialize)]
+pub struct RecordingView {
+    #[serde(flatten)]
+    summary: SummaryView,
+    angle_x: Vec<f64>,
+    angle_y: Vec<f64>,
+}
+
+impl From<Recording> for RecordingView {
+    fn from(r: Recording) -> Self {
+        RecordingView {
+            summary: r.summary.into(),
+            angle_x: r.angle_x,
+            angle_y: r.angle_y,
+        }
+    }
+}
+
+/// The samples of an upload: given in JSON, or a robot's CSV log still to parse.
+pub enum Samples<B> {
+    /// Angles as given, at the robot's rate.
+    Given {
+        /// AngleX, roll (rad).
+        angle_x: Vec<f64>,
+        /// AngleY, pitch (rad).
+        angle_y: Vec<f64>,
+    },
+    /// A CSV log with timestamps, resampled to the robot's rate.
+    Log(B),
+}
+
+impl JsonUpload {
+    /// The upload's target and its samples.
+    pub fn into_parts<B>(self) -> (Target, Samples<B>) {
+        let JsonUpload {
+            kind,
+            primitive,
+            from,
+            to,
+            sample_rate_hz,
+            angle_x,
+            angle_y,
+        } = self;
+        let target = Target {
+            kind,
+            primitive,
+            from,
+            to,
+            sample_rate_hz,
+        };
+        (target, Samples::Given { angle_x, angle_y })
+    }
+}
+
+/// Stores one iteration of a recording at the robot's rate.
+#[tracing::instrument(skip(app, target, samples))]
+pub async fn upload<B: AsRef<[u8]> + Send + 'static>(
+    app: &App,
+    robot: &str,
+    target: Target,
+    samples: Samples<B>,
+) -> Result<SummaryView> {
+    let given_rate = target.sample_rate_hz;
+    let key = target.key()?;
+    let (angle_x, angle_y) = match samples {
+        Samples::Given { angle_x, angle_y } => (angle_x, angle_y),
+        Samples::Log(body) => {
+            // The log is resampled to the robot's rate, so read that first, outside the write
+            // transaction; parsing a large log is CPU work, off the executor.
+            let mut conn = app.db.acquire().await?;
+            let rate = find_robot(&mut conn, robot).await?.sample_rate_hz;
+            drop(conn);
+            let log = app
+                .run_cpu(move || {
+                    imu_csv::parse(file_text(body.as_ref(), "CSV file")?, rate)
+                        .map_err(invalid_file)
+                })
+                .await??;
+            tracing::info!(
+                rows = log.rows,
+                samples = log.angle_x.len(),
+                resampled = log.resampled,
+                "read a body-angle log"
+            );
+            (log.angle_x, log.angle_y)
+        }
+    };
+    check_samples(&angle_x, &angle_y)?;
+
+    let mut tx = storage::begin_write(&app.db).await?;
+    let robot = find_robot(&mut tx, robot).await?;
+    check_rate(&robot, given_rate)?;
+    let ids = resolve_key(&mut tx, &robot, &key).await?;
+    let recording = NewRecording {
+        key: ids,
+        sample_rate_hz: robot.sample_rate_hz,
+        angle_x: &angle_x,
+        angle_y: &angle_y,
+        source: Source::Uploaded,
+        seed: None,
+    };
+    let (id, _) = storage::recordings::insert(&mut tx, robot.id, &recording).await?;
+    let stored = storage::recordings::find(&mut tx, robot.id, id)
+        .await?
+        .expect("inserted in this transaction");
+    tx.commit().await?;
+    Ok(stored.summary.into())
+}
+
+/// Which recordings a list shows; every filter given must match.
+#[derive(Debug, Default)]
+pub struct Filter {
+    /// Only this kind.
+    pub kind: Option<RecordingKind>,
+    /// Only recordings of this primitive alone.
+    pub primitive: Option<String>,
+    /// Only interpolations from this primitive.
+    pub from: Option<String>,
+    /// Only interpolations into this primitive.
+    pub to: Option<String>,
+}
+
+/// A page of a robot's recordings, oldest first.
+#[tracing::instrument(skip(app))]
+pub async fn list(
+    app: &App,
+    robot: &str,
+    filter: &Filter,
+    after: i64,
+    limit: u32,
+) -> Result<Page<SummaryView>> {
+    let filter = storage::recordings::Filter {
+        kind: filter.kind,
+        primitive: filter.primitive.as_deref(),
+        from: filter.from.as_deref(),
+        to: filter.to.as_deref(),
+    };
+    let mut conn = app.db.acquire().await?;
+    let robot = find_robot(&mut conn, robot).await?;
+    let page = storage::recordings::list(&mut conn, robot.id, &filter, after, limit).await?;
+    Ok(page.map(SummaryView::from))
+}
+
+/// One recording with its samples.
+#[tracing::instrument(skip(app))]
+pub async fn get(app: &App, robot: &str, id: i64) -> Result<RecordingView> {
+    let mut conn = app.db.acquire().await?;
+    let robot = find_robot(&mut conn, robot).await?;
+    let recording = storage::recordings::find(&mut conn, robot.id, id)
+        .await?
+        .ok_or_else(|| Error::NotFound(format!("robot {} has no recording {id}", robot.name)))?;
+    Ok(recording.into())
+}
+
+/// Deletes one recording.
+#[tracing::instrument(skip(app))]
+pub async fn delete(app: &App, robot: &str, id: i64) -> Result<()> {
+    let mut tx = storage::begin_write(&app.db).await?;
+    let robot = find_robot(&mut tx, robot).await?;
+    if !storage::recordings::delete(&mut tx, robot.id, id).await? {
+        return Err(Error::NotFound(format!(
+            "robot {} has no recording {id}",
+            robot.name
+        )));
+    }
+    tx.commit().await?;
+    Ok(())
+}
+
+/// How many iterations a primitive's own recordings have.
+#[derive(Debug, Serialize)]
+pub struct PrimitiveCoverage {
+    name: Name,
+    single: i64,
+    start_single: i64,
+}
+
+/// How many iterations an ordered pair's interpolation has.
+#[derive(Debug, Serialize)]
+pub struct PairCoverage {
+    from: Name,
+    to: Name,
+    interpolation: i64,
+}
+
+/// What a robot has recorded of everything its library could need.
+#[derive(Debug, Serialize)]
+pub struct Coverage {
+    primitives: Vec<PrimitiveCoverage>,
+    interpolations: Vec<PairCoverage>,
+    /// Every key without a single recording.
+    missing: Vec<RecordingKey>,
+    complete: bool,
+}
+
+/// Iteration counts per recording key, over every primitive and ordered pair of distinct primitives.
+#[tracing::instrument(skip(app))]
+pub async fn coverage(app: &App, robot: &str) -> Result<Coverage> {
+    let mut conn = app.db.acquire().await?;
+    let robot = find_robot(&mut conn, robot).await?;
+    let primitives = storage::primitives::all(&mut conn, robot.id).await?;
+    let counts: BTreeMap<RecordingKey<i64>, i64> = storage::recordings::counts(&mut conn, robot.id)
+        .await?
+        .into_iter()
+        .collect();
+    let count = |key: RecordingKey<i64>| counts.get(&key).copied().unwrap_or(0);
+    let name_of: HashMap<i64, &Name> = primitives.iter().map(|p| (p.id, &p.name)).collect();
+    let mut missing = Vec::new();
+    let mut note_missing = |key: RecordingKey<i64>, n: i64| {
+        if n == 0 {
+            missing.push(key.map(|id| name_of[id].clone()));
+        }
+    };
+    let mut per_primitive = Vec::new();
+    for p in &primitives {
+        let single = count(RecordingKey::Single { primitive: p.id });
+        let start_single = count(RecordingKey::StartSingle { primitive: p.id });
+        note_missing(RecordingKey::Single { primitive: p.id }, single);
+        note_missing(RecordingKey::StartSingle { primitive: p.id }, start_single);
+        per_primitive.push(PrimitiveCoverage {
+            name: p.name.clone(),
+            single,
+            start_single,
+        });
+    }
+    let mut pairs = Vec::new();
+    for from in &primitives {
+        for to in primitives.iter().filter(|to| to.id != from.id) {
+            let key = RecordingKey::Interpolation {
+                from: from.id,
+                to: to.id,
+            };
+            let interpolation = count(key);
+            note_missing(key, interpolation);
+            pairs.push(PairCoverage {
+                from: from.name.clone(),
+                to: to.name.clone(),
+                interpolation,
+            });
+        }
+    }
+    let complete = missing.is_empty();
+    Ok(Coverage {
+        primitives: per_primitive,
+        interpolations: pairs,
+        missing,
+        complete,
+    })
+}

@@ -1,0 +1,140 @@
+//! What every use case over sequences shares: the shape a sequence must have, resolving
+//! primitive names against a robot's library, and loading the recordings a batch needs.
+
+use super::error::{Error, FieldError, Result};
+use crate::storage::{self, primitives::Primitive};
+use profeasm_core::batch::{Iterations, needed_keys};
+use profeasm_core::domain::{Name, RecordingKey};
+use sqlx::SqliteConnection;
+use std::collections::{BTreeSet, HashMap};
+
+/// The most sequences one batch may hold.
+pub const MAX_SEQUENCES: usize = 100_000;
+/// The most primitives one sequence may hold.
+pub const MAX_SEQUENCE_LENGTH: usize = 1_000;
+
+/// The shape every sequence must have, wherever it is given: 1 to [`MAX_SEQUENCE_LENGTH`]
+/// primitives, none following itself (the paper interpolates only between different ones).
+pub fn check_sequence(sequence: &[Name], pointer: &str, errors: &mut Vec<FieldError>) {
+    if sequence.is_empty() || sequence.len() > MAX_SEQUENCE_LENGTH {
+        errors.push(FieldError {
+            pointer: pointer.into(),
+            detail: format!("a sequence has 1 to {MAX_SEQUENCE_LENGTH} primitives"),
+        });
+    }
+    for (j, pair) in sequence.windows(2).enumerate() {
+        if pair[0] == pair[1] {
+            errors.push(FieldError {
+                pointer: format!("{pointer}/{}", j + 1),
+                detail: format!(
+                    "{} follows itself; ProFeaSM interpolates only between different primitives",
+                    pair[1]
+                ),
+            });
+        }
+    }
+}
+
+/// Named sequences as indices into `primitives`, checking each sequence's shape and that
+/// every name exists; every problem is reported at once.
+pub fn resolve_sequences(
+    request_sequences: &[Vec<Name>],
+    primitives: &[Primitive],
+) -> Result<Vec<Vec<usize>>> {
+    let index_of: HashMap<&Name, usize> = primitives
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (&p.name, i))
+        .collect();
+    let mut errors = Vec::new();
+    if request_sequences.is_empty() {
+        errors.push(FieldError {
+            pointer: "/sequences".into(),
+            detail: "give at least one sequence".into(),
+        });
+    }
+    if request_sequences.len() > MAX_SEQUENCES {
+        errors.push(FieldError {
+            pointer: "/sequences".into(),
+            detail: format!("at most {MAX_SEQUENCES} sequences a batch"),
+        });
+    }
+    let mut resolved = Vec::with_capacity(request_sequences.len());
+    for (i, sequence) in request_sequences.iter().enumerate() {
+        let pointer = format!("/sequences/{i}");
+        check_sequence(sequence, &pointer, &mut errors);
+        let mut indices = Vec::with_capacity(sequence.len());
+        for (j, name) in sequence.iter().enumerate() {
+            match index_of.get(name) {
+                Some(&index) => indices.push(index),
+                None => errors.push(FieldError {
+                    pointer: format!("{pointer}/{j}"),
+                    detail: format!("no primitive named {name}"),
+                }),
+            }
+        }
+        resolved.push(indices);
+    }
+    Error::check(errors)?;
+    Ok(resolved)
+}
+
+/// The problem of a batch that lacks recordings, naming every missing key.
+pub fn missing_recordings(missing: &[RecordingKey<usize>], primitives: &[Primitive]) -> Error {
+    Error::MissingRecordings(
+        missing
+            .iter()
+            .map(|key| key.map(|&i| primitives[i].name.clone()))
+            .collect(),
+    )
+}
+
+/// Every iteration of every recording the sequences need (primitives by index into
+/// `primitives`), and the needed keys that have none.
+pub async fn load_iterations(
+    conn: &mut SqliteConnection,
+    robot_id: i64,
+    primitives: &[Primitive],
+    sequences: &[Vec<usize>],
+) -> Result<(Iterations, Vec<RecordingKey<usize>>)> {
+    let needed: BTreeSet<RecordingKey<usize>> =
+        sequences.iter().flat_map(|s| needed_keys(s)).collect();
+    let index_of_id: HashMap<i64, usize> = primitives
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (p.id, i))
+        .collect();
+    let needed_ids: Vec<RecordingKey<i64>> = needed
+        .iter()
+        .map(|key| key.map(|&i| primitives[i].id))
+        .collect();
+    let mut iterations = Iterations::default();
+    for recorded in storage::recordings::samples_of(conn, robot_id, &needed_ids).await? {
+        iterations.push(
+            recorded.key.map(|id| index_of_id[id]),
+            recorded.angle_x,
+            recorded.angle_y,
+        );
+    }
+    let missing = needed
+        .into_iter()
+        .filter(|key| !iterations.contains(key))
+        .collect();
+    Ok((iterations, missing))
+}
+
+/// [`load_iterations`] for callers that cannot use a batch with missing recordings:
+/// [`Error::MissingRecordings`] listing all of them.
+pub async fn load_complete(
+    conn: &mut SqliteConnection,
+    robot_id: i64,
+    primitives: &[Primitive],
+    sequences: &[Vec<usize>],
+) -> Result<Iterations> {
+    let (iterations, missing) = load_iterations(conn, robot_id, primitives, sequences).await?;
+    if missing.is_empty() {
+        Ok(iterations)
+    } else {
+        Err(missing_recordings(&missing, primitives))
+    }
+}

@@ -1,0 +1,65 @@
+//! The paper's figures for a robot's data, as SVG.
+
+use crate::app::figures::SequenceFigure;
+use crate::app::predictions::MAX_INERTIAL_MULTIPLIER;
+use crate::app::{self, App};
+use crate::http::helpers::error::{ApiError, ApiResult};
+use crate::http::helpers::extract::{Path, Query};
+use axum::extract::State;
+use axum::http::header;
+use axum::response::IntoResponse;
+use profeasm_core::algorithms::Params;
+use profeasm_core::domain::Name;
+use serde::Deserialize;
+
+/// The media type of the figures.
+pub const SVG: &str = "image/svg+xml";
+
+/// The query of a Fig. 2.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SequencePlot {
+    /// Comma-separated primitive names.
+    sequence: String,
+    inertial_multiplier: Option<f64>,
+}
+
+fn svg(body: String) -> impl IntoResponse {
+    ([(header::CONTENT_TYPE, SVG)], body)
+}
+
+/// Fig. 2 of a sequence: measured, stitched and predicted body angle Y.
+pub async fn sequence(
+    State(app): State<App>,
+    Path(robot): Path<String>,
+    Query(query): Query<SequencePlot>,
+) -> ApiResult<impl IntoResponse> {
+    let sequence: Vec<Name> = query
+        .sequence
+        .split(',')
+        .map(|n| Name::try_from(n.trim().to_string()))
+        .collect::<Result<_, _>>()
+        .map_err(|e| ApiError::bad_request(format!("sequence: {e}")))?;
+    let inertial_multiplier = query
+        .inertial_multiplier
+        .unwrap_or(Params::default().inertial_multiplier);
+    if !(0.0..=MAX_INERTIAL_MULTIPLIER).contains(&inertial_multiplier) {
+        return Err(ApiError::bad_request(format!(
+            "inertial_multiplier must be between 0 and {MAX_INERTIAL_MULTIPLIER}"
+        )));
+    }
+    let figure = SequenceFigure {
+        sequence,
+        inertial_multiplier,
+        title: None,
+    };
+    Ok(svg(app::figures::sequence(&app, &robot, figure).await?))
+}
+
+/// Fig. 3 of an evaluation: its precision–recall curve.
+pub async fn evaluation(
+    State(app): State<App>,
+    Path((robot, id)): Path<(String, i64)>,
+) -> ApiResult<impl IntoResponse> {
+    Ok(svg(app::figures::evaluation(&app, &robot, id, None).await?))
+}

@@ -1,0 +1,73 @@
+//! Health, the served contract, metrics, and the answers for requests no handler takes.
+
+use crate::app::{self, App};
+use crate::http::helpers::error::{ApiError, ApiResult};
+use crate::http::helpers::telemetry::Metrics;
+use crate::http::helpers::{MOTION_METHODS, is_motion_export};
+use axum::Json;
+use axum::extract::{MatchedPath, State};
+use axum::http::{Method, StatusCode, Uri, header};
+use axum::response::{IntoResponse, Response};
+use std::any::Any;
+use std::sync::Arc;
+
+/// The contract clients are generated from, served as it is in the repository.
+pub const OPENAPI_YAML: &str = include_str!("../../../openapi.yaml");
+
+/// 200 while the database answers.
+pub async fn healthz(State(app): State<App>) -> ApiResult<Json<serde_json::Value>> {
+    app.health().await?;
+    Ok(Json(serde_json::json!({ "status": "ok" })))
+}
+
+/// `openapi.yaml`.
+pub async fn openapi() -> impl IntoResponse {
+    ([(header::CONTENT_TYPE, "application/yaml")], OPENAPI_YAML)
+}
+
+/// The Prometheus text exposition of the request counters and the job queue.
+pub async fn metrics(
+    State(app): State<App>,
+    State(metrics): State<Arc<Metrics>>,
+) -> ApiResult<impl IntoResponse> {
+    let jobs = app::jobs::count_by_status(&app).await?;
+    Ok((
+        [(
+            header::CONTENT_TYPE,
+            "text/plain; version=0.0.4; charset=utf-8",
+        )],
+        metrics.render(&jobs),
+    ))
+}
+
+/// 404 for a path no route serves.
+pub async fn not_found(uri: Uri) -> ApiError {
+    ApiError::not_found(format!("no route for {}", uri.path()))
+}
+
+/// 405 for a method the path does not serve.
+pub async fn method_not_allowed(
+    matched: Option<MatchedPath>,
+    method: Method,
+    uri: Uri,
+) -> ApiError {
+    // `<name>.motion` shares the primitive's route pattern but serves fewer methods.
+    if matched.is_some_and(|m| is_motion_export(m.as_str(), uri.path())) {
+        return ApiError::MethodNotAllowed {
+            allow: MOTION_METHODS,
+        };
+    }
+    ApiError::Client {
+        status: StatusCode::METHOD_NOT_ALLOWED,
+        detail: format!("{} does not accept {method}", uri.path()),
+    }
+}
+
+/// A handler that panicked answers a plain 500 like any other internal error.
+pub fn panic_response(panic: Box<dyn Any + Send + 'static>) -> Response {
+    ApiError::internal(format!(
+        "handler panicked: {}",
+        crate::panic_message(panic.as_ref())
+    ))
+    .into_response()
+}

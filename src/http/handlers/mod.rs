@@ -1,0 +1,13 @@
+//! One module per resource. Each handler extracts, calls one use case, and shapes the answer
+//! (status, headers, body); none imports another (`.ci/check-layers.py` checks it).
+
+pub mod evaluations;
+pub mod figures;
+pub mod jobs;
+pub mod meta;
+pub mod predictions;
+pub mod primitives;
+pub mod recordings;
+pub mod robots;
+pub mod simulations;
+pub mod trials;

@@ -1,0 +1,110 @@
+//! A robot's `/recordings`, as JSON or CSV logs, and its `/coverage`.
+
+use crate::app::recordings::{
+    Coverage, Filter, JsonUpload, RecordingView, Samples, SummaryView, Target,
+};
+use crate::app::{self, App};
+use crate::http::helpers::error::{ApiError, ApiResult};
+use crate::http::helpers::extract::{
+    PageBody, PageQuery, Path, Query, RawBody, is_json, media_type, no_query_with_json, parse_json,
+    upload_query,
+};
+use axum::Json;
+use axum::extract::State;
+use axum::http::{HeaderMap, StatusCode, Uri, header};
+use axum::response::IntoResponse;
+use profeasm_core::domain::RecordingKind;
+use serde::Deserialize;
+
+/// Stores one iteration of a recording, from a JSON body or a `text/csv` log with the
+/// target in the query string: 201 with its location.
+pub async fn create(
+    State(app): State<App>,
+    Path(robot): Path<String>,
+    uri: Uri,
+    headers: HeaderMap,
+    RawBody(body): RawBody,
+) -> ApiResult<impl IntoResponse> {
+    let (target, samples) = match media_type(&headers).as_deref() {
+        Some(json) if is_json(json) => {
+            no_query_with_json(&uri)?;
+            parse_json::<JsonUpload>(&body)?.into_parts()
+        }
+        Some("text/csv") => (upload_query::<Target>(&uri)?, Samples::Log(body)),
+        other => {
+            return Err(ApiError::unsupported_media_type(format!(
+                "send application/json or text/csv, not {}",
+                other.unwrap_or("a body without Content-Type")
+            )));
+        }
+    };
+    let stored = app::recordings::upload(&app, &robot, target, samples).await?;
+    let location = format!("/v1/robots/{robot}/recordings/{}", stored.id);
+    Ok((
+        StatusCode::CREATED,
+        [(header::LOCATION, location)],
+        Json(stored),
+    ))
+}
+
+/// The filters and page of a recording list.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ListQuery {
+    kind: Option<RecordingKind>,
+    primitive: Option<String>,
+    from: Option<String>,
+    to: Option<String>,
+    limit: Option<u32>,
+    cursor: Option<String>,
+}
+
+/// A page of a robot's recordings, filtered.
+pub async fn list(
+    State(app): State<App>,
+    Path(robot): Path<String>,
+    Query(query): Query<ListQuery>,
+) -> ApiResult<Json<PageBody<SummaryView>>> {
+    let (after, limit) = PageQuery {
+        limit: query.limit,
+        cursor: query.cursor,
+    }
+    .resolve()?;
+    let filter = Filter {
+        kind: query.kind,
+        primitive: query.primitive,
+        from: query.from,
+        to: query.to,
+    };
+    Ok(Json(
+        app::recordings::list(&app, &robot, &filter, after, limit)
+            .await?
+            .into(),
+    ))
+}
+
+/// One recording with its samples.
+pub async fn get(
+    State(app): State<App>,
+    Path((robot, id)): Path<(String, i64)>,
+) -> ApiResult<Json<RecordingView>> {
+    Ok(Json(app::recordings::get(&app, &robot, id).await?))
+}
+
+/// Deletes one recording: 204.
+pub async fn delete(
+    State(app): State<App>,
+    Path((robot, id)): Path<(String, i64)>,
+) -> ApiResult<StatusCode> {
+    app::recordings::delete(&app, &robot, id).await?;
+    Ok(StatusCode::NO_CONTENT)
+}
+
+/// Iteration counts per recording key, over every primitive and ordered pair of distinct
+/// primitives.
+pub async fn coverage(
+    State(app): State<App>,
+    Path(robot): Path<String>,
+) -> ApiResult<Json<Coverage>> {
+    Ok(Json(app::recordings::coverage(&app, &robot).await?))
+}
