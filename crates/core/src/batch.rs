@@ -48,11 +48,14 @@ pub struct Iterations {
 }
 
 impl Iterations {
+    /// Adds one iteration of `key`, both axes (AngleX and AngleY samples), after those already
+    /// held.
     pub fn push(&mut self, key: RecordingKey<usize>, angle_x: Vec<f64>, angle_y: Vec<f64>) {
         self.x.entry(key).or_default().push(angle_x);
         self.y.entry(key).or_default().push(angle_y);
     }
 
+    /// Whether any iteration of `key` was pushed.
     pub fn contains(&self, key: &RecordingKey<usize>) -> bool {
         self.y.contains_key(key)
     }

@@ -10,9 +10,11 @@ use std::fmt;
 #[serde(try_from = "String", into = "String")]
 pub struct Name(String);
 
+/// The rule a [`Name`] follows, in words, for error messages.
 pub const NAME_RULE: &str = "a name is 1-64 characters of A-Z, a-z, 0-9, '_' and '-'";
 
 impl Name {
+    /// The name as text.
     pub fn as_str(&self) -> &str {
         &self.0
     }
@@ -168,12 +170,27 @@ pub enum Axis {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum RecordingKey<P = Name> {
-    Single { primitive: P },
-    StartSingle { primitive: P },
-    Interpolation { from: P, to: P },
+    /// `single_P`: the primitive executed from the robot's initial pose.
+    Single {
+        /// The primitive executed.
+        primitive: P,
+    },
+    /// `startSingle_P`: the primitive executed from its own first keyframe.
+    StartSingle {
+        /// The primitive executed.
+        primitive: P,
+    },
+    /// `interpolation_{from,to}`: the move from the last keyframe of `from` to the first of `to`.
+    Interpolation {
+        /// The primitive whose last keyframe the move starts from.
+        from: P,
+        /// The primitive whose first keyframe the move goes to.
+        to: P,
+    },
 }
 
 impl<P> RecordingKey<P> {
+    /// The kind of recording this key names.
     pub fn kind(&self) -> RecordingKind {
         match self {
             RecordingKey::Single { .. } => RecordingKind::Single,
@@ -238,7 +255,10 @@ impl<P> RecordingKey<P> {
     expecting = "a keyframe object with duration_s and joints"
 )]
 pub struct Keyframe {
+    /// The time to move into this pose from the previous one (s); the simulator stretches it
+    /// when a joint would exceed its allowed speed.
     pub duration_s: f64,
+    /// Target of each named joint (rad; hands: open fraction), by NAOqi joint name.
     pub joints: std::collections::BTreeMap<String, f64>,
 }
 

@@ -6,12 +6,17 @@ use plotters::prelude::*;
 
 /// Fig. 2 for one sequence. Angles are sampled at `sample_rate_hz` from time 0.
 pub struct AngleFigure<'a> {
+    /// The caption, e.g. the sequence's primitives.
     pub title: &'a str,
+    /// Samples per second of every curve.
     pub sample_rate_hz: f64,
     /// The body angle Y measured when the sequence was executed, if it was.
     pub actual: Option<&'a [f64]>,
+    /// The stitched trajectory (Algorithm 4).
     pub stitched: &'a [f64],
+    /// The predicted trajectory (Algorithm 3).
     pub predicted: &'a [f64],
+    /// `fallenThresh` (rad), drawn at ± this value.
     pub fallen_threshold: f64,
     /// Where each part of the sequence starts (s), labelled.
     pub boundaries: &'a [(f64, String)],
@@ -19,13 +24,18 @@ pub struct AngleFigure<'a> {
 
 /// One point of Fig. 3.
 pub struct PrPoint {
+    /// The multiplier the point is labelled with.
     pub inertial_multiplier: f64,
+    /// Its precision, the vertical axis.
     pub precision: f64,
+    /// Its recall, the horizontal axis.
     pub recall: f64,
 }
 
+/// A figure, or plotters' error as text.
 type Result<T> = std::result::Result<T, String>;
 
+/// Any drawing error as text.
 fn fail(e: impl std::fmt::Display) -> String {
     e.to_string()
 }

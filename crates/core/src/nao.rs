@@ -1,21 +1,26 @@
 //! The NAO V4.0 joint table: names as NAOqi spells them and position limits in radians
 //! (hands: open fraction 0..1).
 //!
-//! Source: `NAO_H25_FACTS.md` §2, which takes them from the ROS `nao_description` URDF generated
-//! from Aldebaran's robot model (NaoH25V40), cross-checked against the NAO Software 1.14.5
-//! joint pages. The H21 has the same joints and limits minus the wrist yaws and hands (§4).
+//! The values are the NAO V4 H25/H21 reference figures (Aldebaran documentation and the ROS
+//! nao_description URDF), tabulated with their left/right differences in docs/nao-model.md
+//! §Joints. The H21 has the same joints and limits minus the wrist yaws and hands.
 
 use crate::domain::Model;
 
+/// One entry of the joint table: a commanded joint and its position range.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Joint {
+    /// The name as NAOqi and Choregraphe spell it, e.g. `LHipPitch`.
     pub name: &'static str,
+    /// Lowest position (rad; hands: open fraction).
     pub lower: f64,
+    /// Highest position (rad; hands: open fraction).
     pub upper: f64,
     /// Absent on the H21, whose hands are rigid.
     pub h25_only: bool,
 }
 
+/// A joint both models have.
 const fn joint(name: &'static str, lower: f64, upper: f64) -> Joint {
     Joint {
         name,
@@ -25,6 +30,7 @@ const fn joint(name: &'static str, lower: f64, upper: f64) -> Joint {
     }
 }
 
+/// A joint only the H25 has (wrist yaws and hands).
 const fn h25_joint(name: &'static str, lower: f64, upper: f64) -> Joint {
     Joint {
         name,
@@ -34,6 +40,8 @@ const fn h25_joint(name: &'static str, lower: f64, upper: f64) -> Joint {
     }
 }
 
+/// Every joint of the H25: head, left arm, right arm, left leg, right leg.
+/// Other tables indexed by joint (the simulator's servos and StandInit) follow this order.
 pub const JOINTS: [Joint; 26] = [
     joint("HeadYaw", -2.08567, 2.08567),
     joint("HeadPitch", -0.671952, 0.514872),
@@ -77,6 +85,7 @@ pub fn joints(model: Model) -> Option<impl Iterator<Item = &'static Joint>> {
     Some(JOINTS.iter().filter(move |j| h25 || !j.h25_only))
 }
 
+/// The joint of `model` called `name`; `None` if the model has no such joint (or is `other`).
 pub fn find_joint(model: Model, name: &str) -> Option<&'static Joint> {
     joints(model)?.find(|j| j.name == name)
 }

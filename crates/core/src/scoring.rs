@@ -8,8 +8,11 @@ use serde::{Deserialize, Serialize};
 /// Precision, recall and the counts behind them, as reports show them.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct Scores {
+    /// [`Confusion::precision`]: None when nothing was predicted to fall.
     pub precision: Option<f64>,
+    /// [`Confusion::recall`]: None when nothing fell.
     pub recall: Option<f64>,
+    /// The counts both are computed from.
     #[serde(flatten)]
     pub counts: Confusion,
 }
@@ -27,12 +30,15 @@ impl From<Confusion> for Scores {
 /// One point of a sweep: a multiplier and its scores.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct Point {
+    /// The `inertialMultiplier` the predictions were made with.
     pub inertial_multiplier: f64,
+    /// How those predictions scored.
     #[serde(flatten)]
     pub scores: Scores,
 }
 
 impl Point {
+    /// The point of one `(multiplier, counts)` pair as [`sweep`] returns them.
     pub fn of(&(inertial_multiplier, counts): &(f64, Confusion)) -> Self {
         Point {
             inertial_multiplier,
@@ -77,10 +83,14 @@ pub fn sweep(
 /// Counts of predicted against actual falls; a fall is the positive class, as in the paper.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Confusion {
+    /// True positives: predicted to fall, and fell.
     pub tp: usize,
+    /// False positives: predicted to fall, but stood.
     pub fp: usize,
+    /// False negatives: predicted to stand, but fell (`fn` on the wire).
     #[serde(rename = "fn")]
     pub fn_: usize,
+    /// True negatives: predicted to stand, and stood.
     pub tn: usize,
 }
 

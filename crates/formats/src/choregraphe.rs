@@ -1,4 +1,5 @@
-//! Choregraphe's Python exports (NAO_FORMATS.md §2.1, §2.2), read as data and never executed.
+//! Choregraphe's Python exports (docs/formats.md §Keyframe files), read as data and never
+//! executed.
 //!
 //! An export builds three parallel lists, one entry per joint:
 //! `names.append("HeadPitch")`, `times.append([…])` (seconds) and `keys.append([…])`. A small
@@ -320,7 +321,12 @@ fn append_call(tokens: &[Token], i: usize) -> Option<(&'static str, usize)> {
 
 /// Parses a Choregraphe Python export (simplified or bezier) into poses at the union of the
 /// joints' key times, named `t=<seconds>`; a joint is left out (holds) outside its own
-/// first..last key. Errors name the line of the offending call or value.
+/// first..last key.
+///
+/// # Errors
+///
+/// The first problem found, naming the line of the offending call or value: no
+/// `names.append` at all, unmatched list counts, a joint given twice, malformed values or keys.
 pub fn parse_python(text: &str) -> Result<Vec<Pose>, FormatError> {
     let tokens = tokenize(text)?;
     let (mut names, mut times, mut keys) = (Vec::new(), Vec::new(), Vec::new());

@@ -22,16 +22,24 @@ pub enum ClampReason {
 pub struct Clamp {
     /// Index of the pose (keyframe) in the file, from 0.
     pub pose: usize,
+    /// The pose's name ([`Pose::name`]).
     pub pose_name: String,
+    /// The joint whose angle changed.
     pub joint: String,
+    /// The angle in the file.
     pub from: f64,
+    /// The angle imported.
     pub to: f64,
+    /// Why it changed.
     pub reason: ClampReason,
 }
 
+/// An import fitted to a model: what to store, and what fitting changed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Fitted {
+    /// The poses' keyframes, in file order, as the model can play them.
     pub keyframes: Vec<Keyframe>,
+    /// Every angle fitting changed, in pose order.
     pub clamps: Vec<Clamp>,
     /// NAO joints the model does not have (the H21's wrists and hands), left out of every
     /// keyframe, each named once.
@@ -40,6 +48,10 @@ pub struct Fitted {
 
 /// Fits poses to `model`, or names every joint that is no joint of a NAO at all (for model
 /// `other`: every column that is not a valid name).
+///
+/// # Errors
+///
+/// The unknown joint names, each once, in the order they first appear.
 pub fn fit(model: Model, poses: Vec<Pose>) -> Result<Fitted, Vec<String>> {
     let mut unknown: Vec<String> = Vec::new();
     let mut dropped: Vec<String> = Vec::new();
@@ -106,6 +118,7 @@ pub fn fit(model: Model, poses: Vec<Pose>) -> Result<Fitted, Vec<String>> {
     }
 }
 
+/// Adds `name` to `names` unless it is there already (keeps first-seen order).
 fn note_once(names: &mut Vec<String>, name: &str) {
     if !names.iter().any(|n| n == name) {
         names.push(name.to_owned());

@@ -1,5 +1,6 @@
-//! Torso-angle recordings from NAO logs as CSV (NAO_FORMATS.md §4): a header, then one row
-//! per sample with a time and the inertial unit's AngleX (roll) and AngleY (pitch) in rad.
+//! Torso-angle recordings from NAO logs as CSV (docs/formats.md §CSV body-angle logs): a
+//! header, then one row per sample with a time and the inertial unit's AngleX (roll) and
+//! AngleY (pitch) in rad (signs as in docs/nao-model.md §Inertial unit).
 //!
 //! Real logs come from polling loops on a host clock, so the time steps jitter, headers use
 //! several spellings, pandas adds an index column and other sensors ride along; all of that
@@ -45,13 +46,14 @@ fn quantity(name: &str) -> Option<(usize, f64)> {
     }
 }
 
+/// Most samples a trace may have, before or after resampling.
 const MAX_SAMPLES: usize = 1_000_000;
 /// The robot's sensors run at 1 Hz to 10 kHz; rates outside are a unit mistake.
 const RATE_HZ: std::ops::RangeInclusive<f64> = 1.0..=10_000.0;
 /// Time steps within this many seconds of 1/rate count as regular.
 const STEP_TOLERANCE_S: f64 = 1e-6;
 
-/// Reads a trace and brings it to `sample_rate_hz`.
+/// Reads a trace and brings it to `sample_rate_hz` (the robot's rate; 1 Hz to 10 kHz).
 ///
 /// Columns are found by name (any order; see the module docs for the spellings); other
 /// columns, such as a leading pandas index, are ignored. Times are taken relative to the
@@ -59,6 +61,12 @@ const STEP_TOLERANCE_S: f64 = 1e-6;
 /// Otherwise each angle is linearly interpolated between the two rows around
 /// t_k = k/rate, for k = 0..=floor(T·rate) where T is the last row's time. A median step
 /// above 1 s is refused as a time in milliseconds written to a seconds column.
+///
+/// # Errors
+///
+/// A rate outside 1..10000 Hz, a header without the three columns (or with one twice), a row
+/// with a wrong cell count or a cell that is not a finite number, times that do not increase,
+/// no data row, a median step above 1 s, or more than 1,000,000 samples.
 pub fn parse(text: &str, sample_rate_hz: f64) -> Result<ImuTrace, FormatError> {
     if !RATE_HZ.contains(&sample_rate_hz) {
         return Err(FormatError::whole(format!(
@@ -79,7 +87,7 @@ pub fn parse(text: &str, sample_rate_hz: f64) -> Result<ImuTrace, FormatError> {
                 format!("{} cells, the header has {}", cells.len(), columns.count),
             ));
         }
-        let cell = |column: Column| {
+        let cell = |column: Column<'_>| {
             let text = cells.get(column.index).copied().unwrap_or("");
             let value = text
                 .parse::<f64>()
@@ -150,6 +158,7 @@ pub fn parse(text: &str, sample_rate_hz: f64) -> Result<ImuTrace, FormatError> {
     })
 }
 
+/// The error for a trace of `samples` samples, past [`MAX_SAMPLES`].
 fn too_many(samples: usize) -> FormatError {
     FormatError::whole(format!("{samples} samples is more than {MAX_SAMPLES}"))
 }
@@ -173,7 +182,7 @@ struct Columns<'a> {
 impl<'a> Columns<'a> {
     fn from_header(header: &'a str, line: usize) -> Result<Self, FormatError> {
         let names: Vec<&str> = header.split(',').map(str::trim).collect();
-        let mut slots: [Option<Column>; 3] = [None; 3];
+        let mut slots: [Option<Column<'_>>; 3] = [None; 3];
         let mut seen = BTreeSet::new();
         for (index, &name) in names.iter().enumerate() {
             if !name.is_empty() && !seen.insert(name) {

@@ -11,6 +11,9 @@
 //! share one merge of those ragged per-joint curves into keyframes (`merge_curves`): poses at
 //! the sorted union of key times (within 1e-6 s = one instant), each carrying the joints whose
 //! key span contains its instant; a joint outside its span is left out, i.e. it holds.
+//!
+//! What users see of all this (content types, fitting, errors) is in docs/formats.md.
+#![warn(missing_docs)]
 
 use std::fmt;
 
@@ -25,16 +28,20 @@ pub mod xar;
 /// One pose of an imported motion: the keyframe plus where it came from, for messages.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pose {
+    /// The pose's name in the file (Webots) or `t=<seconds>` (Choregraphe).
     pub name: String,
     /// 1-based line in the file, 0 if none.
     pub line: usize,
+    /// The pose as the rest of the service uses it.
     pub keyframe: Keyframe,
 }
 
 /// What is wrong with a file, and where.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FormatError {
+    /// The 1-based line at fault; `None` when the file as a whole is.
     pub line: Option<usize>,
+    /// What is wrong, without the line (see the `Display` impl).
     pub message: String,
 }
 
@@ -85,9 +92,13 @@ pub(crate) enum Handle {
 /// One key of a joint curve.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct CurveKey {
+    /// Time from the start of the motion (s).
     pub t: f64,
+    /// The joint's value (rad; hands: open fraction).
     pub v: f64,
+    /// How the curve arrives at the key.
     pub left: Handle,
+    /// How the curve leaves the key.
     pub right: Handle,
     /// Where the key was written, for the pose made at its instant.
     pub line: usize,
@@ -96,7 +107,9 @@ pub(crate) struct CurveKey {
 /// One joint's keys, in strictly increasing time.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Curve {
+    /// The NAOqi joint name.
     pub joint: String,
+    /// The keys, times strictly increasing.
     pub keys: Vec<CurveKey>,
 }
 

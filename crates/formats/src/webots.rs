@@ -1,5 +1,5 @@
-//! Webots `.motion` files (NAO_FORMATS.md §1): a `#WEBOTS_MOTION,V1.0,<joints…>` header, then
-//! one `time,name,values…` line per pose.
+//! Webots `.motion` files (docs/formats.md §Keyframe files, §Export to Webots): a
+//! `#WEBOTS_MOTION,V1.0,<joints…>` header, then one `time,name,values…` line per pose.
 //!
 //! Webots reads these with `strtok` and `sscanf`, which silently accept empty fields, blanks
 //! and trailing garbage after numbers; this parser refuses all of those so that a typo is
@@ -18,10 +18,12 @@ use profeasm_core::domain::Keyframe;
 
 /// Our hand joints and the prefix of the Webots phalanx motors that stand for each.
 const HANDS: [(&str, &str); 2] = [("LHand", "LPhalanx"), ("RHand", "RPhalanx")];
+/// Webots' NAO has `LPhalanx1..8` and `RPhalanx1..8`.
 const PHALANGES_PER_HAND: usize = 8;
 
 /// What a value column of the file feeds.
 enum Column {
+    /// A joint of ours, by name.
     Joint(String),
     /// A phalanx of hand `HANDS[i]`.
     Phalanx(usize),
@@ -32,6 +34,11 @@ enum Column {
 ///
 /// A hand's value is the mean of its non-`*` phalanx values in that pose (all `*`: the hand
 /// is left out of the keyframe). A file with both `LHand` and `LPhalanx…` columns is refused.
+///
+/// # Errors
+///
+/// The first problem found, with its line: a bad header, time, name or value, a wrong number
+/// of values, times that do not increase, or no pose at all.
 pub fn parse(text: &str) -> Result<Vec<Pose>, FormatError> {
     let mut lines = text
         .split('\n')
@@ -89,6 +96,8 @@ pub fn parse(text: &str) -> Result<Vec<Pose>, FormatError> {
     Ok(poses)
 }
 
+/// The value columns a header names, checked: `#WEBOTS_MOTION,V1.0` first, no empty or
+/// repeated name, and not both a hand and its phalanges.
 fn parse_header(header: &str) -> Result<Vec<Column>, FormatError> {
     let mut tokens = header.split(',');
     if tokens.next() != Some("#WEBOTS_MOTION") {
@@ -170,6 +179,7 @@ fn parse_time(text: &str) -> Option<u64> {
         })
 }
 
+/// The joints one pose line sets, phalanges folded into their hand.
 fn pose_joints(
     columns: &[Column],
     values: &[&str],

@@ -1,5 +1,5 @@
 //! Choregraphe timelines: `behavior.xar` (and `box.xar`) and the libqicore `.anim` file
-//! (NAO_FORMATS.md §2.3, §2.4).
+//! (docs/formats.md §Keyframe files).
 //!
 //! The motion is the one `Timeline` (or `.anim` root `Animation`) whose `ActuatorList` has
 //! unmuted `ActuatorCurve`s with `Key`s; nested flow-diagram timelines have none and are
@@ -13,6 +13,7 @@ use roxmltree::{Document, Node};
 
 use super::{Curve, CurveKey, FormatError, Handle, Pose, merge_curves};
 
+/// One degree in radians, for curves in degrees.
 const DEGREE: f64 = std::f64::consts::PI / 180.0;
 
 /// Parses a `.xar` or `.anim` document into poses at the union of its curves' key times.
@@ -24,6 +25,11 @@ const DEGREE: f64 = std::f64::consts::PI / 180.0;
 /// else flat; limited so no control point passes a neighbour's value; each handle a third of
 /// the neighbouring interval); a key with a left and a right `Tangent` uses them (abscissa in
 /// frames, ordinate in the curve unit).
+///
+/// # Errors
+///
+/// The first problem found, with its line where there is one: XML that is not well-formed or
+/// nests too deep, no timeline or several with motion, bad numbers, units or tangents.
 pub fn parse(text: &str) -> Result<Vec<Pose>, FormatError> {
     if nesting_depth(text.as_bytes()) > MAX_NESTING {
         return Err(FormatError::whole(format!(
@@ -32,9 +38,9 @@ pub fn parse(text: &str) -> Result<Vec<Pose>, FormatError> {
     }
     let doc = Document::parse(text)
         .map_err(|e| FormatError::at(e.pos().row as usize, format!("not well-formed XML: {e}")))?;
-    let line = |node: Node| doc.text_pos_at(node.range().start).row as usize;
+    let line = |node: Node<'_, '_>| doc.text_pos_at(node.range().start).row as usize;
     let root = doc.root_element();
-    let motions: Vec<Node> = doc
+    let motions: Vec<Node<'_, '_>> = doc
         .descendants()
         .filter(|n| n.has_tag_name("Timeline") || (*n == root && n.has_tag_name("Animation")))
         .filter(|n| active_curves(*n).next().is_some())
@@ -194,7 +200,7 @@ fn integer(text: &str, what: &str, line: usize) -> Result<i64, FormatError> {
         .map_err(|_| FormatError::at(line, format!("{what} \"{text}\" is not a whole number")))
 }
 
-fn number(node: Node, attribute: &str, line: usize) -> Result<f64, FormatError> {
+fn number(node: Node<'_, '_>, attribute: &str, line: usize) -> Result<f64, FormatError> {
     let text = node.attribute(attribute).ok_or_else(|| {
         FormatError::at(
             line,
@@ -210,9 +216,9 @@ fn number(node: Node, attribute: &str, line: usize) -> Result<f64, FormatError> 
 /// The curve of one `ActuatorCurve`, or `None` when all its keys are before start_frame.
 fn joint_curve(
     joint: &str,
-    curve: Node,
+    curve: Node<'_, '_>,
     units: Units,
-    line: &dyn Fn(Node) -> usize,
+    line: &dyn Fn(Node<'_, '_>) -> usize,
 ) -> Result<Option<Curve>, FormatError> {
     let mut keys = Vec::new();
     let mut auto = Vec::new();
@@ -221,7 +227,7 @@ fn joint_curve(
         let frame = integer(key.attribute("frame").unwrap_or(""), "frame", at)?;
         let t = frame.saturating_sub(units.start_frame) as f64 / units.fps;
         let v = number(key, "value", at)? * units.scale;
-        let tangents: Vec<Node> = children(key, "Tangent").collect();
+        let tangents: Vec<Node<'_, '_>> = children(key, "Tangent").collect();
         let (left, right) = match tangents.as_slice() {
             [] => (Handle::Linear, Handle::Linear),
             [a, b] => match (a.attribute("side"), b.attribute("side")) {
@@ -274,7 +280,7 @@ fn joint_curve(
     Ok((!curve.keys.is_empty()).then_some(curve))
 }
 
-fn tangent(node: Node, units: Units, line: usize) -> Result<Handle, FormatError> {
+fn tangent(node: Node<'_, '_>, units: Units, line: usize) -> Result<Handle, FormatError> {
     match node.attribute("interpType") {
         Some("linear") => Ok(Handle::Linear),
         Some("constant") => Ok(Handle::Constant),
@@ -289,7 +295,8 @@ fn tangent(node: Node, units: Units, line: usize) -> Result<Handle, FormatError>
     }
 }
 
-/// Choregraphe's bezier-auto handles for `key` between its neighbours (NAO_FORMATS.md §2.2).
+/// Choregraphe's bezier-auto handles for `key` between its neighbours, as Choregraphe computes
+/// them when it sends a timeline to `angleInterpolationBezier`.
 ///
 /// The slope β is (v₊ − v₋)/(t₊ − t₋) when the key's value lies strictly between its
 /// neighbours' values, else 0 (flat at extrema and at the first and last key). β is then

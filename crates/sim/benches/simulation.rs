@@ -1,4 +1,4 @@
-//! Speed and fidelity of the NAO simulator (issue 3 §5).
+//! Speed and fidelity of the NAO simulator (docs/simulation.md §Speed and fidelity).
 //!
 //! `cargo bench --bench simulation` runs every test motion at `Settings::default()`
 //! and at `Settings::high_fidelity()` for seeds 0 (no perturbation) to 3, and prints per motion
@@ -8,8 +8,8 @@
 //! `cargo bench --bench simulation -- HZ ITERS [HZ ITERS …]` checks other settings.
 //! `SEEDS=0,1` picks the seeds, `ONLY=stand,squat` the motions, `MODEL=nao-h21` the model; `WALL=1` measures wall time
 //! instead of CPU time.
-use profeasm::domain::{Keyframe, Model};
-use profeasm::sim::{self, Axis, Execution, Perturbation, RobotSetup, Settings};
+use profeasm_core::domain::{Axis, Keyframe, Model};
+use profeasm_sim::{self as sim, Execution, Perturbation, RobotSetup, Settings};
 use std::time::Instant;
 
 #[path = "../src/test_motions.rs"]

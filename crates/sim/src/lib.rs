@@ -34,27 +34,28 @@
 //! [`Settings::fallen_threshold`] on [`Settings::fall_axis`]; the recording stops
 //! [`Settings::stop_after_fall_s`] later, so a fallen trace can be shorter than b.
 //!
-//! # The model (see `model.rs` for every number and its source)
-//! - Links, joints, masses, CoMs and inertias of NAO V4.0 from the facts file (the generated
-//!   ROS URDF of Aldebaran's model); the right side mirrors the left. 22 simulated revolute
+//! # The model (docs/nao-model.md describes it; `model.rs` holds every number)
+//! - Links, joints, masses, CoMs and inertias of NAO V4.0 (docs/nao-model.md §Joints, §Links);
+//!   the right side mirrors the left (§Mirroring). 22 simulated revolute
 //!   joints in a floating multibody rooted at the torso (23 bodies, 28 generalized
 //!   coordinates). The hands are welded into the forearms: the H25's WristYaw and hands and the
 //!   H21's rigid hand move no body (the H25 wrist's CoM is 3 mm off the WristYaw axis). They are
-//!   still commanded, so they count for interpolation times.
-//! - Colliders: torso and limb boxes/capsules/spheres after B-Human's NAO scene, and per foot
-//!   the sole box the facts file suggests (0.150 × 0.080 × 0.020 m, bottom 45.2 mm below the
-//!   ankle). Robot colliders touch only the floor (a half-space, z = 0), never each other.
+//!   still commanded, so they count for interpolation times (§Hands).
+//! - Colliders: torso and limb boxes/capsules/spheres after B-Human's NAO scene
+//!   (§Collision shapes), and per foot one sole box (0.150 × 0.080 × 0.020 m, bottom 45.2 mm
+//!   below the ankle; §Sole). Robot colliders touch only the floor (a half-space, z = 0), never
+//!   each other.
 //!   Friction 0.8 (floor and robot), restitution 0. Gravity −Z, 9.81 m/s².
 //! - Servos: rapier ForceBased position motors with velocity feed-forward, τ = kp(q* − q) +
-//!   kd(q̇* − q̇) capped at the joint's torque limit (URDF effort, facts §2): legs kp 100 N·m/rad,
+//!   kd(q̇* − q̇) capped at the joint's torque limit (effort, §Joints): legs kp 100 N·m/rad,
 //!   kd 2 N·m·s/rad; head and arms kp 40, kd 0.6. The one HipYawPitch motor is split over its
 //!   two joints (each gets half the gains, torque limit and armature, and the same target) and a
 //!   rapier DoF coupling holds q(RHipYawPitch) = q(LHipYawPitch) (within a few mrad while it
 //!   moves). Joint damping 0.1 N·m·s/rad;
 //!   reflected rotor inertia (armature) 0.02 kg·m² per leg motor, 0.005 per head/arm motor (our
-//!   estimate: not published).
+//!   estimate: not published; §Servos, §Hip yaw-pitch).
 //! - Floor contacts at 200 Hz natural frequency (rapier's default 60 Hz let a toe sink 6 mm),
-//!   `friction_in_bias_pass` on (RAPIER_NOTES §4). Standing still, the soles creep under 1 mm in
+//!   `friction_in_bias_pass` on (§Contacts). Standing still, the soles creep under 1 mm in
 //!   10 s at the default setting (more at 1 kHz: rapier's soft friction lets a steady
 //!   tangential load creep slowly).
 //! - Initial placement: joint angles set directly (`apply_displacement` + forward kinematics),
@@ -76,7 +77,9 @@
 //! 0.05 s in 54 (the two others are slow tip-overs on which 1 kHz × 8 and 2 kHz × 8 differ from
 //! each other by 0.06 and 0.17 s). What makes it fast: 23 bodies instead of 27 (hands welded),
 //! 200 substeps per simulated second, and armature plus stiff floor contacts, which make the
-//! coarse step agree with the fine one.
+//! coarse step agree with the fine one (docs/simulation.md §Speed and fidelity, and
+//! docs/nao-model.md §Rapier for the rapier settings).
+#![warn(missing_docs)]
 
 mod model;
 mod motion;
@@ -110,6 +113,7 @@ pub fn supports(model: Model) -> bool {
 /// What is simulated: the robot's fields.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RobotSetup {
+    /// The robot model; see [`supports`].
     pub model: Model,
     /// Initial pose; joints it does not name take their StandInit value.
     pub initial_pose: BTreeMap<String, f64>,
@@ -118,6 +122,7 @@ pub struct RobotSetup {
     pub velocity_fraction: f64,
     /// Body-angle samples per second (NAO: 100).
     pub sample_rate_hz: f64,
+    /// How joint targets move between keyframes.
     pub profile: InterpolationProfile,
 }
 
@@ -137,15 +142,22 @@ impl RobotSetup {
 /// The keyframes to execute (see the module docs).
 #[derive(Debug, Clone)]
 pub enum Execution<'a> {
+    /// `single`: a primitive's keyframes from the initial pose.
     Single(&'a [Keyframe]),
+    /// `start_single`: placed in the primitive's first keyframe, then the rest of it.
     StartSingle(&'a [Keyframe]),
+    /// `interpolation`: placed in `from`'s last keyframe, then the move to `to`'s first.
     Interpolation {
+        /// The primitive whose keyframes, all applied, give the start pose.
         from: &'a [Keyframe],
+        /// The primitive whose first keyframe is the target.
         to: &'a [Keyframe],
     },
+    /// A whole sequence from the initial pose, for a trial's true outcome.
     Sequence {
+        /// The primitives in order.
         primitives: Vec<&'a [Keyframe]>,
-        /// Time the last pose is held after the last keyframe (issue default 1 s).
+        /// Time the last pose is held after the last keyframe (the service holds 1 s).
         hold_s: f64,
     },
 }
@@ -165,6 +177,7 @@ pub struct Perturbation {
 }
 
 impl Perturbation {
+    /// No perturbation at all: every seed gives the nominal run.
     pub const NONE: Perturbation = Perturbation {
         gain: 0.0,
         friction: 0.0,
@@ -191,6 +204,7 @@ pub struct Settings {
     pub step_hz: f64,
     /// rapier solver iterations (TGS substeps) per step.
     pub solver_iterations: usize,
+    /// The body angle whose magnitude decides a fall.
     pub fall_axis: Axis,
     /// |angle| above this (rad) is a fall.
     pub fallen_threshold: f64,
@@ -198,6 +212,7 @@ pub struct Settings {
     pub settle_s: f64,
     /// The recording stops this long after a fall (`f64::INFINITY`: never early).
     pub stop_after_fall_s: f64,
+    /// How much each seeded iteration differs from the nominal robot.
     pub perturbation: Perturbation,
     /// `cancelled` is polled every this many physics steps.
     pub cancel_check_steps: usize,
@@ -237,7 +252,9 @@ pub struct Trace {
     pub angle_x: Vec<f64>,
     /// AngleY (pitch) samples, rad.
     pub angle_y: Vec<f64>,
+    /// Samples per second of both angles ([`RobotSetup::sample_rate_hz`]).
     pub sample_rate_hz: f64,
+    /// Whether a sample passed [`Settings::fallen_threshold`] on [`Settings::fall_axis`].
     pub fell: bool,
     /// Time of the first sample beyond the threshold, from time 0.
     pub fall_time_s: Option<f64>,
@@ -251,20 +268,29 @@ pub struct Trace {
     pub boundaries_s: Vec<f64>,
 }
 
+/// Why a simulation did not run to its end.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SimError {
+    /// [`supports`] is false for the robot's model.
     #[error("the simulator has no model of robot model {0}")]
     UnsupportedModel(Model),
+    /// A primitive (or a sequence) without keyframes.
     #[error("a primitive of the execution has no keyframes")]
     NoKeyframes,
+    /// A keyframe or the initial pose names a joint the model lacks.
     #[error("joint {0:?} is not a joint of this robot model")]
     UnknownJoint(String),
+    /// A joint value that is not finite, or a duration or hold that is not a finite,
+    /// non-negative number; the text names the joint or field.
     #[error("{0} is not a finite, non-negative value")]
     InvalidValue(String),
+    /// [`RobotSetup`] or [`Settings`] out of range; the text says which.
     #[error("invalid settings: {0}")]
     InvalidSettings(&'static str),
+    /// rapier refused the robot as built: a bug in the model, not in the input.
     #[error("model error: {0}")]
     Model(String),
+    /// `cancelled` returned true.
     #[error("cancelled")]
     Cancelled,
 }
@@ -277,6 +303,8 @@ struct Draws {
     imu_sigma: f64,
 }
 
+/// The draws of a run from its seed: per-joint gain factors, the friction factor, per-joint
+/// initial offsets, then the IMU noise generator's seed.
 fn draws(seed: u64, p: &Perturbation) -> Draws {
     let mut g = SplitMix64::new(seed);
     let mut gain_scale = [1.0; N];
@@ -309,6 +337,7 @@ fn draws(seed: u64, p: &Perturbation) -> Draws {
     }
 }
 
+/// Refuses a setup or settings the simulation cannot run with.
 fn check(setup: &RobotSetup, settings: &Settings) -> Result<(), SimError> {
     if !supports(setup.model) {
         return Err(SimError::UnsupportedModel(setup.model));
@@ -339,6 +368,10 @@ fn check(setup: &RobotSetup, settings: &Settings) -> Result<(), SimError> {
 }
 
 /// Simulates one execution (see the module docs). Deterministic for a given seed.
+///
+/// # Errors
+///
+/// [`SimError`]: an unsupported model, a bad setup, settings or keyframes, or cancellation.
 pub fn simulate(
     setup: &RobotSetup,
     execution: &Execution<'_>,

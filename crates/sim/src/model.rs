@@ -1,25 +1,23 @@
 //! Our description of NAO V4.0 as rigid links: masses, centres of mass, inertias, joint
 //! origins and axes, servo speed and torque limits, and the simple collision shapes.
 //!
-//! Every number comes from `shared/nao/NAO_H25_FACTS.md` (called "facts" below), which takes them
-//! from public sources:
-//! - links, joints, axes, masses, CoMs and inertias: facts §2 and §3, i.e. the ROS
-//!   `nao_description` URDF generated from Aldebaran's robot model `NaoH25V40` ([S1]);
-//! - the H21's rigid hand: facts §4 (Aldebaran's H21 mass page, [S2]); its inertia about the CoM
-//!   is the facts file's derived value;
-//! - velocity and torque limits: the URDF `limit velocity/effort` values in facts §2 (NAOqi's
-//!   robot model);
-//! - collision primitives: the B-Human H21 scene boxes listed in facts §9 ([S6]), and the
-//!   foot box that facts §5 suggests for rapier;
+//! docs/nao-model.md describes this model and where its numbers come from; the sections it
+//! cites below are that page's:
+//! - links, joints, axes, masses, CoMs and inertias: §Joints and §Links (the NAO V4 H25/H21
+//!   reference figures, i.e. the ROS nao_description URDF of Aldebaran's model `NaoH25V40`);
+//! - the H21's rigid hand: §Links (Aldebaran's H21 masses; its inertia about the CoM derived by
+//!   the parallel-axis theorem);
+//! - velocity and torque limits: the URDF's per-joint values, §Joints and §Motors;
+//! - collision primitives: B-Human's H21 scene, §Collision shapes, and the sole box of §Sole;
 //! - position limits: [`profeasm_core::nao::JOINTS`] (same source, not repeated here).
 //!
 //! The right side is the mirror image of the left (y → −y for origins and CoMs, ixy and iyz
-//! change sign), as facts §3 recommends: the URDF copied the left masses and CoMs to the right
-//! but kept right-side inertias derived from older asymmetric values. Joint axes are the URDF's
-//! own for each side (the right roll joints keep +X, with mirrored limits).
+//! change sign; §Mirroring): the URDF copied the left masses and CoMs to the right but kept
+//! right-side inertias derived from older asymmetric values. Joint axes are the URDF's own for
+//! each side (the right roll joints keep +X, with mirrored limits).
 //!
-//! Simplifications, chosen for speed and documented in `mod.rs`:
-//! - the hand (H25: `l_wrist`/`r_wrist`, moved by WristYaw, plus the 2 g finger dummies moved by
+//! Simplifications, chosen for speed and documented in the crate docs (`lib.rs`) and §Hands:
+//! - the hand (H25: `l_wrist`/`r_wrist`, moved by WristYaw, plus the 2 mg finger dummies moved by
 //!   LHand/RHand; H21: the rigid hand) is welded into the forearm. WristYaw and the hands are
 //!   still commanded (they count for interpolation times) but do not move a body: the H25 wrist's
 //!   CoM lies 3.2 mm from the WristYaw axis, so turning it moves at most 0.19 kg by 6.4 mm.
@@ -36,11 +34,13 @@ pub(crate) struct LinkSpec {
     /// NAOqi joint name moving this link, from [`profeasm_core::nao::JOINTS`].
     pub joint: &'static str,
     /// Joint origin in the parent link's frame (m). All link frames are parallel to the torso
-    /// at q = 0 (facts §1), so this is also where the child frame sits at q = 0.
+    /// at q = 0 (docs/nao-model.md §Frames), so this is also where the child frame sits at q = 0.
     pub origin: [f64; 3],
     /// Joint axis, the same in parent and child frame at q = 0.
     pub axis: [f64; 3],
+    /// The link's mass properties.
     pub inertial: Inertial,
+    /// Its collision primitives (none for the small intermediate links).
     pub shapes: &'static [Shape],
 }
 
@@ -48,8 +48,11 @@ pub(crate) struct LinkSpec {
 /// frame: ixx, iyy, izz, ixy, ixz, iyz (kg·m², tensor entries as in the URDF).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Inertial {
+    /// Mass (kg).
     pub mass: f64,
+    /// Centre of mass in the link frame (m).
     pub com: [f64; 3],
+    /// ixx, iyy, izz, ixy, ixz, iyz about the CoM (kg·m²).
     pub inertia: [f64; 6],
 }
 
@@ -57,23 +60,39 @@ pub(crate) struct Inertial {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Shape {
     /// Box with half extents, centred at `center`.
-    Cuboid { half: [f64; 3], center: [f64; 3] },
+    Cuboid {
+        /// Half extents along x, y, z (m).
+        half: [f64; 3],
+        /// Centre in the link frame (m).
+        center: [f64; 3],
+    },
     /// Capsule between two points with a radius.
     Capsule {
+        /// One end of the segment (m).
         a: [f64; 3],
+        /// The other end (m).
         b: [f64; 3],
+        /// Radius around the segment (m).
         radius: f64,
     },
     /// Sphere.
-    Ball { center: [f64; 3], radius: f64 },
+    Ball {
+        /// Centre in the link frame (m).
+        center: [f64; 3],
+        /// Radius (m).
+        radius: f64,
+    },
 }
 
 /// Servo data of one commanded joint: maximum velocity (rad/s; hands: open fraction/s) and the
-/// torque limit (N·m), from facts §2 (URDF `limit velocity/effort`).
+/// torque limit (N·m), the URDF's per-joint figures (docs/nao-model.md §Joints, §Motors).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct ServoSpec {
+    /// The joint, as in [`profeasm_core::nao::JOINTS`].
     pub name: &'static str,
+    /// Maximum velocity (rad/s; hands: open fraction per s).
     pub max_velocity: f64,
+    /// Torque limit (N·m).
     pub effort: f64,
 }
 
@@ -85,7 +104,8 @@ const fn servo(name: &'static str, max_velocity: f64, effort: f64) -> ServoSpec 
     }
 }
 
-/// One entry per joint in [`profeasm_core::nao::JOINTS`] (facts §2 columns "max vel" and "effort").
+/// One entry per joint in [`profeasm_core::nao::JOINTS`] (docs/nao-model.md §Joints, columns
+/// "max vel" and "effort").
 pub(crate) const SERVOS: [ServoSpec; 26] = [
     servo("HeadYaw", 8.26797, 1.547),
     servo("HeadPitch", 7.19407, 1.532),
@@ -115,16 +135,20 @@ pub(crate) const SERVOS: [ServoSpec; 26] = [
     servo("RAnkleRoll", 4.16174, 3.348),
 ];
 
+/// The X axis (the legs' roll joints and the elbow yaws).
 const X: [f64; 3] = [1.0, 0.0, 0.0];
+/// The Y axis (pitch joints).
 const Y: [f64; 3] = [0.0, 1.0, 0.0];
+/// The Z axis (HeadYaw and the arms' roll joints).
 const Z: [f64; 3] = [0.0, 0.0, 1.0];
+/// The origin, and the torso's (absent) axis.
 const O: [f64; 3] = [0.0, 0.0, 0.0];
 
 const fn inertial(mass: f64, com: [f64; 3], inertia: [f64; 6]) -> Inertial {
     Inertial { mass, com, inertia }
 }
 
-// --- Inertials, facts §3 (left side; the right side mirrors them) ---
+// --- Inertials, docs/nao-model.md §Links (left side; the right side mirrors them) ---
 const TORSO: Inertial = inertial(
     1.04956,
     [-0.00413, 0.0, 0.04342],
@@ -222,8 +246,10 @@ const WRIST_H25: Inertial = inertial(
         2.67539e-06,
     ],
 );
+/// Where the H25 wrist's frame (the WristYaw origin) sits in the forearm frame.
 const WRIST_H25_ORIGIN: [f64; 3] = [0.05595, 0.0, 0.0];
-/// H21 rigid hand, CoM from the ElbowRoll origin; inertia about the CoM (facts §4, derived).
+/// H21 rigid hand, CoM from the ElbowRoll origin; inertia about the CoM (docs/nao-model.md
+/// §Links, derived by the parallel-axis theorem).
 const HAND_H21: Inertial = inertial(
     0.18405,
     [0.06530, 0.00114, 0.00051],
@@ -304,52 +330,53 @@ const FOOT: Inertial = inertial(
     ],
 );
 
-// --- Collision shapes (link frames, left side) ---
-/// B-Human torso box 0.100 × 0.120 × 0.190 at z +0.020 (facts §9, [S6]).
+// --- Collision shapes (link frames, left side), docs/nao-model.md §Collision shapes ---
+/// B-Human torso box 0.100 × 0.120 × 0.190 at z +0.020.
 const TORSO_SHAPES: &[Shape] = &[Shape::Cuboid {
     half: [0.05, 0.06, 0.095],
     center: [0.0, 0.0, 0.02],
 }];
-/// B-Human head sphere r 0.062 at z +0.055 ([S6]).
+/// B-Human head sphere r 0.062 at z +0.055.
 const HEAD_SHAPES: &[Shape] = &[Shape::Ball {
     center: [0.0, 0.0, 0.055],
     radius: 0.062,
 }];
-/// B-Human upper arm box 0.140 long at x +0.025, 0.050 thick ([S6]), as a capsule of the same
+/// B-Human upper arm box 0.140 long at x +0.025, 0.050 thick, as a capsule of the same
 /// reach (x −0.045 … +0.095) and radius 0.025.
 const BICEP_SHAPES: &[Shape] = &[Shape::Capsule {
     a: [-0.02, 0.0, 0.0],
     b: [0.07, 0.0, 0.0],
     radius: 0.025,
 }];
-/// B-Human lower arm box 0.145 long at x +0.070 ([S6]), as a capsule over x −0.0025 … 0.1425.
+/// B-Human lower arm box 0.145 long at x +0.070, as a capsule over x −0.0025 … 0.1425.
 const FOREARM_SHAPES: &[Shape] = &[Shape::Capsule {
     a: [0.0225, 0.0, 0.0],
     b: [0.1175, 0.0, 0.0],
     radius: 0.025,
 }];
-/// B-Human hip sphere r 0.055 at z −0.010 on the HipRoll body ([S6]).
+/// B-Human hip sphere r 0.055 at z −0.010 on the HipRoll body.
 const HIP_SHAPES: &[Shape] = &[Shape::Ball {
     center: [0.0, 0.0, -0.01],
     radius: 0.055,
 }];
-/// B-Human thigh box 0.070 × 0.070 × 0.090 at z −0.050 ([S6]).
+/// B-Human thigh box 0.070 × 0.070 × 0.090 at z −0.050.
 const THIGH_SHAPES: &[Shape] = &[Shape::Cuboid {
     half: [0.035, 0.035, 0.045],
     center: [0.0, 0.0, -0.05],
 }];
-/// B-Human tibia box 0.070 × 0.070 × 0.090 at z −0.051375 ([S6]).
+/// B-Human tibia box 0.070 × 0.070 × 0.090 at z −0.051375.
 const TIBIA_SHAPES: &[Shape] = &[Shape::Cuboid {
     half: [0.035, 0.035, 0.045],
     center: [0.0, 0.0, -0.051375],
 }];
-/// The sole box facts §5 suggests for rapier: half extents (0.075, 0.040, 0.010) at
-/// (0.020, ±0.004, −0.0352) from the ankle-roll joint; bottom face 0.0452 below the ankle,
+/// The left sole box (docs/nao-model.md §Sole): half extents (0.075, 0.040, 0.010) at
+/// (0.020, 0.004, −0.0352) from the ankle-roll joint; bottom face 0.0452 below the ankle,
 /// heel at x −0.055, toe at +0.095.
 const FOOT_SHAPES: &[Shape] = &[Shape::Cuboid {
     half: [0.075, 0.040, 0.010],
     center: [0.020, 0.004, -0.0352],
 }];
+/// For the links that carry no collider.
 const NO_SHAPES: &[Shape] = &[];
 
 /// Height of the sole plane below the ankle-roll axis: the bottom face of [`FOOT_SHAPES`].
@@ -506,22 +533,29 @@ pub(crate) fn links(model: Model) -> Option<Vec<LinkSpec>> {
     Some(out)
 }
 
+/// Which side of the robot a limb is built for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Side {
+    /// +y, the table's own values.
     Left,
+    /// −y, the mirror image.
     Right,
 }
 
+/// The shapes that differ between the sides.
 struct SideShapes {
+    /// The sole box.
     foot: &'static [Shape],
 }
 
+/// [`FOOT_SHAPES`] mirrored: the sole box's y offset is −0.004 on the right foot.
 const RIGHT_FOOT_SHAPES: &[Shape] = &[Shape::Cuboid {
     half: [0.075, 0.040, 0.010],
     center: [0.020, -0.004, -0.0352],
 }];
 
 impl Side {
+    /// The URDF name of this side's link `part` (e.g. `LThigh`; the feet are `l_ankle`/`r_ankle`).
     fn name(self, part: &str) -> &'static str {
         // A closed set of names, so a match keeps them 'static without leaking.
         match (self, part) {
@@ -549,6 +583,7 @@ impl Side {
         }
     }
 
+    /// The NAOqi name of this side's joint `part` (e.g. `RHipPitch`).
     fn joint(self, part: &str) -> &'static str {
         match (self, part) {
             (Side::Left, "ShoulderPitch") => "LShoulderPitch",
@@ -575,6 +610,7 @@ impl Side {
         }
     }
 
+    /// A left-side point or vector as this side has it.
     fn mirror_point(self, [x, y, z]: [f64; 3]) -> [f64; 3] {
         match self {
             Side::Left => [x, y, z],
@@ -582,6 +618,7 @@ impl Side {
         }
     }
 
+    /// Left-side mass properties as this side has them.
     fn mirror_inertial(self, v: Inertial) -> Inertial {
         match self {
             Side::Left => v,
@@ -596,6 +633,7 @@ impl Side {
         }
     }
 
+    /// This side's shapes that are not symmetric in y.
     fn mirror_shapes(self) -> SideShapes {
         // Only the foot box is off-centre in y; the other shapes are symmetric.
         match self {
@@ -645,7 +683,7 @@ pub(crate) fn combine(parts: &[Inertial]) -> Inertial {
     Inertial { mass, com, inertia }
 }
 
-/// StandInit, facts §6 (qiBullet's `robot_posture.py`, [S4]); hands as open fractions.
+/// StandInit (docs/nao-model.md §Postures); hands as open fractions.
 pub(crate) const STAND_INIT: [(&str, f64); 26] = [
     ("HeadYaw", 0.0),
     ("HeadPitch", 0.0),
@@ -681,14 +719,14 @@ mod tests {
 
     #[test]
     fn h25_mass_matches_the_published_total() {
-        // facts §3: the 25 links sum to 5.19535 kg; welding keeps every gram.
+        // docs/nao-model.md §Links: the 25 links sum to 5.19535 kg; welding keeps every gram.
         let total: f64 = links(Model::NaoH25)
             .unwrap()
             .iter()
             .map(|l| l.inertial.mass)
             .sum();
         assert!((total - 5.19535).abs() < 1e-9, "{total}");
-        // facts §4: the H21 swaps the 0.18533 kg wrist for a 0.18405 kg hand on each side.
+        // The H21 swaps the 0.18533 kg wrist for a 0.18405 kg hand on each side (§Links).
         let h21: f64 = links(Model::NaoH21)
             .unwrap()
             .iter()
@@ -701,9 +739,9 @@ mod tests {
     }
 
     #[test]
-    fn h21_lower_arm_matches_the_facts_file() {
-        // facts §4 (derived): forearm + hand = 0.26166 kg at (0.05351, 0.00164, 0.00058),
-        // ixx 1.0265e-4, iyy 4.6059e-4, izz 4.5943e-4.
+    fn h21_lower_arm_matches_the_reference_figures() {
+        // docs/nao-model.md §Hands: forearm + hand = 0.26166 kg at (0.05351, 0.00164, 0.00058),
+        // ixx 1.0265e-4, iyy 4.6059e-4, izz 4.5943e-4 (derived from the reference figures).
         let arm = combine(&[FOREARM, HAND_H21]);
         assert!((arm.mass - 0.26166).abs() < 1e-9);
         for (got, want) in arm.com.iter().zip([0.05351, 0.00164, 0.00058]) {

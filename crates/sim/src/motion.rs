@@ -19,6 +19,7 @@ pub(crate) fn joint_index(model: Model, name: &str) -> Option<usize> {
     nao::JOINTS.iter().position(|j| j.name == name)
 }
 
+/// Indices in [`nao::JOINTS`] of LHipYawPitch and RHipYawPitch, the one shared motor.
 fn coupled_indices() -> (usize, usize) {
     let index = |name| {
         nao::JOINTS
@@ -43,7 +44,7 @@ pub(crate) fn stand_init_pose() -> JointAngles {
 
 /// Overlays named joint values on `pose`, clamped to the joint limits. The two HipYawPitch
 /// joints are one motor: a value for either sets both, and LHipYawPitch wins when both are
-/// named (it is the master in the URDF's mimic relation).
+/// named (it is the master in the URDF's mimic relation; docs/nao-model.md §Hip yaw-pitch).
 pub(crate) fn overlay(
     model: Model,
     pose: &mut JointAngles,
@@ -100,9 +101,13 @@ pub(crate) fn segment_time(
 /// One move between two full poses.
 #[derive(Debug, Clone)]
 pub(crate) struct Move {
+    /// When the move starts (s from time 0).
     pub t0: f64,
+    /// When it ends: `t0` + T(from, to).
     pub t1: f64,
+    /// The pose it starts from.
     pub from: JointAngles,
+    /// The pose it reaches.
     pub to: JointAngles,
 }
 
@@ -111,11 +116,13 @@ pub(crate) struct Move {
 pub(crate) struct Timeline {
     /// The pose the robot is placed and settled in before time 0.
     pub start: JointAngles,
+    /// The moves in order, each starting where the one before ended.
     pub segments: Vec<Move>,
     /// Where each part starts (see [`super::Trace::boundaries_s`]).
     pub boundaries_s: Vec<f64>,
     /// End of the recording: the last segment's end plus any hold.
     pub duration_s: f64,
+    /// How targets move within each segment.
     pub profile: InterpolationProfile,
 }
 
@@ -127,6 +134,7 @@ struct Plan<'k> {
     hold_s: f64,
 }
 
+/// Where an execution starts and which keyframes it then plays, by the rules of the crate docs.
 fn plan<'k>(
     model: Model,
     initial: &JointAngles,
@@ -196,6 +204,8 @@ fn plan<'k>(
 }
 
 impl Timeline {
+    /// The timeline of `execution` from `initial` (the robot's initial pose); every keyframe is
+    /// checked and clamped as [`overlay`] does.
     pub(crate) fn new(
         model: Model,
         initial: &JointAngles,

@@ -2,8 +2,10 @@
 //! Flood, "Fast splittable pseudorandom number generators", OOPSLA 2014), written from its
 //! published constants. Not for cryptography; identical output on every platform.
 
+/// The generator: its whole state is one counter, advanced by [`GOLDEN_GAMMA`] per output.
 #[derive(Debug, Clone)]
 pub(crate) struct SplitMix64 {
+    /// The counter, mixed into each output.
     state: u64,
 }
 
@@ -18,10 +20,12 @@ pub(crate) fn mix64(mut z: u64) -> u64 {
 }
 
 impl SplitMix64 {
+    /// A generator seeded with `seed` (any value, 0 included).
     pub(crate) fn new(seed: u64) -> Self {
         SplitMix64 { state: seed }
     }
 
+    /// The next 64 random bits.
     pub(crate) fn next_u64(&mut self) -> u64 {
         self.state = self.state.wrapping_add(GOLDEN_GAMMA);
         mix64(self.state)

@@ -10,9 +10,9 @@ use rapier3d::glamx::{Mat3, Quat, Vec3};
 use rapier3d::prelude::*;
 
 /// Servo gains (ForceBased PD: τ = kp·(q* − q) + kd·(q̇* − q̇), capped at the joint's torque
-/// limit). NAO's motor-board gains are not published (facts §12); these are ours, chosen so the
-/// legs hold StandInit within a few milliradians and the arms track 0.7 × their maximum speed
-/// with little lag. The probe in RAPIER_NOTES §4 stood with kp 30–10 000 and kd 0.5–50.
+/// limit). NAO's motor-board gains are not published; these are ours, chosen so the legs hold
+/// StandInit within a few milliradians and the arms track 0.7 × their maximum speed with
+/// little lag (docs/nao-model.md §Servos: a probe model stood with kp 30–10 000 and kd 0.5–50).
 pub(crate) const LEG_GAINS: (f64, f64) = (100.0, 2.0);
 /// Head and arm joints move light links; lower gains keep them well damped.
 pub(crate) const ARM_GAINS: (f64, f64) = (40.0, 0.6);
@@ -21,17 +21,19 @@ pub(crate) const ARM_GAINS: (f64, f64) = (40.0, 0.6);
 const JOINT_DAMPING: f32 = 0.1;
 /// Reflected rotor inertia (armature, kg·m²) of the leg motors (motor type 1, reductions 201.3
 /// and 130.85) and of the head and arm motors (type 3, 150.27 and 173.22), added to each
-/// joint's generalized inertia. NAO's rotor inertias are not published (facts §12 lists no
-/// motor inertia); these are our estimates of J_rotor·N² for ~2–5·10⁻⁷ kg·m² rotors, well below
-/// the 0.045 a public MuJoCo NAO V6 model uses (facts §8). Besides being physical they make the
-/// light links less sensitive to the step size.
+/// joint's generalized inertia. NAO's rotor inertias are not published; these are our
+/// estimates of J_rotor·N² for ~2–5·10⁻⁷ kg·m² rotors (docs/nao-model.md §Servos). Besides
+/// being physical they make the light links less sensitive to the step size.
 pub(crate) const LEG_ARMATURE: f32 = 0.02;
+/// Armature of each head and arm motor (kg·m²); see [`LEG_ARMATURE`].
 pub(crate) const ARM_ARMATURE: f32 = 0.005;
 /// Natural frequency (Hz) of the floor contacts. rapier's default, 60 Hz, let a toe sink 6 mm
-/// into the floor when the robot rocks onto it; 200 Hz keeps it under 2 mm.
+/// into the floor when the robot rocks onto it; 200 Hz keeps it under 2 mm (docs/nao-model.md
+/// §Contacts).
 const STATIC_CONTACT_HZ: f32 = 200.0;
 /// Friction coefficient of the floor and of every robot collider before perturbation, between
-/// the 0.5 of the ROS Gazebo model (facts §8) and the 1.0 of the rapier probe (RAPIER_NOTES §4).
+/// the 0.5 of the ROS Gazebo NAO model and the 1.0 of our first rapier probe (docs/nao-model.md
+/// §Contacts).
 pub(crate) const FRICTION: f64 = 0.8;
 
 /// One simulated joint with its servo.
@@ -45,13 +47,19 @@ struct Actuator {
     gains: (f32, f32),
 }
 
+/// The robot on its floor, ready to step (docs/nao-model.md §Rapier).
 pub(crate) struct World {
+    /// The rapier world: floor, robot bodies and colliders, its multibody.
     pub world: PhysicsWorld,
+    /// The torso, the multibody's root, whose rotation gives the body angles.
     pub torso: RigidBodyHandle,
+    /// The left and right foot (the `l_ankle` and `r_ankle` links).
     pub feet: [RigidBodyHandle; 2],
     /// Any joint handle of the robot, to reach its multibody.
     handle: MultibodyJointHandle,
+    /// One per simulated joint.
     actuators: Vec<Actuator>,
+    /// The four bottom corners of each sole box in its foot's frame (left, right).
     foot_corners: [[Vec3; 4]; 2],
 }
 
@@ -64,14 +72,17 @@ pub(crate) struct Variation {
     pub friction_scale: f64,
 }
 
+/// A model vector as rapier's single-precision one.
 fn v3(v: [f64; 3]) -> Vec3 {
     Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32)
 }
 
+/// Whether a joint is a leg joint (hip, knee or ankle), which gets the leg gains and armature.
 fn is_leg(name: &str) -> bool {
     ["Hip", "Knee", "Ankle"].iter().any(|p| name.contains(p))
 }
 
+/// A rapier collider for a model shape, placed in its link's frame.
 fn collider(shape: &Shape) -> ColliderBuilder {
     match *shape {
         Shape::Cuboid { half, center } => {
@@ -87,6 +98,7 @@ fn collider(shape: &Shape) -> ColliderBuilder {
     }
 }
 
+/// The symmetric inertia tensor of (ixx, iyy, izz, ixy, ixz, iyz).
 fn inertia_matrix(i: [f64; 6]) -> Mat3 {
     let [ixx, iyy, izz, ixy, ixz, iyz] = i.map(|v| v as f32);
     Mat3::from_cols(
@@ -97,6 +109,8 @@ fn inertia_matrix(i: [f64; 6]) -> Mat3 {
 }
 
 impl World {
+    /// Builds the robot of `model` at its q = 0 places above the floor, servo gains and friction
+    /// scaled by `variation`; [`World::place`] then poses it.
     pub(crate) fn new(
         model: Model,
         settings: &Settings,
@@ -211,7 +225,8 @@ impl World {
                     .link
             })
             .collect();
-        // q(RHipYawPitch) = q(LHipYawPitch): one motor drives both (facts §2).
+        // q(RHipYawPitch) = q(LHipYawPitch): one motor drives both (docs/nao-model.md
+        // §Hip yaw-pitch).
         mb.add_dof_coupling(MultibodyDofCoupling {
             link1: coupled[0],
             dof1: 0,
@@ -255,6 +270,7 @@ impl World {
         })
     }
 
+    /// The revolute joint that moves `link`, with its limits and servo.
     fn joint(
         model: Model,
         link: &LinkSpec,
@@ -347,6 +363,7 @@ impl World {
         }
     }
 
+    /// Advances the world by one physics step (`1 / step_hz`).
     pub(crate) fn step(&mut self) {
         self.world.step();
     }
@@ -362,8 +379,9 @@ impl World {
         out
     }
 
-    /// Body angles as NAO's inertial unit reports them (facts §7): AngleX = atan2(R21, R22),
-    /// AngleY = atan2(−R20, √(R21² + R22²)) with R the torso's rotation (world ← torso).
+    /// Body angles as NAO's inertial unit reports them (docs/nao-model.md §Inertial unit):
+    /// AngleX = atan2(R21, R22), AngleY = atan2(−R20, √(R21² + R22²)) with R the torso's
+    /// rotation (world ← torso).
     /// AngleY > 0 leaning forward, AngleX > 0 leaning to the robot's right.
     pub(crate) fn body_angles(&self) -> (f64, f64) {
         body_angles(*self.world.bodies[self.torso].rotation())
@@ -380,6 +398,7 @@ impl World {
     }
 }
 
+/// (AngleX, AngleY) of a torso rotation `q` (world ← torso); see [`World::body_angles`].
 pub(crate) fn body_angles(q: Quat) -> (f64, f64) {
     let x = q * Vec3::X;
     let y = q * Vec3::Y;
@@ -400,6 +419,7 @@ fn share(joint: &str) -> f64 {
     }
 }
 
+/// A joint's (kp, kd): leg or arm gains, times `scale` and its [`share`] of the motor.
 fn gains(joint: &str, scale: f64) -> (f32, f32) {
     let (kp, kd) = if is_leg(joint) { LEG_GAINS } else { ARM_GAINS };
     let s = scale * share(joint);

@@ -1,4 +1,6 @@
-//! Behaviour tests of the simulator (issue 3 §4), at the default (fast) settings.
+//! Behaviour tests of the simulator, at the default (fast) settings: what the crate docs promise
+//! (standing, falling the right way, the hip coupling, sample counts, seeds, interpolation
+//! times, the executions' start poses, refusals, cancellation, the H21 and the angle signs).
 
 use super::motion::joint_index;
 use super::test_motions::{arm_wave, hip_whip, lean_back, pose};
@@ -40,7 +42,7 @@ fn stands_in_stand_init_for_10_s_without_tilting_or_sliding() {
     assert_eq!(trace.angle_y.len(), 1001);
     assert!(!trace.fell);
     let (x0, y0) = (trace.angle_x[0], trace.angle_y[0]);
-    // StandInit leans the torso forward by about 0.10 rad (facts §6).
+    // StandInit leans the torso forward by about 0.10 rad (docs/nao-model.md §Postures).
     assert!((0.07..0.14).contains(&y0), "settled AngleY {y0}");
     for (x, y) in trace.angle_x.iter().zip(&trace.angle_y) {
         assert!((x - x0).abs() < 0.05 && (y - y0).abs() < 0.05, "{x} {y}");
@@ -280,7 +282,7 @@ fn executions_start_where_the_paper_says() {
         pose(0.5, &[("HeadYaw", -0.3)]),
         pose(0.5, &[("HeadYaw", 0.0)]),
     ];
-    let tl = |e: &Execution| {
+    let tl = |e: &Execution<'_>| {
         Timeline::new(model, &initial, e, 0.7, InterpolationProfile::Linear).unwrap()
     };
 
@@ -315,7 +317,7 @@ fn executions_start_where_the_paper_says() {
     assert!((sequence.duration_s - 3.0).abs() < 1e-12);
 
     // The targets move linearly between keyframes, with the matching velocity.
-    let (mut pos, mut vel) = ([0.0; motion::N], [0.0; motion::N]);
+    let (mut pos, mut vel) = ([0.0; N], [0.0; N]);
     single.target(0.25, &initial, &mut pos, &mut vel);
     assert!((pos[yaw] - 0.2).abs() < 1e-12 && (vel[yaw] - 0.8).abs() < 1e-12);
     single.target(5.0, &initial, &mut pos, &mut vel);

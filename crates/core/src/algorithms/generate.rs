@@ -35,10 +35,20 @@ impl LabelOrder {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum GenerateError {
     /// More labels than [`LabelOrder::max_labels`] allows.
-    TooManyLabels { labels: usize, max: usize },
+    TooManyLabels {
+        /// How many labels were given.
+        labels: usize,
+        /// The most the order allows.
+        max: usize,
+    },
     /// The enumeration would walk `count` (label order, primitive choice) pairs, more
     /// than `limit`; see [`count_sequences`].
-    TooMany { count: u128, limit: usize },
+    TooMany {
+        /// The exact number of pairs (saturated at `u128::MAX`).
+        count: u128,
+        /// The caller's limit.
+        limit: usize,
+    },
 }
 
 impl fmt::Display for GenerateError {
