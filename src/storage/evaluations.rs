@@ -1,53 +1,63 @@
-//! Evaluation reports, stored whole as the JSON the API answered with.
+//! Evaluation reports: the `evaluations` table, each report stored whole as the JSON the API
+//! answered with.
 
-use super::{Page, json_column};
-use sqlx::sqlite::SqliteRow;
-use sqlx::{Row, SqliteConnection};
+use super::Page;
+use sqlx::SqliteConnection;
+use sqlx::types::Json;
 
-#[derive(Debug, Clone)]
+/// A stored evaluation report.
+#[derive(Debug, Clone, sqlx::FromRow)]
 pub struct Evaluation {
+    /// The row id, which addresses the report.
     pub id: i64,
+    /// The report as the API answered with it.
+    #[sqlx(json)]
     pub report: serde_json::Value,
+    /// When the report was stored (RFC 3339, UTC).
     pub created_at: String,
 }
 
-fn from_row(row: &SqliteRow) -> Result<Evaluation, sqlx::Error> {
-    Ok(Evaluation {
-        id: row.try_get("id")?,
-        report: json_column(row, "report")?,
-        created_at: row.try_get("created_at")?,
-    })
+/// The columns an [`Evaluation`] is read from.
+macro_rules! columns {
+    () => {
+        "id, report, created_at"
+    };
 }
 
+/// Stores a report of the robot.
 pub async fn insert(
     conn: &mut SqliteConnection,
     robot_id: i64,
     report: &serde_json::Value,
 ) -> Result<Evaluation, sqlx::Error> {
-    let row = sqlx::query(
-        "INSERT INTO evaluations (robot_id, report) VALUES (?, ?) RETURNING id, report, created_at",
-    )
+    sqlx::query_as(concat!(
+        "INSERT INTO evaluations (robot_id, report) VALUES (?, ?) RETURNING ",
+        columns!()
+    ))
     .bind(robot_id)
-    .bind(report.to_string())
+    .bind(Json(report))
     .fetch_one(conn)
-    .await?;
-    from_row(&row)
+    .await
 }
 
+/// The robot's report with this id.
 pub async fn find(
     conn: &mut SqliteConnection,
     robot_id: i64,
     id: i64,
 ) -> Result<Option<Evaluation>, sqlx::Error> {
-    let row =
-        sqlx::query("SELECT id, report, created_at FROM evaluations WHERE robot_id = ? AND id = ?")
-            .bind(robot_id)
-            .bind(id)
-            .fetch_optional(conn)
-            .await?;
-    row.as_ref().map(from_row).transpose()
+    sqlx::query_as(concat!(
+        "SELECT ",
+        columns!(),
+        " FROM evaluations WHERE robot_id = ? AND id = ?"
+    ))
+    .bind(robot_id)
+    .bind(id)
+    .fetch_optional(conn)
+    .await
 }
 
+/// A page of the robot's reports in creation (id) order.
 pub async fn list(
     conn: &mut SqliteConnection,
     robot_id: i64,
@@ -56,12 +66,15 @@ pub async fn list(
 ) -> Result<Page<Evaluation>, sqlx::Error> {
     super::robot_page(
         conn,
-        "SELECT id, report, created_at FROM evaluations WHERE robot_id = ? AND id > ? ORDER BY id LIMIT ?",
+        concat!(
+            "SELECT ",
+            columns!(),
+            " FROM evaluations WHERE robot_id = ? AND id > ? ORDER BY id LIMIT ?"
+        ),
         robot_id,
         after,
         limit,
-        from_row,
-        |e| e.id,
+        |e: &Evaluation| e.id,
     )
     .await
 }

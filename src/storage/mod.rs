@@ -1,6 +1,21 @@
 //! SQLite storage through sqlx: connection setup, embedded migrations, and one module of
 //! named queries per table. Handlers own transaction boundaries; query functions take a
 //! connection (or transaction) so several of them can share one.
+//!
+//! Rows decode through `#[derive(sqlx::FromRow)]`: enum and name columns through their
+//! `TryFrom<String>`, JSON TEXT columns with `#[sqlx(json)]`. Where a public type does not map
+//! field for field (a recording's key, sample blobs), a private row struct derives `FromRow`
+//! and one conversion builds the public type.
+//!
+//! Each enum is spelled once in Rust (`profeasm_core::domain`): queries bind the values they
+//! compare with or set (`.bind(JobStatus::Running.as_str())`) rather than quoting them, and a
+//! test holds every `CHECK (<column> IN (...))` list of the migrated schema equal to the Rust
+//! enum the column stores.
+//!
+//! Each table's SQL lives in its own module, which queries no other table except where a join
+//! is the point: [`recordings`] joins `primitives` to show and filter keys by primitive name.
+
+#![warn(missing_docs)]
 
 pub mod evaluations;
 pub mod jobs;
@@ -9,13 +24,17 @@ pub mod recordings;
 pub mod robots;
 pub mod trials;
 
-use profeasm_core::domain::Name;
-use sqlx::sqlite::SqliteRow;
-use sqlx::sqlite::{SqliteConnectOptions, SqliteJournalMode, SqlitePoolOptions, SqliteSynchronous};
-use sqlx::{Row, Sqlite, SqlitePool, Transaction};
+use sqlx::query::QueryAs;
+use sqlx::sqlite::{
+    SqliteArguments, SqliteConnectOptions, SqliteJournalMode, SqlitePoolOptions, SqliteRow,
+    SqliteSynchronous,
+};
+use sqlx::{FromRow, Sqlite, SqliteConnection, SqlitePool, Transaction};
 use std::path::Path;
 use std::time::Duration;
 
+/// The schema migrations in `migrations/`, embedded at build time. Databases in the field have
+/// applied them, so an applied file never changes (sqlx checks their checksums).
 pub static MIGRATIONS: sqlx::migrate::Migrator = sqlx::migrate!();
 
 /// Opens (creating if needed) and migrates the database file. Every pooled connection gets the
@@ -44,6 +63,7 @@ pub async fn begin_write(pool: &SqlitePool) -> Result<Transaction<'static, Sqlit
     pool.begin_with("BEGIN IMMEDIATE").await
 }
 
+/// Whether the error is a UNIQUE constraint failing: a name that is taken.
 pub fn is_unique_violation(error: &sqlx::Error) -> bool {
     error
         .as_database_error()
@@ -52,7 +72,9 @@ pub fn is_unique_violation(error: &sqlx::Error) -> bool {
 
 /// A page of rows ordered by id: `limit` rows after `after`, and whether more follow.
 pub struct Page<T> {
+    /// The rows of this page, in id order.
     pub items: Vec<T>,
+    /// The cursor of the next page (the last row's id), None when this page is the last.
     pub next_after: Option<i64>,
 }
 
@@ -85,81 +107,77 @@ impl<T> Page<T> {
     }
 }
 
+/// Fetches one page: `query` selects rows in id order and ends in `LIMIT ?`, its last
+/// parameter, which this binds to one row more than `limit` (the extra row tells whether more
+/// follow).
+async fn fetch_page<T>(
+    conn: &mut SqliteConnection,
+    query: QueryAs<'_, Sqlite, T, SqliteArguments>,
+    limit: u32,
+    id: fn(&T) -> i64,
+) -> Result<Page<T>, sqlx::Error>
+where
+    T: for<'r> FromRow<'r, SqliteRow> + Send + Unpin,
+{
+    let rows = query.bind(i64::from(limit) + 1).fetch_all(conn).await?;
+    Ok(Page::from_rows(rows, limit, id))
+}
+
 /// One page of a robot's rows: `sql` selects them ordered by id, with the parameters
 /// (robot id, after id, limit).
 async fn robot_page<T>(
-    conn: &mut sqlx::SqliteConnection,
+    conn: &mut SqliteConnection,
     sql: &'static str,
     robot_id: i64,
     after: i64,
     limit: u32,
-    from_row: fn(&sqlx::sqlite::SqliteRow) -> Result<T, sqlx::Error>,
     id: fn(&T) -> i64,
-) -> Result<Page<T>, sqlx::Error> {
-    let rows = sqlx::query(sql)
-        .bind(robot_id)
-        .bind(after)
-        .bind(i64::from(limit) + 1) // the extra row tells whether more follow
-        .fetch_all(conn)
-        .await?;
-    let items = rows.iter().map(from_row).collect::<Result<Vec<_>, _>>()?;
-    Ok(Page::from_rows(items, limit, id))
+) -> Result<Page<T>, sqlx::Error>
+where
+    T: for<'r> FromRow<'r, SqliteRow> + Send + Unpin,
+{
+    let query = sqlx::query_as(sql).bind(robot_id).bind(after);
+    fetch_page(conn, query, limit, id).await
 }
 
-fn decode_error(column: &str, message: impl std::fmt::Display) -> sqlx::Error {
-    sqlx::Error::ColumnDecode {
-        index: column.to_string(),
-        source: message.to_string().into(),
-    }
-}
-
-/// A TEXT column holding JSON (NULL decodes when `T` is an `Option`).
-fn json_column<T: serde::de::DeserializeOwned>(
-    row: &SqliteRow,
-    column: &str,
-) -> Result<T, sqlx::Error> {
-    let text: Option<String> = row.try_get(column)?;
-    serde_json::from_str(text.as_deref().unwrap_or("null")).map_err(|e| decode_error(column, e))
-}
-
-/// A TEXT column holding one of a wire enum's spellings, read by its `parse`.
-fn enum_column<E>(
-    row: &SqliteRow,
-    column: &str,
-    parse: fn(&str) -> Option<E>,
-) -> Result<E, sqlx::Error> {
-    let text: String = row.try_get(column)?;
-    parse(&text).ok_or_else(|| decode_error(column, text))
-}
-
-/// A (possibly NULL) TEXT column holding a robot or primitive name.
-fn name_column(row: &SqliteRow, column: &str) -> Result<Option<Name>, sqlx::Error> {
-    row.try_get::<Option<String>, _>(column)?
-        .map(|n| Name::try_from(n).map_err(|e| decode_error(column, e)))
-        .transpose()
-}
-
-/// A NOT NULL name column.
-fn required_name_column(row: &SqliteRow, column: &str) -> Result<Name, sqlx::Error> {
-    name_column(row, column)?.ok_or_else(|| decode_error(column, "NULL"))
-}
-
+/// Body angles as stored: one BLOB of little-endian f64s per angle.
 pub(crate) fn encode_samples(samples: &[f64]) -> Vec<u8> {
     samples.iter().flat_map(|s| s.to_le_bytes()).collect()
 }
 
+/// The inverse of [`encode_samples`], bit for bit; `column` names the blob in the error.
 pub(crate) fn decode_samples(column: &str, bytes: &[u8]) -> Result<Vec<f64>, sqlx::Error> {
     if !bytes.len().is_multiple_of(8) {
-        return Err(decode_error(
-            column,
-            "sample blob length is not a multiple of 8",
-        ));
+        return Err(sqlx::Error::ColumnDecode {
+            index: column.to_string(),
+            source: "sample blob length is not a multiple of 8".into(),
+        });
     }
     Ok(bytes
         .chunks_exact(8)
         .map(|chunk| f64::from_le_bytes(chunk.try_into().expect("chunks of 8")))
         .collect())
 }
+
+/// The two sample blobs of a recording or a trial, as a row holds them.
+#[derive(FromRow)]
+struct AngleBlobs {
+    angle_x: Vec<u8>,
+    angle_y: Vec<u8>,
+}
+
+impl AngleBlobs {
+    /// The samples of (angle_x, angle_y).
+    fn decode(&self) -> Result<(Vec<f64>, Vec<f64>), sqlx::Error> {
+        Ok((
+            decode_samples("angle_x", &self.angle_x)?,
+            decode_samples("angle_y", &self.angle_y)?,
+        ))
+    }
+}
+
+#[cfg(test)]
+mod check_lists;
 
 #[cfg(test)]
 mod tests {

@@ -1,33 +1,38 @@
-use super::{Page, json_column, required_name_column};
-use profeasm_core::domain::{Keyframe, Name};
-use sqlx::sqlite::SqliteRow;
-use sqlx::{Row, SqliteConnection};
+//! Motion primitives: the `primitives` table, a robot's library of named motions (with their
+//! keyframes, unless the primitive is only ever recorded). Deleting one cascades to the
+//! recordings that involve it.
 
-#[derive(Debug, Clone)]
+use super::Page;
+use profeasm_core::domain::{Keyframe, Name};
+use sqlx::SqliteConnection;
+use sqlx::types::Json;
+
+/// A stored primitive.
+#[derive(Debug, Clone, sqlx::FromRow)]
 pub struct Primitive {
+    /// The row id (recordings refer to primitives by it).
     pub id: i64,
+    /// The name, unique within the robot.
+    #[sqlx(try_from = "String")]
     pub name: Name,
+    /// Free-form labels sequence generation picks primitives by.
+    #[sqlx(json)]
     pub labels: Vec<String>,
+    /// The poses to execute; None for a primitive that is only recorded, never simulated.
+    #[sqlx(json(nullable))]
     pub keyframes: Option<Vec<Keyframe>>,
+    /// When the row was stored (RFC 3339, UTC).
     pub created_at: String,
 }
 
+/// The columns a [`Primitive`] is read from.
 macro_rules! columns {
     () => {
         "id, name, labels, keyframes, created_at"
     };
 }
 
-fn from_row(row: &SqliteRow) -> Result<Primitive, sqlx::Error> {
-    Ok(Primitive {
-        id: row.try_get("id")?,
-        name: required_name_column(row, "name")?,
-        labels: json_column(row, "labels")?,
-        keyframes: json_column(row, "keyframes")?,
-        created_at: row.try_get("created_at")?,
-    })
-}
-
+/// Stores a new primitive of the robot; fails with a unique violation when the name is taken.
 pub async fn insert(
     conn: &mut SqliteConnection,
     robot_id: i64,
@@ -35,27 +40,25 @@ pub async fn insert(
     labels: &[String],
     keyframes: Option<&[Keyframe]>,
 ) -> Result<Primitive, sqlx::Error> {
-    let labels = serde_json::to_string(labels).expect("strings serialize");
-    let keyframes = keyframes.map(|k| serde_json::to_string(k).expect("keyframes serialize"));
-    let row = sqlx::query(concat!(
+    sqlx::query_as(concat!(
         "INSERT INTO primitives (robot_id, name, labels, keyframes) VALUES (?, ?, ?, ?) RETURNING ",
         columns!()
     ))
     .bind(robot_id)
     .bind(name.as_str())
-    .bind(labels)
-    .bind(keyframes)
+    .bind(Json(labels))
+    .bind(keyframes.map(Json))
     .fetch_one(conn)
-    .await?;
-    from_row(&row)
+    .await
 }
 
+/// The robot's primitive with this name.
 pub async fn find(
     conn: &mut SqliteConnection,
     robot_id: i64,
     name: &str,
 ) -> Result<Option<Primitive>, sqlx::Error> {
-    let row = sqlx::query(concat!(
+    sqlx::query_as(concat!(
         "SELECT ",
         columns!(),
         " FROM primitives WHERE robot_id = ? AND name = ?"
@@ -63,10 +66,10 @@ pub async fn find(
     .bind(robot_id)
     .bind(name)
     .fetch_optional(conn)
-    .await?;
-    row.as_ref().map(from_row).transpose()
+    .await
 }
 
+/// A page of the robot's primitives in creation (id) order.
 pub async fn list(
     conn: &mut SqliteConnection,
     robot_id: i64,
@@ -83,8 +86,7 @@ pub async fn list(
         robot_id,
         after,
         limit,
-        from_row,
-        |p| p.id,
+        |p: &Primitive| p.id,
     )
     .await
 }
@@ -98,6 +100,7 @@ pub async fn all(
     Ok(list(conn, robot_id, 0, u32::MAX - 1).await?.items)
 }
 
+/// How many primitives the robot has.
 pub async fn count(conn: &mut SqliteConnection, robot_id: i64) -> Result<i64, sqlx::Error> {
     sqlx::query_scalar("SELECT count(*) FROM primitives WHERE robot_id = ?")
         .bind(robot_id)

@@ -1,85 +1,147 @@
-use super::{Page, decode_error, decode_samples, encode_samples, enum_column, name_column};
-use profeasm_core::domain::{RecordingKey, RecordingKind, Source};
-use sqlx::sqlite::SqliteRow;
-use sqlx::{Row, SqliteConnection};
+//! Recordings: the `recordings` table, the body angles of each execution of a key (a single
+//! or start_single primitive, or an interpolation between two), numbered by iteration.
+//!
+//! A row stores its key as `kind` and primitive row ids (`primitive_id`, or `from_id` and
+//! `to_id`). Summaries join `primitives`, the one other table read here, because showing and
+//! filtering keys by primitive name is the point of those queries.
+
+use super::{AngleBlobs, Page, encode_samples};
+use profeasm_core::domain::{Name, RecordingKey, RecordingKind, Source};
+use sqlx::SqliteConnection;
+use sqlx::types::Json;
 
 /// A recording without its samples, as lists show it.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, sqlx::FromRow)]
 pub struct Summary {
+    /// The row id, which addresses the recording.
     pub id: i64,
+    /// What it is a recording of, by primitive name.
+    #[sqlx(flatten, try_from = "KeyColumns<Name>")]
     pub key: RecordingKey,
+    /// Its number among the recordings of its key, from 1.
     pub iteration: i64,
+    /// The rate of its samples.
     pub sample_rate_hz: f64,
+    /// How many samples each body angle has.
     pub samples: i64,
+    /// Uploaded or simulated.
+    #[sqlx(try_from = "String")]
     pub source: Source,
     /// The simulation seed of a simulated recording.
     pub seed: Option<i64>,
+    /// When the recording was stored (RFC 3339, UTC).
     pub created_at: String,
 }
 
+/// A recording with its samples.
 #[derive(Debug, Clone)]
 pub struct Recording {
+    /// Everything but the samples.
     pub summary: Summary,
+    /// AngleX (roll) at each sample, bit for bit as uploaded or simulated.
     pub angle_x: Vec<f64>,
+    /// AngleY (pitch) at each sample.
     pub angle_y: Vec<f64>,
 }
 
 /// The samples of one recording, addressed by primitive row ids, for prediction.
 #[derive(Debug, Clone)]
 pub struct KeyedSamples {
+    /// What it is a recording of, by primitive row id.
     pub key: RecordingKey<i64>,
+    /// As [`Recording::angle_x`].
     pub angle_x: Vec<f64>,
+    /// As [`Recording::angle_y`].
     pub angle_y: Vec<f64>,
 }
 
 /// Optional filters of a recording list, all of which must match.
 #[derive(Debug, Default)]
 pub struct Filter<'a> {
+    /// The recording kind.
     pub kind: Option<RecordingKind>,
+    /// The primitive of a single or start_single recording, by name.
     pub primitive: Option<&'a str>,
+    /// The first primitive of an interpolation, by name.
     pub from: Option<&'a str>,
+    /// The second primitive of an interpolation, by name.
     pub to: Option<&'a str>,
 }
 
-/// The key columns of a recording: (primitive_id, from_id, to_id).
-fn key_columns(key: &RecordingKey<i64>) -> (Option<i64>, Option<i64>, Option<i64>) {
-    match *key {
-        RecordingKey::Single { primitive } | RecordingKey::StartSingle { primitive } => {
-            (Some(primitive), None, None)
-        }
-        RecordingKey::Interpolation { from, to } => (None, Some(from), Some(to)),
+/// What a new recording holds.
+pub struct NewRecording<'a> {
+    /// What it is a recording of, by primitive row id.
+    pub key: RecordingKey<i64>,
+    /// As [`Summary::sample_rate_hz`].
+    pub sample_rate_hz: f64,
+    /// As [`Recording::angle_x`]; as many samples as `angle_y`.
+    pub angle_x: &'a [f64],
+    /// As [`Recording::angle_y`].
+    pub angle_y: &'a [f64],
+    /// As [`Summary::source`].
+    pub source: Source,
+    /// The simulation seed of a simulated recording.
+    pub seed: Option<i64>,
+}
+
+/// A recording's key as `key_columns!` selects it: the kind, and the primitives as one
+/// JSON array in the order [`RecordingKey::of`] takes them (`[P]` or `[from, to]`). `P` is a
+/// primitive's row id or, through the join, its name.
+#[derive(sqlx::FromRow)]
+struct KeyColumns<P> {
+    #[sqlx(try_from = "String")]
+    kind: RecordingKind,
+    #[sqlx(json)]
+    primitives: Vec<P>,
+}
+
+impl<P: Clone> TryFrom<KeyColumns<P>> for RecordingKey<P> {
+    type Error = String;
+
+    fn try_from(columns: KeyColumns<P>) -> Result<Self, String> {
+        let KeyColumns { kind, primitives } = columns;
+        RecordingKey::of(kind, &primitives)
+            .ok_or_else(|| format!("a {kind} recording of {} primitives", primitives.len()))
     }
 }
 
-fn key_from_columns<P>(
-    kind: &str,
-    primitive: Option<P>,
-    from: Option<P>,
-    to: Option<P>,
-) -> Result<RecordingKey<P>, sqlx::Error> {
-    let kind = RecordingKind::parse(kind).ok_or_else(|| decode_error("kind", kind))?;
-    let missing = || decode_error("kind", format!("{kind} recording without its primitives"));
-    Ok(match kind {
-        RecordingKind::Single => RecordingKey::Single {
-            primitive: primitive.ok_or_else(missing)?,
-        },
-        RecordingKind::StartSingle => RecordingKey::StartSingle {
-            primitive: primitive.ok_or_else(missing)?,
-        },
-        RecordingKind::Interpolation => RecordingKey::Interpolation {
-            from: from.ok_or_else(missing)?,
-            to: to.ok_or_else(missing)?,
-        },
-    })
-}
-
-macro_rules! summary_columns {
-    () => {
-        "SELECT r.id, r.kind, p.name AS primitive, f.name AS from_name, t.name AS to_name, r.iteration,
-                r.sample_rate_hz, r.samples, r.source, r.seed, r.created_at "
+/// Selects the key of the recording `r` as [`KeyColumns`] reads it, its primitives given by
+/// the three SQL expressions for `primitive_id`, `from_id` and `to_id` (the schema's CHECKs
+/// make `primitive_id` NULL exactly for interpolations).
+macro_rules! key_columns {
+    ($primitive:literal, $from:literal, $to:literal) => {
+        concat!(
+            "r.kind, CASE WHEN r.primitive_id IS NULL THEN json_array(",
+            $from,
+            ", ",
+            $to,
+            ") ELSE json_array(",
+            $primitive,
+            ") END AS primitives"
+        )
     };
 }
 
+/// `key_columns!` by primitive row id.
+macro_rules! key_by_id {
+    () => {
+        key_columns!("r.primitive_id", "r.from_id", "r.to_id")
+    };
+}
+
+/// The columns a [`Summary`] is read from, with `with_primitive_names!`.
+macro_rules! summary_columns {
+    () => {
+        concat!(
+            "SELECT r.id, ",
+            key_columns!("p.name", "f.name", "t.name"),
+            ", r.iteration, r.sample_rate_hz, r.samples, r.source, r.seed, r.created_at "
+        )
+    };
+}
+
+/// The recordings `r` with their primitives `p` (single, start_single), `f` and `t`
+/// (interpolation), whose names summaries show and lists filter by.
 macro_rules! with_primitive_names {
     () => {
         " FROM recordings r
@@ -89,35 +151,66 @@ macro_rules! with_primitive_names {
     };
 }
 
-fn summary_from_row(row: &SqliteRow) -> Result<Summary, sqlx::Error> {
-    let name = |column: &str| name_column(row, column);
-    let kind: String = row.try_get("kind")?;
-    Ok(Summary {
-        id: row.try_get("id")?,
-        key: key_from_columns(
-            &kind,
-            name("primitive")?,
-            name("from_name")?,
-            name("to_name")?,
-        )?,
-        iteration: row.try_get("iteration")?,
-        sample_rate_hz: row.try_get("sample_rate_hz")?,
-        samples: row.try_get("samples")?,
-        source: enum_column(row, "source", Source::parse)?,
-        seed: row.try_get("seed")?,
-        created_at: row.try_get("created_at")?,
-    })
+/// The key columns of a recording to store: (primitive_id, from_id, to_id).
+fn id_columns(key: &RecordingKey<i64>) -> (Option<i64>, Option<i64>, Option<i64>) {
+    match *key {
+        RecordingKey::Single { primitive } | RecordingKey::StartSingle { primitive } => {
+            (Some(primitive), None, None)
+        }
+        RecordingKey::Interpolation { from, to } => (None, Some(from), Some(to)),
+    }
 }
 
-/// What a new recording holds.
-pub struct NewRecording<'a> {
-    pub key: RecordingKey<i64>,
-    pub sample_rate_hz: f64,
-    pub angle_x: &'a [f64],
-    pub angle_y: &'a [f64],
-    pub source: Source,
-    /// The simulation seed of a simulated recording.
-    pub seed: Option<i64>,
+/// A [`Recording`] as a row holds it.
+#[derive(sqlx::FromRow)]
+struct RecordingRow {
+    #[sqlx(flatten)]
+    summary: Summary,
+    #[sqlx(flatten)]
+    angles: AngleBlobs,
+}
+
+impl TryFrom<RecordingRow> for Recording {
+    type Error = sqlx::Error;
+
+    fn try_from(row: RecordingRow) -> Result<Self, sqlx::Error> {
+        let (angle_x, angle_y) = row.angles.decode()?;
+        Ok(Recording {
+            summary: row.summary,
+            angle_x,
+            angle_y,
+        })
+    }
+}
+
+/// [`KeyedSamples`] as a row holds them.
+#[derive(sqlx::FromRow)]
+struct KeyedRow {
+    #[sqlx(flatten, try_from = "KeyColumns<i64>")]
+    key: RecordingKey<i64>,
+    #[sqlx(flatten)]
+    angles: AngleBlobs,
+}
+
+impl TryFrom<KeyedRow> for KeyedSamples {
+    type Error = sqlx::Error;
+
+    fn try_from(row: KeyedRow) -> Result<Self, sqlx::Error> {
+        let (angle_x, angle_y) = row.angles.decode()?;
+        Ok(KeyedSamples {
+            key: row.key,
+            angle_x,
+            angle_y,
+        })
+    }
+}
+
+/// How many recordings a key has.
+#[derive(sqlx::FromRow)]
+struct KeyCount {
+    #[sqlx(flatten, try_from = "KeyColumns<i64>")]
+    key: RecordingKey<i64>,
+    n: i64,
 }
 
 /// Stores a recording as the next iteration of its key and returns (id, iteration). The
@@ -136,8 +229,8 @@ pub async fn insert(
         seed,
     } = *recording;
     debug_assert_eq!(angle_x.len(), angle_y.len());
-    let (primitive, from, to) = key_columns(&key);
-    let row = sqlx::query(
+    let (primitive, from, to) = id_columns(&key);
+    sqlx::query_as(
         "INSERT INTO recordings
              (robot_id, kind, primitive_id, from_id, to_id, iteration, sample_rate_hz, samples, angle_x, angle_y, source, seed)
          SELECT ?1, ?2, ?3, ?4, ?5, coalesce(max(iteration), 0) + 1, ?6, ?7, ?8, ?9, ?10, ?11
@@ -157,16 +250,16 @@ pub async fn insert(
     .bind(source.as_str())
     .bind(seed)
     .fetch_one(conn)
-    .await?;
-    Ok((row.try_get("id")?, row.try_get("iteration")?))
+    .await
 }
 
+/// The robot's recording with this id, with its samples.
 pub async fn find(
     conn: &mut SqliteConnection,
     robot_id: i64,
     id: i64,
 ) -> Result<Option<Recording>, sqlx::Error> {
-    let Some(row) = sqlx::query(concat!(
+    sqlx::query_as::<_, RecordingRow>(concat!(
         summary_columns!(),
         ", r.angle_x, r.angle_y",
         with_primitive_names!(),
@@ -176,16 +269,11 @@ pub async fn find(
     .bind(id)
     .fetch_optional(conn)
     .await?
-    else {
-        return Ok(None);
-    };
-    Ok(Some(Recording {
-        summary: summary_from_row(&row)?,
-        angle_x: decode_samples("angle_x", row.try_get("angle_x")?)?,
-        angle_y: decode_samples("angle_y", row.try_get("angle_y")?)?,
-    }))
+    .map(Recording::try_from)
+    .transpose()
 }
 
+/// A page of the robot's recordings that match the filter, in creation (id) order.
 pub async fn list(
     conn: &mut SqliteConnection,
     robot_id: i64,
@@ -193,7 +281,7 @@ pub async fn list(
     after: i64,
     limit: u32,
 ) -> Result<Page<Summary>, sqlx::Error> {
-    let rows = sqlx::query(concat!(
+    let query = sqlx::query_as(concat!(
         summary_columns!(),
         with_primitive_names!(),
         "WHERE r.robot_id = ?1 AND r.id > ?2
@@ -206,15 +294,8 @@ pub async fn list(
     .bind(filter.kind.map(RecordingKind::as_str))
     .bind(filter.primitive)
     .bind(filter.from)
-    .bind(filter.to)
-    .bind(i64::from(limit) + 1)
-    .fetch_all(conn)
-    .await?;
-    let summaries = rows
-        .iter()
-        .map(summary_from_row)
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok(Page::from_rows(summaries, limit, |s| s.id))
+    .bind(filter.to);
+    super::fetch_page(conn, query, limit, |s: &Summary| s.id).await
 }
 
 /// Deletes one recording; false when the robot has no recording with that id.
@@ -236,24 +317,16 @@ pub async fn counts(
     conn: &mut SqliteConnection,
     robot_id: i64,
 ) -> Result<Vec<(RecordingKey<i64>, i64)>, sqlx::Error> {
-    let rows = sqlx::query(
-        "SELECT kind, primitive_id, from_id, to_id, count(*) AS n FROM recordings
-         WHERE robot_id = ? GROUP BY kind, primitive_id, from_id, to_id",
-    )
+    let counts: Vec<KeyCount> = sqlx::query_as(concat!(
+        "SELECT ",
+        key_by_id!(),
+        ", count(*) AS n FROM recordings r
+         WHERE r.robot_id = ? GROUP BY r.kind, r.primitive_id, r.from_id, r.to_id"
+    ))
     .bind(robot_id)
     .fetch_all(conn)
     .await?;
-    rows.iter()
-        .map(|row| {
-            let key = key_from_columns(
-                &row.try_get::<String, _>("kind")?,
-                row.try_get("primitive_id")?,
-                row.try_get("from_id")?,
-                row.try_get("to_id")?,
-            )?;
-            Ok((key, row.try_get("n")?))
-        })
-        .collect()
+    Ok(counts.into_iter().map(|c| (c.key, c.n)).collect())
 }
 
 /// The samples of every recording of the given keys, iterations of a key in iteration order.
@@ -264,20 +337,23 @@ pub async fn samples_of(
     robot_id: i64,
     keys: &[RecordingKey<i64>],
 ) -> Result<Vec<KeyedSamples>, sqlx::Error> {
-    let wanted: Vec<serde_json::Value> = keys
+    // Each key as [kind, primitive_id, from_id, to_id], a missing id as 0 (as the index has it).
+    let wanted: Vec<(&str, i64, i64, i64)> = keys
         .iter()
         .map(|key| {
-            let (primitive, from, to) = key_columns(key);
-            serde_json::json!([
+            let (primitive, from, to) = id_columns(key);
+            (
                 key.kind().as_str(),
                 primitive.unwrap_or(0),
                 from.unwrap_or(0),
-                to.unwrap_or(0)
-            ])
+                to.unwrap_or(0),
+            )
         })
         .collect();
-    let rows = sqlx::query(
-        "SELECT r.kind, r.primitive_id, r.from_id, r.to_id, r.angle_x, r.angle_y
+    let rows: Vec<KeyedRow> = sqlx::query_as(concat!(
+        "SELECT ",
+        key_by_id!(),
+        ", r.angle_x, r.angle_y
          FROM json_each(?2) k
          JOIN recordings r
            ON r.robot_id = ?1
@@ -285,24 +361,11 @@ pub async fn samples_of(
           AND coalesce(r.primitive_id, 0) = json_extract(k.value, '$[1]')
           AND coalesce(r.from_id, 0) = json_extract(k.value, '$[2]')
           AND coalesce(r.to_id, 0) = json_extract(k.value, '$[3]')
-         ORDER BY r.iteration, r.id",
-    )
+         ORDER BY r.iteration, r.id"
+    ))
     .bind(robot_id)
-    .bind(serde_json::Value::Array(wanted).to_string())
+    .bind(Json(wanted))
     .fetch_all(conn)
     .await?;
-    rows.iter()
-        .map(|row| {
-            Ok(KeyedSamples {
-                key: key_from_columns(
-                    &row.try_get::<String, _>("kind")?,
-                    row.try_get("primitive_id")?,
-                    row.try_get("from_id")?,
-                    row.try_get("to_id")?,
-                )?,
-                angle_x: decode_samples("angle_x", row.try_get("angle_x")?)?,
-                angle_y: decode_samples("angle_y", row.try_get("angle_y")?)?,
-            })
-        })
-        .collect()
+    rows.into_iter().map(KeyedSamples::try_from).collect()
 }

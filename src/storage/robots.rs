@@ -1,57 +1,63 @@
-use super::{Page, enum_column, json_column, required_name_column};
+//! Robots: the `robots` table, one row per robot with what the simulator needs to execute
+//! its primitives. Deleting a robot cascades to everything it owns.
+
+use super::Page;
 use profeasm_core::domain::{InterpolationProfile, Model, Name};
-use sqlx::sqlite::SqliteRow;
-use sqlx::{Row, SqliteConnection};
+use sqlx::SqliteConnection;
+use sqlx::types::Json;
 use std::collections::BTreeMap;
 
-#[derive(Debug, Clone)]
+/// A stored robot.
+#[derive(Debug, Clone, sqlx::FromRow)]
 pub struct Robot {
+    /// The row id (jobs refer to robots by it).
     pub id: i64,
+    /// The unique name clients address the robot by.
+    #[sqlx(try_from = "String")]
     pub name: Name,
+    /// The robot model, which decides the joint table keyframes are checked against.
+    #[sqlx(try_from = "String")]
     pub model: Model,
+    /// The rate of the robot's body-angle recordings.
     pub sample_rate_hz: f64,
     /// Joint angles the robot starts every execution from; None: StandInit.
+    #[sqlx(json(nullable))]
     pub initial_pose: Option<BTreeMap<String, f64>>,
     /// The share of each joint's maximum velocity keyframe timing may use (paper, Section 4.1).
     pub velocity_fraction: f64,
+    /// How joints move between keyframes in simulation.
+    #[sqlx(try_from = "String")]
     pub interpolation: InterpolationProfile,
+    /// When the robot was stored (RFC 3339, UTC).
     pub created_at: String,
 }
 
 /// What a new robot is given.
 pub struct NewRobot<'a> {
+    /// As [`Robot::name`].
     pub name: &'a Name,
+    /// As [`Robot::model`].
     pub model: Model,
+    /// As [`Robot::sample_rate_hz`].
     pub sample_rate_hz: f64,
+    /// As [`Robot::initial_pose`].
     pub initial_pose: Option<&'a BTreeMap<String, f64>>,
+    /// As [`Robot::velocity_fraction`].
     pub velocity_fraction: f64,
+    /// As [`Robot::interpolation`].
     pub interpolation: InterpolationProfile,
 }
 
+/// The columns a [`Robot`] is read from.
 macro_rules! columns {
     () => {
         "id, name, model, sample_rate_hz, initial_pose, velocity_fraction, interpolation, created_at"
     };
 }
 
-fn from_row(row: &SqliteRow) -> Result<Robot, sqlx::Error> {
-    Ok(Robot {
-        id: row.try_get("id")?,
-        name: required_name_column(row, "name")?,
-        model: enum_column(row, "model", Model::parse)?,
-        sample_rate_hz: row.try_get("sample_rate_hz")?,
-        initial_pose: json_column(row, "initial_pose")?,
-        velocity_fraction: row.try_get("velocity_fraction")?,
-        interpolation: enum_column(row, "interpolation", InterpolationProfile::parse)?,
-        created_at: row.try_get("created_at")?,
-    })
-}
-
+/// Stores a new robot; fails with a unique violation when the name is taken.
 pub async fn insert(conn: &mut SqliteConnection, new: &NewRobot<'_>) -> Result<Robot, sqlx::Error> {
-    let pose = new
-        .initial_pose
-        .map(|p| serde_json::to_string(p).expect("angles serialize"));
-    let row = sqlx::query(concat!(
+    sqlx::query_as(concat!(
         "INSERT INTO robots (name, model, sample_rate_hz, initial_pose, velocity_fraction, interpolation)
          VALUES (?, ?, ?, ?, ?, ?) RETURNING ",
         columns!()
@@ -59,51 +65,46 @@ pub async fn insert(conn: &mut SqliteConnection, new: &NewRobot<'_>) -> Result<R
     .bind(new.name.as_str())
     .bind(new.model.as_str())
     .bind(new.sample_rate_hz)
-    .bind(pose)
+    .bind(new.initial_pose.map(Json))
     .bind(new.velocity_fraction)
     .bind(new.interpolation.as_str())
     .fetch_one(conn)
-    .await?;
-    from_row(&row)
+    .await
 }
 
 /// The robot with this row id (jobs carry ids).
 pub async fn get(conn: &mut SqliteConnection, id: i64) -> Result<Option<Robot>, sqlx::Error> {
-    let row = sqlx::query(concat!("SELECT ", columns!(), " FROM robots WHERE id = ?"))
+    sqlx::query_as(concat!("SELECT ", columns!(), " FROM robots WHERE id = ?"))
         .bind(id)
         .fetch_optional(conn)
-        .await?;
-    row.as_ref().map(from_row).transpose()
+        .await
 }
 
+/// The robot with this name.
 pub async fn find(conn: &mut SqliteConnection, name: &str) -> Result<Option<Robot>, sqlx::Error> {
-    let row = sqlx::query(concat!(
+    sqlx::query_as(concat!(
         "SELECT ",
         columns!(),
         " FROM robots WHERE name = ?"
     ))
     .bind(name)
     .fetch_optional(conn)
-    .await?;
-    row.as_ref().map(from_row).transpose()
+    .await
 }
 
+/// A page of robots in creation (id) order.
 pub async fn list(
     conn: &mut SqliteConnection,
     after: i64,
     limit: u32,
 ) -> Result<Page<Robot>, sqlx::Error> {
-    let rows = sqlx::query(concat!(
+    let query = sqlx::query_as(concat!(
         "SELECT ",
         columns!(),
         " FROM robots WHERE id > ? ORDER BY id LIMIT ?"
     ))
-    .bind(after)
-    .bind(i64::from(limit) + 1)
-    .fetch_all(conn)
-    .await?;
-    let robots = rows.iter().map(from_row).collect::<Result<Vec<_>, _>>()?;
-    Ok(Page::from_rows(robots, limit, |r| r.id))
+    .bind(after);
+    super::fetch_page(conn, query, limit, |r: &Robot| r.id).await
 }
 
 /// Deletes the robot with its primitives and recordings (foreign-key cascades).

@@ -1,85 +1,128 @@
-//! Trials: the true outcome of executing a whole sequence, simulated or recorded on a robot.
+//! Trials: the `trials` table, the true outcome of executing a whole sequence, simulated or
+//! recorded on a robot, with its body angles when it has them.
 
-use super::{Page, decode_samples, encode_samples, enum_column, json_column};
+use super::{AngleBlobs, Page, encode_samples};
 use profeasm_core::domain::{Name, Source};
-use sqlx::sqlite::SqliteRow;
-use sqlx::{Row, SqliteConnection};
+use sqlx::SqliteConnection;
+use sqlx::types::Json;
 
-#[derive(Debug, Clone)]
+/// A stored trial, without its body angles.
+#[derive(Debug, Clone, sqlx::FromRow)]
 pub struct Trial {
+    /// The row id, which addresses the trial.
     pub id: i64,
+    /// The primitives executed, in order.
+    #[sqlx(json)]
     pub sequence: Vec<Name>,
+    /// Whether the robot fell.
     pub fell: bool,
+    /// When it fell, seconds into the sequence, if known.
     pub fall_time_s: Option<f64>,
+    /// Uploaded (recorded on a robot) or simulated.
+    #[sqlx(try_from = "String")]
     pub source: Source,
+    /// The simulation seed of a simulated trial.
     pub seed: Option<i64>,
+    /// The job that simulated it, while that job is kept.
     pub job_id: Option<i64>,
+    /// The rate of the body angles, when the trial has them.
     pub sample_rate_hz: Option<f64>,
+    /// How many samples each body angle has, when the trial has them.
     pub samples: Option<i64>,
+    /// When the trial was stored (RFC 3339, UTC).
     pub created_at: String,
 }
 
 /// A trial's body angles, when it has them.
 #[derive(Debug, Clone)]
 pub struct Angles {
+    /// The rate of the samples.
     pub sample_rate_hz: f64,
+    /// AngleX (roll) at each sample.
     pub angle_x: Vec<f64>,
+    /// AngleY (pitch) at each sample.
     pub angle_y: Vec<f64>,
 }
 
 /// Body angles to store with a new trial, borrowed from whoever recorded them.
 #[derive(Debug, Clone, Copy)]
 pub struct NewAngles<'a> {
+    /// As [`Angles::sample_rate_hz`].
     pub sample_rate_hz: f64,
+    /// As [`Angles::angle_x`]; as many samples as `angle_y`.
     pub angle_x: &'a [f64],
+    /// As [`Angles::angle_y`].
     pub angle_y: &'a [f64],
 }
 
+/// What a new trial holds.
 pub struct NewTrial<'a> {
+    /// As [`Trial::sequence`].
     pub sequence: &'a [Name],
+    /// As [`Trial::fell`].
     pub fell: bool,
+    /// As [`Trial::fall_time_s`].
     pub fall_time_s: Option<f64>,
+    /// As [`Trial::source`].
     pub source: Source,
+    /// As [`Trial::seed`].
     pub seed: Option<i64>,
+    /// As [`Trial::job_id`].
     pub job_id: Option<i64>,
+    /// The body angles, if any were recorded.
     pub angles: Option<NewAngles<'a>>,
 }
 
+/// The columns a [`Trial`] is read from.
 macro_rules! columns {
     () => {
         "id, sequence, fell, fall_time_s, source, seed, job_id, sample_rate_hz, samples, created_at"
     };
 }
 
-fn from_row(row: &SqliteRow) -> Result<Trial, sqlx::Error> {
-    Ok(Trial {
-        id: row.try_get("id")?,
-        sequence: json_column(row, "sequence")?,
-        fell: row.try_get::<i64, _>("fell")? == 1,
-        fall_time_s: row.try_get("fall_time_s")?,
-        source: enum_column(row, "source", Source::parse)?,
-        seed: row.try_get("seed")?,
-        job_id: row.try_get("job_id")?,
-        sample_rate_hz: row.try_get("sample_rate_hz")?,
-        samples: row.try_get("samples")?,
-        created_at: row.try_get("created_at")?,
-    })
+/// A trial with its sample blobs, which are NULL together when it has no body angles.
+#[derive(sqlx::FromRow)]
+struct TrialWithAngles {
+    #[sqlx(flatten)]
+    trial: Trial,
+    angle_x: Option<Vec<u8>>,
+    angle_y: Option<Vec<u8>>,
 }
 
+impl TryFrom<TrialWithAngles> for (Trial, Option<Angles>) {
+    type Error = sqlx::Error;
+
+    fn try_from(row: TrialWithAngles) -> Result<Self, sqlx::Error> {
+        let angles = match (row.trial.sample_rate_hz, row.angle_x, row.angle_y) {
+            (Some(sample_rate_hz), Some(angle_x), Some(angle_y)) => {
+                let (angle_x, angle_y) = AngleBlobs { angle_x, angle_y }.decode()?;
+                Some(Angles {
+                    sample_rate_hz,
+                    angle_x,
+                    angle_y,
+                })
+            }
+            _ => None,
+        };
+        Ok((row.trial, angles))
+    }
+}
+
+/// Stores a trial of the robot.
 pub async fn insert(
     conn: &mut SqliteConnection,
     robot_id: i64,
     trial: &NewTrial<'_>,
 ) -> Result<Trial, sqlx::Error> {
     let angles = trial.angles;
-    let row = sqlx::query(concat!(
+    sqlx::query_as(concat!(
         "INSERT INTO trials (robot_id, sequence, fell, fall_time_s, source, seed, job_id, sample_rate_hz, samples, angle_x, angle_y)
          VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING ",
         columns!()
     ))
     .bind(robot_id)
-    .bind(serde_json::to_string(trial.sequence).expect("names serialize"))
-    .bind(i64::from(trial.fell))
+    .bind(Json(trial.sequence))
+    .bind(trial.fell)
     .bind(trial.fall_time_s)
     .bind(trial.source.as_str())
     .bind(trial.seed)
@@ -89,16 +132,16 @@ pub async fn insert(
     .bind(angles.map(|a| encode_samples(a.angle_x)))
     .bind(angles.map(|a| encode_samples(a.angle_y)))
     .fetch_one(conn)
-    .await?;
-    from_row(&row)
+    .await
 }
 
+/// The robot's trial with this id, with its body angles when it has them.
 pub async fn find(
     conn: &mut SqliteConnection,
     robot_id: i64,
     id: i64,
 ) -> Result<Option<(Trial, Option<Angles>)>, sqlx::Error> {
-    let Some(row) = sqlx::query(concat!(
+    sqlx::query_as::<_, TrialWithAngles>(concat!(
         "SELECT ",
         columns!(),
         ", angle_x, angle_y FROM trials WHERE robot_id = ? AND id = ?"
@@ -107,23 +150,11 @@ pub async fn find(
     .bind(id)
     .fetch_optional(conn)
     .await?
-    else {
-        return Ok(None);
-    };
-    let trial = from_row(&row)?;
-    let x: Option<Vec<u8>> = row.try_get("angle_x")?;
-    let y: Option<Vec<u8>> = row.try_get("angle_y")?;
-    let angles = match (trial.sample_rate_hz, x, y) {
-        (Some(sample_rate_hz), Some(x), Some(y)) => Some(Angles {
-            sample_rate_hz,
-            angle_x: decode_samples("angle_x", &x)?,
-            angle_y: decode_samples("angle_y", &y)?,
-        }),
-        _ => None,
-    };
-    Ok(Some((trial, angles)))
+    .map(TryFrom::try_from)
+    .transpose()
 }
 
+/// A page of the robot's trials (without body angles) in creation (id) order.
 pub async fn list(
     conn: &mut SqliteConnection,
     robot_id: i64,
@@ -140,8 +171,7 @@ pub async fn list(
         robot_id,
         after,
         limit,
-        from_row,
-        |t| t.id,
+        |t: &Trial| t.id,
     )
     .await
 }
