@@ -1,3 +1,5 @@
+//! The `profeasm` command: `serve`, `experiment charades`, `healthcheck` (see `server`).
+
 use clap::Parser;
 use profeasm::server::{Cli, Command, experiment, healthcheck, init_tracing, serve};
 
@@ -7,7 +9,7 @@ async fn main() -> std::process::ExitCode {
     init_tracing(cli.log_format);
     let result = match cli.command {
         Command::Serve(args) => serve(args).await,
-        Command::Experiment(which) => experiment(which),
+        Command::Experiment(which) => experiment(which).await,
         Command::Healthcheck { url } => healthcheck(&url),
     };
     match result {

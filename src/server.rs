@@ -55,20 +55,41 @@ pub enum Experiment {
         /// Where report.json and the figures go.
         #[arg(long, default_value = "charades-out")]
         out: PathBuf,
+        /// Keep the experiment's database (robots, recordings, trials, evaluations) in this
+        /// SQLite file; by default a temporary file, removed afterwards.
+        #[arg(long)]
+        db: Option<PathBuf>,
     },
 }
 
-/// Runs an experiment, telling its progress on stderr.
-pub fn experiment(which: Experiment) -> Result<(), Box<dyn std::error::Error>> {
+/// Runs an experiment through the application layer against a SQLite database, telling its
+/// progress on stderr.
+pub async fn experiment(which: Experiment) -> Result<(), Box<dyn std::error::Error>> {
     match which {
-        Experiment::Charades { iterations, out } => {
-            if iterations == 0 {
-                return Err("--iterations must be at least 1".into());
+        Experiment::Charades {
+            iterations,
+            out,
+            db,
+        } => {
+            let (path, temporary) = match db {
+                Some(path) => (path, false),
+                None => (
+                    std::env::temp_dir()
+                        .join(format!("profeasm-charades-{}.db", std::process::id())),
+                    true,
+                ),
+            };
+            let pool = storage::open(&path).await?;
+            let app = app::App::new(pool.clone(), app::Config::default());
+            let report = app::experiment::charades(&app, &out, iterations).await;
+            pool.close().await;
+            if temporary {
+                for suffix in ["", "-wal", "-shm"] {
+                    let _ = std::fs::remove_file(format!("{}{suffix}", path.display()));
+                }
             }
-            let report = crate::app::experiment::charades(&out, iterations, &|line| {
-                tracing::info!("{line}")
-            })?;
-            tracing::info!(out = %out.display(), seconds = report["seconds"].as_f64().unwrap_or(0.0), "wrote report.json and the figures");
+            let report = report?;
+            tracing::info!(out = %out.display(), seconds = report.seconds, "wrote report.json and the figures");
             Ok(())
         }
     }

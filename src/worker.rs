@@ -16,6 +16,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 use tokio::sync::Notify;
+use tracing::Instrument;
 
 /// How long an idle worker sleeps before looking at the queue again without being woken
 /// (covers jobs queued by another process on the same database).
@@ -124,13 +125,20 @@ impl Workers {
             return Ok(Ran::QueueEmpty);
         };
         let id = job.id;
+        // Every log line of the run, the worker's and the use cases', carries the job.
+        let span = tracing::info_span!(
+            "job",
+            job = id,
+            kind = %job.kind,
+            robot = tracing::field::Empty
+        );
         let flag = Arc::new(AtomicBool::new(false));
         self.inner
             .running
             .lock()
             .expect("not poisoned")
             .insert(id, flag.clone());
-        let outcome = self.run(job, &flag).await;
+        let outcome = self.run(job, &flag).instrument(span.clone()).await;
         self.inner.running.lock().expect("not poisoned").remove(&id);
         let mut conn = self.inner.db.acquire().await?;
         match outcome {
@@ -140,7 +148,7 @@ impl Workers {
             }
             Err(Stop::Interrupted) => {} // cancelled: the canceller has set the status
             Err(Stop::Failed(error)) => {
-                tracing::warn!(job = id, %error, "job failed");
+                span.in_scope(|| tracing::warn!(%error, "job failed"));
                 storage::jobs::finish(&mut conn, id, JobStatus::Failed, Some(&error)).await?
             }
             Err(Stop::Database(error)) => {
@@ -159,6 +167,7 @@ impl Workers {
 
     async fn run(&self, job: Job, flag: &Arc<AtomicBool>) -> Result<(), Stop> {
         let (robot, primitives) = self.load(&job).await?;
+        tracing::Span::current().record("robot", robot.name.as_str());
         // Shared with every iteration's blocking task, not copied into each.
         let setup = Arc::new(RobotSetup {
             model: robot.model,

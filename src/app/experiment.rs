@@ -1,16 +1,24 @@
-//! The paper's charades experiment (Section 4), end to end in our simulator: record the
-//! single, start_single and interpolation executions of the charades library, run all 48
-//! sequences as seeded trials for the truth, sweep inertialMultiplier 10..100, and write the
-//! report and the Fig. 2 and Fig. 3 analogues. Synchronous; simulations run on every core.
+//! The paper's charades experiment (Section 4), end to end through the same use cases the
+//! service runs: register a robot per condition, import the shipped library, check that each
+//! primitive alone stands, queue the recordings ProFeaSM needs and the seeded trials that give
+//! the truth as simulation jobs, let the worker pool run them into the database, evaluate
+//! inertialMultiplier 10..100 against the stored trials, and draw the Fig. 2 and Fig. 3
+//! analogues. One function per stage; [`charades`] runs them in order.
 
+use super::error::{Error, Result};
+use super::evaluations::{EvaluationReport, EvaluationRequest};
+use super::figures::SequenceFigure;
+use super::primitives::NewPrimitive;
+use super::robots::RegisterRobot;
+use super::simulations::SimulationRequest;
+use super::{App, cores, evaluations, figures, jobs, primitives, robots, simulations};
+use crate::worker::Ran;
 use profeasm_core::algorithms::{LabelOrder, Params, generate_sequences};
-use profeasm_core::batch::{self, Iterations};
-use profeasm_core::domain::{Axis, Keyframe, Model, Name, RecordingKey};
-use profeasm_core::figures::{self, AngleFigure, PrPoint};
-use profeasm_core::scoring::{PAPER_MULTIPLIERS, Point, Scores, majority_fell, recommend, sweep};
-use profeasm_sim::{self, Execution, RobotSetup, Settings};
-use serde::Deserialize;
-use serde_json::json;
+use profeasm_core::batch::needed_keys;
+use profeasm_core::domain::{JobKind, JobStatus, Keyframe, Model, Name, RecordingKey};
+use profeasm_core::nao;
+use profeasm_sim::{Execution, RobotSetup, Settings, iteration_seed};
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -20,20 +28,29 @@ use std::time::Instant;
 pub const CHARADES_LIBRARY: &str = include_str!("../../examples/charades/library.json");
 const LABELS: [&str; 3] = ["angry", "sad", "surprised"];
 /// Seeded runs per sequence for the truth, and per primitive for the stability check.
-pub const TRIAL_RUNS: u64 = 10;
+pub const TRIAL_RUNS: usize = 10;
+/// The most sequences the labels may generate (the charades library gives 48).
+const MAX_SEQUENCES: usize = 1000;
 
+/// One primitive of the shipped library.
 #[derive(Debug, Clone, Deserialize)]
 pub struct LibraryPrimitive {
+    /// Its name.
     pub name: Name,
+    /// The emotion it expresses.
     pub labels: Vec<String>,
+    /// Its motion, for the NAO H25.
     pub keyframes: Vec<Keyframe>,
 }
 
 /// One run of the experiment: the paper's simulation, or its real-robot run.
 #[derive(Debug, Clone, Copy)]
 pub struct Condition {
+    /// Names the condition's robot and figures.
     pub name: &'static str,
+    /// The robot model.
     pub model: Model,
+    /// Share of each joint's maximum velocity.
     pub velocity_fraction: f64,
     /// m, the iterations of every recording.
     pub iterations: u64,
@@ -58,6 +75,168 @@ pub fn conditions(iterations: u64) -> [Condition; 2] {
     ]
 }
 
+/// The whole experiment's report, written as `report.json`.
+#[derive(Debug, Serialize)]
+pub struct ExperimentReport {
+    /// `charades`.
+    pub experiment: &'static str,
+    /// The simulator's step and solver settings.
+    pub settings: SimulatorSettings,
+    /// One report per condition.
+    pub conditions: Vec<ConditionReport>,
+    /// Wall time of the whole run.
+    pub seconds: f64,
+}
+
+/// The simulator settings every job ran with.
+#[derive(Debug, Serialize)]
+pub struct SimulatorSettings {
+    /// Physics steps per simulated second.
+    pub step_hz: f64,
+    /// Solver iterations per step.
+    pub solver_iterations: usize,
+}
+
+/// How one primitive alone fared over its seeded runs.
+#[derive(Debug, Serialize)]
+pub struct SingleRuns {
+    /// The primitive.
+    pub primitive: Name,
+    /// Runs in which it fell.
+    pub runs_fell: usize,
+    /// Runs made.
+    pub runs: usize,
+}
+
+/// A figure file the experiment wrote.
+#[derive(Debug, Serialize)]
+pub struct FigureFile {
+    /// Its name in the output folder.
+    pub file: String,
+    /// The sequence a Fig. 2 shows.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sequence: Option<String>,
+    /// Whether that sequence fell.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fell: Option<bool>,
+}
+
+/// One condition's findings: its setting, the library's stability, and the evaluation the
+/// service stored (its `sequences` in the order the labels generate them).
+#[derive(Debug, Serialize)]
+pub struct ConditionReport {
+    /// The condition's name, also its robot's.
+    pub name: &'static str,
+    /// The robot model.
+    pub model: Model,
+    /// Share of each joint's maximum velocity.
+    pub velocity_fraction: f64,
+    /// m, the iterations of every recording.
+    pub iterations: u64,
+    /// Seeded trials per sequence.
+    pub trial_runs: usize,
+    /// How the truth is decided.
+    pub rule: String,
+    /// Each primitive alone.
+    pub singles: Vec<SingleRuns>,
+    /// No primitive fell alone in any run (the paper's premise).
+    pub singles_stable: bool,
+    /// How many of the sequences fell.
+    pub falling_sequences: usize,
+    /// Their share.
+    pub falling_fraction: f64,
+    /// The stored evaluation of this condition's robot.
+    #[serde(flatten)]
+    pub evaluation: EvaluationReport,
+    /// What was drawn.
+    pub figures: Vec<FigureFile>,
+    /// Wall time of the condition.
+    pub seconds: f64,
+}
+
+/// Runs the whole experiment against the database `app` stores in and writes `report.json`
+/// and the figures into `out`.
+#[tracing::instrument(skip(app))]
+pub async fn charades(app: &App, out: &Path, iterations: u64) -> Result<ExperimentReport> {
+    if iterations == 0 {
+        return Err(Error::invalid("/iterations", "must be at least 1"));
+    }
+    let library: Vec<LibraryPrimitive> =
+        serde_json::from_str(CHARADES_LIBRARY).map_err(Error::internal)?;
+    std::fs::create_dir_all(out).map_err(Error::internal)?;
+    let started = Instant::now();
+    let sequences = charades_sequences(&library)?;
+    let settings = Settings::default();
+    let mut reports = Vec::new();
+    for (c, condition) in conditions(iterations).into_iter().enumerate() {
+        reports.push(run_condition(app, out, &library, &sequences, c, condition).await?);
+    }
+    let report = ExperimentReport {
+        experiment: "charades",
+        settings: SimulatorSettings {
+            step_hz: settings.step_hz,
+            solver_iterations: settings.solver_iterations,
+        },
+        conditions: reports,
+        seconds: started.elapsed().as_secs_f64(),
+    };
+    let text = serde_json::to_string_pretty(&report).map_err(Error::internal)?;
+    std::fs::write(out.join("report.json"), text).map_err(Error::internal)?;
+    Ok(report)
+}
+
+/// The 48 sequences: one primitive per label, labels in any order (library indices).
+fn charades_sequences(library: &[LibraryPrimitive]) -> Result<Vec<Vec<usize>>> {
+    let labels: Vec<String> = LABELS.map(String::from).into();
+    let primitive_labels: Vec<Vec<String>> = library.iter().map(|p| p.labels.clone()).collect();
+    generate_sequences(&labels, &primitive_labels, LabelOrder::Any, MAX_SEQUENCES)
+        .map_err(Error::internal)
+}
+
+/// One condition, stage by stage.
+#[tracing::instrument(skip(app, out, library, sequences, condition), fields(condition = condition.name))]
+async fn run_condition(
+    app: &App,
+    out: &Path,
+    library: &[LibraryPrimitive],
+    sequences: &[Vec<usize>],
+    c: usize,
+    condition: Condition,
+) -> Result<ConditionReport> {
+    let started = Instant::now();
+    let keyframes: Vec<Vec<Keyframe>> = library
+        .iter()
+        .map(|p| keyframes_for(condition.model, &p.keyframes))
+        .collect();
+    let robot = register(app, condition, library, &keyframes).await?;
+    let (singles, singles_stable) = check_singles(library, &keyframes, c, condition).await?;
+    record(app, &robot, library, sequences, c, condition).await?;
+    run_trials(app, &robot, library, sequences, c).await?;
+    let stored = evaluations::evaluate(app, &robot, EvaluationRequest::default()).await?;
+    let mut evaluation = stored.report;
+    order_as_generated(&mut evaluation, library, sequences);
+    let figures = draw(app, out, &robot, condition, &evaluation, stored.id).await?;
+    let falling = evaluation.sequences.iter().filter(|s| s.fell).count();
+    tracing::info!(falling, sequences = sequences.len(), "condition done");
+    Ok(ConditionReport {
+        name: condition.name,
+        model: condition.model,
+        velocity_fraction: condition.velocity_fraction,
+        iterations: condition.iterations,
+        trial_runs: TRIAL_RUNS,
+        rule: format!(
+            "a sequence falls when more than half of its {TRIAL_RUNS} seeded runs fall (|AngleY| > 1.0 rad)"
+        ),
+        singles,
+        singles_stable,
+        falling_sequences: falling,
+        falling_fraction: falling as f64 / sequences.len() as f64,
+        evaluation,
+        figures,
+        seconds: started.elapsed().as_secs_f64(),
+    })
+}
+
 /// The library's keyframes for a model: joints the model lacks (the H21's wrists and hands)
 /// are dropped, as that robot cannot move them.
 fn keyframes_for(model: Model, keyframes: &[Keyframe]) -> Vec<Keyframe> {
@@ -68,25 +247,93 @@ fn keyframes_for(model: Model, keyframes: &[Keyframe]) -> Vec<Keyframe> {
             joints: k
                 .joints
                 .iter()
-                .filter(|(j, _)| profeasm_core::nao::find_joint(model, j).is_some())
+                .filter(|(j, _)| nao::find_joint(model, j).is_some())
                 .map(|(j, v)| (j.clone(), *v))
                 .collect(),
         })
         .collect()
 }
 
-/// Runs `count` simulations on every core; `task(i)` is the i-th.
-fn parallel<T: Send>(
-    count: usize,
-    task: impl Fn(usize) -> T + Sync,
-    progress: &(dyn Fn(usize) + Sync),
-) -> Vec<T> {
+/// The seed of a series of runs (a job's seed, its runs the job's iterations): fixed per
+/// condition, kind of run and subject, so the same command gives the same numbers.
+fn series_seed(condition: usize, what: i64, subject: usize) -> i64 {
+    ((condition as i64) << 40) ^ (what << 32) ^ subject as i64
+}
+
+/// Stage 1: the condition's robot, with the library fitted to its model.
+async fn register(
+    app: &App,
+    condition: Condition,
+    library: &[LibraryPrimitive],
+    keyframes: &[Vec<Keyframe>],
+) -> Result<String> {
+    let robot = robots::register(
+        app,
+        RegisterRobot {
+            name: Name::try_from(condition.name.to_string()).map_err(Error::internal)?,
+            model: condition.model,
+            sample_rate_hz: RobotSetup::new(condition.model).sample_rate_hz,
+            initial_pose: None,
+            velocity_fraction: Some(condition.velocity_fraction),
+            interpolation: None,
+        },
+    )
+    .await?;
+    for (primitive, keyframes) in library.iter().zip(keyframes) {
+        let new = NewPrimitive {
+            name: primitive.name.clone(),
+            labels: primitive.labels.clone(),
+            keyframes: Some(keyframes.clone()),
+        };
+        primitives::create(app, robot.name.as_str(), new).await?;
+    }
+    Ok(robot.name.to_string())
+}
+
+/// Stage 2: each primitive alone, [`TRIAL_RUNS`] seeded runs: the library's premise. These
+/// runs are a check, not data ProFeaSM uses, so they are simulated here and not stored.
+async fn check_singles(
+    library: &[LibraryPrimitive],
+    keyframes: &[Vec<Keyframe>],
+    c: usize,
+    condition: Condition,
+) -> Result<(Vec<SingleRuns>, bool)> {
+    let keyframes = keyframes.to_vec();
+    let n = keyframes.len();
+    let runs = tokio::task::spawn_blocking(move || {
+        let setup = RobotSetup {
+            velocity_fraction: condition.velocity_fraction,
+            ..RobotSetup::new(condition.model)
+        };
+        let settings = Settings::default();
+        on_every_core(n * TRIAL_RUNS, |i| {
+            let (p, run) = (i / TRIAL_RUNS, i % TRIAL_RUNS);
+            let seed = iteration_seed(series_seed(c, 0, p), run as i64);
+            let execution = Execution::Single(&keyframes[p]);
+            profeasm_sim::simulate(&setup, &execution, seed, &settings, &|| false).map(|t| t.fell)
+        })
+    })
+    .await?;
+    let singles: Vec<SingleRuns> = library
+        .iter()
+        .zip(runs.chunks(TRIAL_RUNS))
+        .map(|(p, runs)| SingleRuns {
+            primitive: p.name.clone(),
+            runs_fell: runs.iter().filter(|r| matches!(r, Ok(true))).count(),
+            runs: TRIAL_RUNS,
+        })
+        .collect();
+    let stable = singles.iter().all(|s| s.runs_fell == 0) && runs.iter().all(|r| r.is_ok());
+    tracing::info!(stable, "singles checked");
+    Ok((singles, stable))
+}
+
+/// Runs `count` tasks on every core; `task(i)` is the i-th.
+fn on_every_core<T: Send>(count: usize, task: impl Fn(usize) -> T + Sync) -> Vec<T> {
     let next = AtomicUsize::new(0);
-    let done = AtomicUsize::new(0);
     let results: Mutex<Vec<Option<T>>> = Mutex::new((0..count).map(|_| None).collect());
-    let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
     std::thread::scope(|scope| {
-        for _ in 0..workers {
+        for _ in 0..cores() {
             scope.spawn(|| {
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
@@ -95,7 +342,6 @@ fn parallel<T: Send>(
                     }
                     let result = task(i);
                     results.lock().expect("not poisoned")[i] = Some(result);
-                    progress(done.fetch_add(1, Ordering::Relaxed) + 1);
                 }
             });
         }
@@ -108,260 +354,178 @@ fn parallel<T: Send>(
         .collect()
 }
 
-/// The seed of a run: fixed per condition, kind of run, subject and iteration, so the same
-/// command gives the same numbers.
-fn seed(condition: usize, what: u64, subject: usize, run: u64) -> u64 {
-    profeasm_sim::iteration_seed(
-        ((condition as i64) << 40) ^ ((what as i64) << 32) ^ subject as i64,
-        run as i64,
-    )
+/// Stage 3: the recordings ProFeaSM needs, m iterations of each key the sequences use, as
+/// one simulation job per key.
+async fn record(
+    app: &App,
+    robot: &str,
+    library: &[LibraryPrimitive],
+    sequences: &[Vec<usize>],
+    c: usize,
+    condition: Condition,
+) -> Result<()> {
+    let mut keys: Vec<RecordingKey<usize>> =
+        sequences.iter().flat_map(|s| needed_keys(s)).collect();
+    keys.sort();
+    keys.dedup();
+    let name = |p: &usize| library[*p].name.clone();
+    for (k, key) in keys.iter().enumerate() {
+        let mut request = SimulationRequest {
+            kind: Some(key.kind().into()),
+            iterations: Some(condition.iterations as i64),
+            seed: Some(series_seed(c, 1, k)),
+            ..SimulationRequest::default()
+        };
+        match key.map(name) {
+            RecordingKey::Single { primitive } | RecordingKey::StartSingle { primitive } => {
+                request.primitive = Some(primitive);
+            }
+            RecordingKey::Interpolation { from, to } => {
+                request.from = Some(from);
+                request.to = Some(to);
+            }
+        }
+        simulations::simulate(app, robot, request).await?;
+    }
+    run_jobs(app, robot, "recordings").await
 }
 
-/// Runs the whole experiment and writes `report.json` and the figures into `out`.
-pub fn charades(
-    out: &Path,
-    iterations: u64,
-    progress: &(dyn Fn(&str) + Sync),
-) -> Result<serde_json::Value, Box<dyn std::error::Error>> {
-    let library: Vec<LibraryPrimitive> = serde_json::from_str(CHARADES_LIBRARY)?;
-    std::fs::create_dir_all(out)?;
-    let started = Instant::now();
-    let labels: Vec<String> = LABELS.map(String::from).into();
-    let primitive_labels: Vec<Vec<String>> = library.iter().map(|p| p.labels.clone()).collect();
-    let sequences = generate_sequences(&labels, &primitive_labels, LabelOrder::Any, 1000)?;
-    let settings = Settings::default();
-    let mut reports = Vec::new();
-    for (c, condition) in conditions(iterations).into_iter().enumerate() {
-        let condition_started = Instant::now();
-        let keyframes: Vec<Vec<Keyframe>> = library
-            .iter()
-            .map(|p| keyframes_for(condition.model, &p.keyframes))
-            .collect();
-        let setup = RobotSetup {
-            velocity_fraction: condition.velocity_fraction,
-            ..RobotSetup::new(condition.model)
+/// Stage 4: the truth, every sequence executed [`TRIAL_RUNS`] times as one sequence job.
+async fn run_trials(
+    app: &App,
+    robot: &str,
+    library: &[LibraryPrimitive],
+    sequences: &[Vec<usize>],
+    c: usize,
+) -> Result<()> {
+    for (s, sequence) in sequences.iter().enumerate() {
+        let request = SimulationRequest {
+            kind: Some(JobKind::Sequence),
+            sequence: Some(sequence.iter().map(|&p| library[p].name.clone()).collect()),
+            iterations: Some(TRIAL_RUNS as i64),
+            seed: Some(series_seed(c, 2, s)),
+            ..SimulationRequest::default()
         };
-        let simulate = |execution: Execution<'_>, seed: u64| {
-            profeasm_sim::simulate(&setup, &execution, seed, &settings, &|| false)
-        };
-        let report = |stage: &'static str, total: usize| {
-            move |done: usize| {
-                if done == total || done.is_multiple_of(20) {
-                    progress(&format!("{}: {stage} {done}/{total}", condition.name));
-                }
-            }
-        };
-
-        // 1. Each primitive alone, ten seeded runs: the library's premise.
-        let n = library.len();
-        let singles = parallel(
-            n * TRIAL_RUNS as usize,
-            |i| {
-                simulate(
-                    Execution::Single(&keyframes[i / TRIAL_RUNS as usize]),
-                    seed(
-                        c,
-                        0,
-                        i / TRIAL_RUNS as usize,
-                        (i % TRIAL_RUNS as usize) as u64,
-                    ),
-                )
-                .map(|t| t.fell)
-            },
-            &report("singles stability", n * TRIAL_RUNS as usize),
-        );
-        let singles_fell: Vec<usize> = (0..n)
-            .map(|p| {
-                singles[p * TRIAL_RUNS as usize..(p + 1) * TRIAL_RUNS as usize]
-                    .iter()
-                    .filter(|r| matches!(r, Ok(true)))
-                    .count()
-            })
-            .collect();
-
-        // 2. The recordings ProFeaSM needs: m iterations of each key the sequences use.
-        let mut keys: Vec<RecordingKey<usize>> = sequences
-            .iter()
-            .flat_map(|s| batch::needed_keys(s))
-            .collect();
-        keys.sort();
-        keys.dedup();
-        let m = condition.iterations as usize;
-        let recorded = parallel(
-            keys.len() * m,
-            |i| {
-                let (key, run) = (keys[i / m], (i % m) as u64);
-                let execution = match key {
-                    RecordingKey::Single { primitive } => Execution::Single(&keyframes[primitive]),
-                    RecordingKey::StartSingle { primitive } => {
-                        Execution::StartSingle(&keyframes[primitive])
-                    }
-                    RecordingKey::Interpolation { from, to } => Execution::Interpolation {
-                        from: &keyframes[from],
-                        to: &keyframes[to],
-                    },
-                };
-                simulate(execution, seed(c, 1, i / m, run))
-            },
-            &report("recordings", keys.len() * m),
-        );
-        let mut iterations = Iterations::default();
-        for (i, trace) in recorded.into_iter().enumerate() {
-            let trace = trace?;
-            iterations.push(keys[i / m], trace.angle_x, trace.angle_y);
-        }
-
-        // 3. The truth: every sequence executed, ten seeded runs, falling when most fall.
-        let runs = TRIAL_RUNS as usize;
-        let trials = parallel(
-            sequences.len() * runs,
-            |i| {
-                let primitives = sequences[i / runs]
-                    .iter()
-                    .map(|&p| keyframes[p].as_slice())
-                    .collect();
-                simulate(
-                    Execution::Sequence {
-                        primitives,
-                        hold_s: 1.0,
-                    },
-                    seed(c, 2, i / runs, (i % runs) as u64),
-                )
-            },
-            &report("sequence trials", sequences.len() * runs),
-        );
-        let trials: Vec<profeasm_sim::Trace> = trials.into_iter().collect::<Result<_, _>>()?;
-        let runs_fell: Vec<usize> = (0..sequences.len())
-            .map(|s| {
-                trials[s * runs..(s + 1) * runs]
-                    .iter()
-                    .filter(|t| t.fell)
-                    .count()
-            })
-            .collect();
-        let actual: Vec<bool> = runs_fell.iter().map(|&f| majority_fell(runs, f)).collect();
-
-        // 4. ProFeaSM over the sweep, and the stitch-only baseline (multiplier 0).
-        let processed = iterations.processed(Axis::Y);
-        let (points, stitch_only) = sweep(
-            &processed,
-            &sequences,
-            &actual,
-            &Params::default(),
-            &PAPER_MULTIPLIERS,
-        );
-
-        // 5. Figures: Fig. 2 for one sequence that falls and one that stands, Fig. 3.
-        let name = |p: usize| library[p].name.to_string();
-        let label = |s: &[usize]| s.iter().map(|&p| name(p)).collect::<Vec<_>>().join(", ");
-        let prefer = |wanted: &str, fell: bool| {
-            let matching: Vec<usize> = (0..sequences.len())
-                .filter(|&s| actual[s] == fell)
-                .collect();
-            matching
-                .iter()
-                .copied()
-                .find(|&s| label(&sequences[s]) == wanted)
-                .or(matching.first().copied())
-        };
-        let mut figures = Vec::new();
-        for (kind, wanted, fell) in [
-            ("falls", "Surprised1, Sad2, Angry2", true),
-            ("stands", "Sad2, Angry2, Surprised1", false),
-        ] {
-            let Some(s) = prefer(wanted, fell) else {
-                continue;
-            };
-            let batch = [sequences[s].clone()];
-            let predicted = processed
-                .predict(&batch, &Params::default(), true)
-                .remove(0);
-            let t = predicted.trajectories.expect("asked for trajectories");
-            let rate = setup.sample_rate_hz;
-            let boundaries: Vec<(f64, String)> = processed
-                .part_starts(&sequences[s], name)
-                .into_iter()
-                .map(|(i, l)| (i as f64 / rate, l))
-                .collect();
-            let svg = figures::angle_figure(&AngleFigure {
-                title: &format!(
-                    "{} ({}): actual {} of {runs} runs fell",
-                    label(&sequences[s]),
-                    condition.name,
-                    runs_fell[s]
-                ),
-                sample_rate_hz: rate,
-                actual: Some(&trials[s * runs].angle_y),
-                stitched: &t.stitched,
-                predicted: &t.predicted,
-                fallen_threshold: Params::default().fallen_threshold,
-                boundaries: &boundaries,
-            })?;
-            let file = format!("fig2-{}-{kind}.svg", condition.name);
-            std::fs::write(out.join(&file), svg)?;
-            figures
-                .push(json!({"file": file, "sequence": label(&sequences[s]), "fell": actual[s]}));
-        }
-        let pr: Vec<PrPoint> = points
-            .iter()
-            .filter_map(|&(m, c)| {
-                Some(PrPoint {
-                    inertial_multiplier: m,
-                    precision: c.precision()?,
-                    recall: c.recall()?,
-                })
-            })
-            .collect();
-        let fig3 = format!("fig3-{}.svg", condition.name);
-        std::fs::write(
-            out.join(&fig3),
-            figures::precision_recall_figure(
-                &format!("precision-recall, {}", condition.name),
-                &pr,
-            )?,
-        )?;
-        figures.push(json!({"file": fig3}));
-
-        let falling = actual.iter().filter(|&&f| f).count();
-        reports.push(json!({
-            "name": condition.name,
-            "model": condition.model,
-            "velocity_fraction": condition.velocity_fraction,
-            "iterations": condition.iterations,
-            "trial_runs": runs,
-            "rule": format!("a sequence falls when more than half of its {runs} seeded runs fall (|AngleY| > 1.0 rad)"),
-            "singles": library.iter().zip(&singles_fell).map(|(p, &f)| json!({"primitive": p.name, "runs_fell": f, "runs": runs})).collect::<Vec<_>>(),
-            "singles_stable": singles_fell.iter().all(|&f| f == 0) && singles.iter().all(Result::is_ok),
-            "sequences": sequences.iter().enumerate().map(|(s, seq)| json!({
-                "sequence": seq.iter().map(|&p| name(p)).collect::<Vec<_>>(),
-                "fell": actual[s],
-                "runs_fell": runs_fell[s],
-            })).collect::<Vec<_>>(),
-            "falling_sequences": falling,
-            "falling_fraction": falling as f64 / sequences.len() as f64,
-            "points": points.iter().map(Point::of).collect::<Vec<_>>(),
-            "recommended_inertial_multiplier": recommend(&points, 1.0),
-            "stitch_only": Scores::from(stitch_only),
-            "figures": figures,
-            "seconds": condition_started.elapsed().as_secs_f64(),
-        }));
-        progress(&format!(
-            "{}: done, {falling} of {} sequences fall",
-            condition.name,
-            sequences.len()
-        ));
+        simulations::simulate(app, robot, request).await?;
     }
-    let report = json!({
-        "experiment": "charades",
-        "settings": {"step_hz": settings.step_hz, "solver_iterations": settings.solver_iterations},
-        "conditions": reports,
-        "seconds": started.elapsed().as_secs_f64(),
+    run_jobs(app, robot, "trials").await
+}
+
+/// Runs the queue dry with one worker per core, then checks that every job of the robot
+/// succeeded.
+async fn run_jobs(app: &App, robot: &str, stage: &str) -> Result<()> {
+    let mut drains = tokio::task::JoinSet::new();
+    for _ in 0..cores() {
+        let workers = app.workers().clone();
+        drains.spawn(async move {
+            while let Ran::Job(_) = workers.run_next().await? {}
+            Ok::<_, sqlx::Error>(())
+        });
+    }
+    while let Some(drained) = drains.join_next().await {
+        drained??;
+    }
+    let mut after = 0;
+    let mut ran = 0;
+    loop {
+        let page = jobs::list(app, robot, after, 1000).await?;
+        for job in &page.items {
+            if job.status != JobStatus::Succeeded {
+                return Err(Error::internal(format!(
+                    "{stage}: job {} ended {}: {}",
+                    job.id,
+                    job.status,
+                    job.error.as_deref().unwrap_or("no error recorded")
+                )));
+            }
+        }
+        ran += page.items.len();
+        match page.next_after {
+            Some(next) => after = next,
+            None => break,
+        }
+    }
+    tracing::info!(stage, jobs = ran, "jobs done");
+    Ok(())
+}
+
+/// Lists the evaluation's sequences in the order the labels generated them (the evaluation
+/// lists them by name).
+fn order_as_generated(
+    evaluation: &mut EvaluationReport,
+    library: &[LibraryPrimitive],
+    sequences: &[Vec<usize>],
+) {
+    let generated: Vec<Vec<&Name>> = sequences
+        .iter()
+        .map(|s| s.iter().map(|&p| &library[p].name).collect())
+        .collect();
+    evaluation.sequences.sort_by_key(|truth| {
+        let names: Vec<&Name> = truth.sequence.iter().collect();
+        generated.iter().position(|g| *g == names)
     });
-    std::fs::write(
-        out.join("report.json"),
-        serde_json::to_string_pretty(&report)?,
+}
+
+/// Stage 6: Fig. 2 for one sequence that falls and one that stands, and Fig. 3.
+async fn draw(
+    app: &App,
+    out: &Path,
+    robot: &str,
+    condition: Condition,
+    evaluation: &EvaluationReport,
+    evaluation_id: i64,
+) -> Result<Vec<FigureFile>> {
+    let label = |s: &[Name]| s.iter().map(Name::as_str).collect::<Vec<_>>().join(", ");
+    let write =
+        |file: &str, svg: String| std::fs::write(out.join(file), svg).map_err(Error::internal);
+    let mut files = Vec::new();
+    for (kind, wanted, fell) in [
+        ("falls", "Surprised1, Sad2, Angry2", true),
+        ("stands", "Sad2, Angry2, Surprised1", false),
+    ] {
+        let matching: Vec<_> = evaluation
+            .sequences
+            .iter()
+            .filter(|s| s.fell == fell)
+            .collect();
+        let Some(truth) = matching
+            .iter()
+            .find(|s| label(&s.sequence) == wanted)
+            .or(matching.first())
+        else {
+            continue;
+        };
+        let figure = SequenceFigure {
+            sequence: truth.sequence.clone(),
+            inertial_multiplier: Params::default().inertial_multiplier,
+            title: Some(format!(
+                "{} ({}): actual {} of {} runs fell",
+                label(&truth.sequence),
+                condition.name,
+                truth.runs_fell,
+                truth.runs
+            )),
+        };
+        let file = format!("fig2-{}-{kind}.svg", condition.name);
+        write(&file, figures::sequence(app, robot, figure).await?)?;
+        files.push(FigureFile {
+            file,
+            sequence: Some(label(&truth.sequence)),
+            fell: Some(truth.fell),
+        });
+    }
+    let title = format!("precision-recall, {}", condition.name);
+    let file = format!("fig3-{}.svg", condition.name);
+    write(
+        &file,
+        figures::evaluation(app, robot, evaluation_id, Some(title)).await?,
     )?;
-    Ok(report)
+    files.push(FigureFile {
+        file,
+        sequence: None,
+        fell: None,
+    });
+    Ok(files)
 }
 
 #[cfg(test)]
@@ -392,8 +556,8 @@ mod tests {
             );
             for k in &p.keyframes {
                 for (joint, angle) in &k.joints {
-                    let limits = profeasm_core::nao::find_joint(Model::NaoH25, joint)
-                        .unwrap_or_else(|| panic!("{joint}"));
+                    let limits =
+                        nao::find_joint(Model::NaoH25, joint).unwrap_or_else(|| panic!("{joint}"));
                     assert!(
                         (limits.lower..=limits.upper).contains(angle),
                         "{} {joint} {angle}",
@@ -402,14 +566,7 @@ mod tests {
                 }
             }
         }
-        let labels: Vec<String> = LABELS.map(String::from).into();
-        let primitive_labels: Vec<Vec<String>> = library.iter().map(|p| p.labels.clone()).collect();
-        assert_eq!(
-            generate_sequences(&labels, &primitive_labels, LabelOrder::Any, 1000)
-                .unwrap()
-                .len(),
-            48
-        );
+        assert_eq!(charades_sequences(&library).unwrap().len(), 48);
     }
 
     #[test]

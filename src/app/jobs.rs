@@ -9,7 +9,8 @@ use serde::Serialize;
 /// A job as clients see it.
 #[derive(Debug, Serialize)]
 pub struct JobView {
-    id: i64,
+    /// Its id.
+    pub id: i64,
     robot: Name,
     kind: JobKind,
     /// `[P]` for single/start_single, `[from, to]` for interpolation, the sequence for sequence.
@@ -18,8 +19,10 @@ pub struct JobView {
     completed: i64,
     /// completed / iterations.
     progress: f64,
-    status: JobStatus,
-    error: Option<String>,
+    /// Where it is in its life.
+    pub status: JobStatus,
+    /// Why it failed.
+    pub error: Option<String>,
     seed: i64,
     created_at: String,
     started_at: Option<String>,

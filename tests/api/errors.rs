@@ -1,3 +1,5 @@
+//! Errors through the API: problem+json for every failure, body limits, auth, bad input of every kind.
+
 use crate::helpers::TestApp;
 use axum::body::Body;
 use axum::http::{Method, Request, header};

@@ -1,3 +1,5 @@
+//! Predictions through the API, checked against the loop-by-loop oracle of the paper's algorithms (tests/common/reference.rs).
+
 use crate::helpers::{Lcg, TestApp};
 use profeasm::http::ServiceConfig;
 #[path = "../common/reference.rs"]

@@ -1,3 +1,5 @@
+//! Primitives through the API: JSON bodies, keyframe checks against the model, listing and deleting.
+
 use crate::helpers::TestApp;
 use serde_json::json;
 

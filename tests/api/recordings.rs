@@ -1,3 +1,5 @@
+//! Recordings through the API: JSON and CSV uploads, exact samples, filters, coverage.
+
 use crate::helpers::TestApp;
 use serde_json::{Value, json};
 

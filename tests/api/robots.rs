@@ -1,3 +1,5 @@
+//! Robots through the API: registration rules, paging, deletion with everything recorded.
+
 use crate::helpers::TestApp;
 use serde_json::json;
 

@@ -11,7 +11,7 @@
 #                 waits for /healthz
 #   contract      the served GET /openapi.yaml equals openapi.yaml (a stale binary fails here)
 #   generate      openapi-python-client generates a client from openapi.yaml into a temp dir
-#   walkthrough   walkthrough.py drives the README's walk-throughs through that client
+#   walkthrough   walkthrough.py drives the documented walk-throughs through that client
 #   schemathesis  schemathesis.sh against a second, fresh server (seeded by seed.py)
 # The servers are always stopped (trap). Exit status 0 only when every stage passed.
 #

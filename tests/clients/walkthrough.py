@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The README's walk-throughs, driven through a client generated from openapi.yaml.
+"""The walk-throughs of README.md, docs/simulation.md and docs/formats.md, driven through a client generated from openapi.yaml.
 
 Usage: walkthrough.py BASE_URL [--token TOKEN] [--suffix S] [--sim-timeout SECONDS]
 
@@ -17,7 +17,7 @@ carries the base URL and the token) instead:
   * application/yaml and image/svg+xml responses are not parsed: the steps check the bytes.
 
 Steps run in order, each a function registered with @step; a failing step stops the run
-(later steps build on earlier ones). The steps follow the README's three walk-throughs
+(later steps build on earlier ones). The steps follow those three walk-throughs
 (curl, simulation, NAO files); new ones are added as more @step functions, with `ctx.raw`
 (the httpx client) for non-JSON bodies. Fixtures are read from tests/fixtures.
 
