@@ -190,7 +190,7 @@ fn main() {
             sequences.len(),
             best_time(|| {
                 for s in &sequences {
-                    let segments: Vec<Segment> = s
+                    let segments: Vec<Segment<'_>> = s
                         .windows(2)
                         .map(|w| Segment {
                             interpolation: processed.interpolation(w[0], w[1]),
