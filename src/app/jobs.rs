@@ -101,6 +101,7 @@ pub async fn cancel(app: &App, id: i64) -> Result<JobView> {
 }
 
 /// How many jobs are in each status, over every robot.
+#[tracing::instrument(skip(app))]
 pub async fn count_by_status(app: &App) -> Result<Vec<(String, i64)>> {
     let mut conn = app.db.acquire().await?;
     Ok(storage::jobs::count_by_status(&mut conn).await?)

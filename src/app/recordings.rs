@@ -349,7 +349,7 @@ pub async fn upload<B: AsRef<[u8]> + Send + 'static>(
 
 /// Which recordings a list shows; every filter given must match.
 #[derive(Debug, Default)]
-pub struct Filter {
+pub struct RecordingFilter {
     /// Only this kind.
     pub kind: Option<RecordingKind>,
     /// Only recordings of this primitive alone.
@@ -365,7 +365,7 @@ pub struct Filter {
 pub async fn list(
     app: &App,
     robot: &str,
-    filter: &Filter,
+    filter: &RecordingFilter,
     after: i64,
     limit: u32,
 ) -> Result<Page<SummaryView>> {

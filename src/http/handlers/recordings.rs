@@ -1,7 +1,7 @@
 //! A robot's `/recordings`, as JSON or CSV logs, and its `/coverage`.
 
 use crate::app::recordings::{
-    Coverage, Filter, JsonUpload, RecordingView, Samples, SummaryView, Target,
+    Coverage, JsonUpload, RecordingFilter, RecordingView, Samples, SummaryView, Target,
 };
 use crate::app::{self, App};
 use crate::http::helpers::error::{ApiError, ApiResult};
@@ -70,7 +70,7 @@ pub async fn list(
         cursor: query.cursor,
     }
     .resolve()?;
-    let filter = Filter {
+    let filter = RecordingFilter {
         kind: query.kind,
         primitive: query.primitive,
         from: query.from,
