@@ -56,7 +56,7 @@ pub enum Experiment {
         #[arg(long, default_value = "charades-out")]
         out: PathBuf,
         /// Keep the experiment's database (robots, recordings, trials, evaluations) in this
-        /// SQLite file; by default a temporary file, removed afterwards.
+        /// SQLite file, which must not exist yet; by default a temporary file, removed afterwards.
         #[arg(long)]
         db: Option<PathBuf>,
     },
@@ -71,13 +71,17 @@ pub async fn experiment(which: Experiment) -> Result<(), Box<dyn std::error::Err
             out,
             db,
         } => {
+            // The experiment registers its own robots, so it needs a database of its own.
             let (path, temporary) = match db {
+                Some(path) if path.exists() => {
+                    return Err(format!(
+                        "{} exists; give --db a new file (the experiment registers its own robots)",
+                        path.display()
+                    )
+                    .into());
+                }
                 Some(path) => (path, false),
-                None => (
-                    std::env::temp_dir()
-                        .join(format!("profeasm-charades-{}.db", std::process::id())),
-                    true,
-                ),
+                None => (tempfile_path("profeasm-charades"), true),
             };
             let pool = storage::open(&path).await?;
             let app = app::App::new(pool.clone(), app::Config::default());
@@ -93,6 +97,14 @@ pub async fn experiment(which: Experiment) -> Result<(), Box<dyn std::error::Err
             Ok(())
         }
     }
+}
+
+/// A path in the temporary folder that no other run uses.
+fn tempfile_path(prefix: &str) -> PathBuf {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos());
+    std::env::temp_dir().join(format!("{prefix}-{}-{nanos}.db", std::process::id()))
 }
 
 #[derive(Debug, clap::Args)]
@@ -131,7 +143,7 @@ pub fn init_tracing(format: LogFormat) {
             .json()
             .flatten_event(true)
             .with_current_span(true)
-            .with_span_list(false)
+            .with_span_list(true)
             .init(),
     }
 }

@@ -87,14 +87,26 @@ impl Server {
         body: Option<Value>,
         extra_headers: &str,
     ) -> TestResponse {
+        let body = body.map(|b| b.to_string()).unwrap_or_default();
+        self.send(method, path, "application/json", &body, extra_headers)
+    }
+
+    /// Sends a body of any media type.
+    fn send(
+        &self,
+        method: Method,
+        path: &str,
+        content_type: &str,
+        body: &str,
+        extra_headers: &str,
+    ) -> TestResponse {
         let mut stream = TcpStream::connect(self.addr).unwrap();
         stream
             .set_read_timeout(Some(Duration::from_secs(30)))
             .unwrap();
-        let body = body.map(|b| b.to_string()).unwrap_or_default();
         write!(
             stream,
-            "{method} {path} HTTP/1.1\r\nHost: {}\r\nConnection: close\r\nContent-Type: application/json\r\n{extra_headers}Content-Length: {}\r\n\r\n{body}",
+            "{method} {path} HTTP/1.1\r\nHost: {}\r\nConnection: close\r\nContent-Type: {content_type}\r\n{extra_headers}Content-Length: {}\r\n\r\n{body}",
             self.addr,
             body.len()
         )
@@ -135,7 +147,7 @@ impl Server {
             headers,
             body,
         };
-        SPEC.check(&method, path, &response);
+        SPEC.check(&method, path.split('?').next().unwrap_or(path), &response);
         response
     }
 
@@ -205,6 +217,56 @@ fn json_logs_carry_the_request_id_the_response_has() {
     };
     assert_eq!(ours["status"], 404);
     assert_eq!(ours["span"]["route"], "/v1/robots/{robot}");
+
+    // A line a use case writes inside its own span still names the request.
+    server
+        .call(
+            Method::POST,
+            "/v1/robots",
+            Some(json!({"name": "nao", "model": "nao-h25", "sample_rate_hz": 100})),
+        )
+        .expect(201);
+    server
+        .call(
+            Method::POST,
+            "/v1/robots/nao/primitives",
+            Some(json!({"name": "Wave"})),
+        )
+        .expect(201);
+    let log: String = (0..5)
+        .map(|i| format!("{},0.1,0.2\n", f64::from(i) / 100.0))
+        .collect();
+    server
+        .send(
+            Method::POST,
+            "/v1/robots/nao/recordings?kind=single&primitive=Wave",
+            "text/csv",
+            &format!("t,angle_x,angle_y\n{log}"),
+            "X-Request-Id: probe-csv\r\n",
+        )
+        .expect(201);
+    let read_log = loop {
+        let found = server
+            .log
+            .lock()
+            .unwrap()
+            .iter()
+            .filter_map(|line| serde_json::from_str::<Value>(line).ok())
+            .find(|entry| entry["message"] == "read a body-angle log");
+        if let Some(entry) = found {
+            break entry;
+        }
+        assert!(
+            std::time::Instant::now() < deadline,
+            "no log line of the upload"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert_eq!(
+        read_log["spans"][0]["request_id"], "probe-csv",
+        "{read_log}"
+    );
+    assert_eq!(read_log["span"]["name"], "upload", "{read_log}");
     assert_eq!(made["status"], 200);
     assert!(
         server
