@@ -46,7 +46,7 @@ impl Default for ServiceConfig {
 }
 
 /// What the router shares with every handler; handlers extract the part they need
-/// ([`App`], the configuration or the metrics).
+/// ([`App`] or the metrics; the auth middleware takes the configuration).
 #[derive(Clone)]
 pub struct AppState {
     /// The use cases.

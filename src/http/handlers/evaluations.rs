@@ -2,11 +2,11 @@
 
 use crate::app::evaluations::{EvaluationRequest, EvaluationView};
 use crate::app::{self, App};
+use crate::http::helpers::created;
 use crate::http::helpers::error::ApiResult;
 use crate::http::helpers::extract::{JsonBody, PageBody, PageQuery, Path, Query};
 use axum::Json;
 use axum::extract::State;
-use axum::http::{StatusCode, header};
 use axum::response::IntoResponse;
 
 /// Evaluates ProFeaSM against the robot's trials: 201 with the stored report.
@@ -17,11 +17,7 @@ pub async fn create(
 ) -> ApiResult<impl IntoResponse> {
     let evaluation = app::evaluations::evaluate(&app, &robot, request).await?;
     let location = format!("/v1/robots/{robot}/evaluations/{}", evaluation.id);
-    Ok((
-        StatusCode::CREATED,
-        [(header::LOCATION, location)],
-        Json(evaluation),
-    ))
+    Ok(created(location, evaluation))
 }
 
 /// One evaluation.

@@ -4,14 +4,23 @@ use crate::app::primitives::{ImportQuery, MotionFormat, NewPrimitive, PrimitiveV
 use crate::app::{self, App};
 use crate::http::helpers::error::{ApiError, ApiResult};
 use crate::http::helpers::extract::{
-    PageBody, PageQuery, Path, Query, RawBody, is_json, media_type, no_query_with_json, parse_json,
-    upload_query,
+    PageBody, PageQuery, Path, Query, RawBody, Upload, json_or_file,
 };
-use crate::http::helpers::{MOTION_METHODS, MOTION_SUFFIX};
+use crate::http::helpers::{MOTION_METHODS, MOTION_SUFFIX, created};
 use axum::Json;
 use axum::extract::State;
 use axum::http::{HeaderMap, StatusCode, Uri, header};
 use axum::response::{IntoResponse, Response};
+
+/// The keyframe files a primitive can be imported from, by the media type they are sent as.
+const MOTION_FILES: [(&str, MotionFormat); 3] = [
+    ("text/x-webots-motion", MotionFormat::WebotsMotion),
+    ("text/x-choregraphe-python", MotionFormat::ChoregraphePython),
+    (
+        "application/x-choregraphe-xar",
+        MotionFormat::ChoregrapheXar,
+    ),
+];
 
 /// Creates a primitive from a JSON body, or imports one from a keyframe file whose format the
 /// media type names (name and labels then come from the query string): 201 with its location.
@@ -22,37 +31,24 @@ pub async fn create(
     headers: HeaderMap,
     RawBody(body): RawBody,
 ) -> ApiResult<impl IntoResponse> {
-    let media = media_type(&headers);
-    let primitive = match (
-        media.as_deref(),
-        media.as_deref().and_then(MotionFormat::of),
-    ) {
-        (Some(json), _) if is_json(json) => {
-            no_query_with_json(&uri)?;
-            let new: NewPrimitive = parse_json(&body)?;
-            app::primitives::create(&app, &robot, new).await?
-        }
-        (_, Some(format)) => {
-            let query: ImportQuery = upload_query(&uri)?;
-            app::primitives::import(&app, &robot, query, format, body).await?
-        }
-        (other, None) => {
-            let accepted: Vec<&str> = std::iter::once("application/json")
-                .chain(MotionFormat::MEDIA_TYPES.iter().map(|(name, _)| *name))
-                .collect();
-            return Err(ApiError::unsupported_media_type(format!(
-                "send one of {}, not {}",
-                accepted.join(", "),
-                other.unwrap_or("a body without Content-Type")
-            )));
-        }
-    };
+    let file_types = MOTION_FILES.map(|(media_type, _)| media_type);
+    let primitive =
+        match json_or_file::<NewPrimitive, ImportQuery>(&uri, &headers, body, &file_types)? {
+            Upload::Json(new) => app::primitives::create(&app, &robot, new).await?,
+            Upload::File {
+                media_type,
+                query,
+                body,
+            } => {
+                let (_, format) = MOTION_FILES
+                    .into_iter()
+                    .find(|(name, _)| *name == media_type)
+                    .expect("json_or_file took only these media types");
+                app::primitives::import(&app, &robot, query, format, body).await?
+            }
+        };
     let location = format!("/v1/robots/{robot}/primitives/{}", primitive.name);
-    Ok((
-        StatusCode::CREATED,
-        [(header::LOCATION, location)],
-        Json(primitive),
-    ))
+    Ok(created(location, primitive))
 }
 
 /// A page of a robot's primitives.

@@ -4,14 +4,14 @@ use crate::app::recordings::{
     Coverage, JsonUpload, RecordingFilter, RecordingView, Samples, SummaryView, Target,
 };
 use crate::app::{self, App};
-use crate::http::helpers::error::{ApiError, ApiResult};
+use crate::http::helpers::created;
+use crate::http::helpers::error::ApiResult;
 use crate::http::helpers::extract::{
-    PageBody, PageQuery, Path, Query, RawBody, is_json, media_type, no_query_with_json, parse_json,
-    upload_query,
+    PageBody, PageQuery, Path, Query, RawBody, Upload, json_or_file,
 };
 use axum::Json;
 use axum::extract::State;
-use axum::http::{HeaderMap, StatusCode, Uri, header};
+use axum::http::{HeaderMap, StatusCode, Uri};
 use axum::response::IntoResponse;
 use profeasm_core::domain::RecordingKind;
 use serde::Deserialize;
@@ -25,26 +25,14 @@ pub async fn create(
     headers: HeaderMap,
     RawBody(body): RawBody,
 ) -> ApiResult<impl IntoResponse> {
-    let (target, samples) = match media_type(&headers).as_deref() {
-        Some(json) if is_json(json) => {
-            no_query_with_json(&uri)?;
-            parse_json::<JsonUpload>(&body)?.into_parts()
-        }
-        Some("text/csv") => (upload_query::<Target>(&uri)?, Samples::Log(body)),
-        other => {
-            return Err(ApiError::unsupported_media_type(format!(
-                "send application/json or text/csv, not {}",
-                other.unwrap_or("a body without Content-Type")
-            )));
-        }
-    };
+    let (target, samples) =
+        match json_or_file::<JsonUpload, Target>(&uri, &headers, body, &["text/csv"])? {
+            Upload::Json(upload) => upload.into_parts(),
+            Upload::File { query, body, .. } => (query, Samples::Log(body)),
+        };
     let stored = app::recordings::upload(&app, &robot, target, samples).await?;
     let location = format!("/v1/robots/{robot}/recordings/{}", stored.id);
-    Ok((
-        StatusCode::CREATED,
-        [(header::LOCATION, location)],
-        Json(stored),
-    ))
+    Ok(created(location, stored))
 }
 
 /// The filters and page of a recording list.

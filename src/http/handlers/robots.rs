@@ -1,11 +1,12 @@
 //! `/v1/robots` and `/v1/robots/{robot}`.
 
 use crate::app::{self, App, robots::RegisterRobot, robots::RobotView};
+use crate::http::helpers::created;
 use crate::http::helpers::error::ApiResult;
 use crate::http::helpers::extract::{JsonBody, PageBody, PageQuery, Path, Query};
 use axum::Json;
 use axum::extract::State;
-use axum::http::{StatusCode, header};
+use axum::http::StatusCode;
 use axum::response::IntoResponse;
 
 /// Registers a robot: 201 with its location.
@@ -15,11 +16,7 @@ pub async fn create(
 ) -> ApiResult<impl IntoResponse> {
     let robot = app::robots::register(&app, new).await?;
     let location = format!("/v1/robots/{}", robot.name);
-    Ok((
-        StatusCode::CREATED,
-        [(header::LOCATION, location)],
-        Json(robot),
-    ))
+    Ok(created(location, robot))
 }
 
 /// A page of robots.

@@ -2,11 +2,11 @@
 
 use crate::app::trials::{ReportTrial, TrialView, TrialWithAngles};
 use crate::app::{self, App};
+use crate::http::helpers::created;
 use crate::http::helpers::error::ApiResult;
 use crate::http::helpers::extract::{JsonBody, PageBody, PageQuery, Path, Query};
 use axum::Json;
 use axum::extract::State;
-use axum::http::{StatusCode, header};
 use axum::response::IntoResponse;
 
 /// A page of a robot's trials.
@@ -37,9 +37,5 @@ pub async fn create(
 ) -> ApiResult<impl IntoResponse> {
     let trial = app::trials::report(&app, &robot, body).await?;
     let location = format!("/v1/robots/{robot}/trials/{}", trial.id);
-    Ok((
-        StatusCode::CREATED,
-        [(header::LOCATION, location)],
-        Json(trial),
-    ))
+    Ok(created(location, trial))
 }

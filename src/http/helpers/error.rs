@@ -18,7 +18,6 @@ pub enum ApiError {
     /// A client error described by its status and a sentence.
     #[error("{detail}")]
     Client { status: StatusCode, detail: String },
-    /// Input that parsed but breaks the rules, field by field (422).
     /// What a use case refused or failed with.
     #[error(transparent)]
     App(#[from] app::error::Error),

@@ -111,8 +111,8 @@ pub struct PageBody<T> {
     pub next_cursor: Option<String>,
 }
 
-impl<T> From<crate::storage::Page<T>> for PageBody<T> {
-    fn from(page: crate::storage::Page<T>) -> Self {
+impl<T> From<crate::app::Page<T>> for PageBody<T> {
+    fn from(page: crate::app::Page<T>) -> Self {
         PageBody {
             items: page.items,
             next_cursor: page.next_after.map(|id| id.to_string()),
@@ -174,5 +174,52 @@ pub fn no_query_with_json(uri: &Uri) -> ApiResult<()> {
             "query parameters ({query}) are only for file uploads; a JSON body carries its fields itself"
         ))),
         _ => Ok(()),
+    }
+}
+
+/// A body that is either the resource as JSON or a file whose descriptors (a name and
+/// labels, a recording's target) ride in the query string.
+pub enum Upload<J, Q> {
+    /// The resource as JSON; no query parameters.
+    Json(J),
+    /// A file of one of the endpoint's media types.
+    File {
+        /// Its media type, lower-cased and without parameters.
+        media_type: String,
+        /// The query parameters that describe it.
+        query: Q,
+        /// The file.
+        body: axum::body::Bytes,
+    },
+}
+
+/// Reads an upload that is JSON or a file of one of `file_types`; any other media type is
+/// 415, naming what the endpoint takes.
+pub fn json_or_file<J: DeserializeOwned, Q: DeserializeOwned>(
+    uri: &Uri,
+    headers: &HeaderMap,
+    body: axum::body::Bytes,
+    file_types: &[&str],
+) -> ApiResult<Upload<J, Q>> {
+    match media_type(headers) {
+        Some(json) if is_json(&json) => {
+            no_query_with_json(uri)?;
+            Ok(Upload::Json(parse_json(&body)?))
+        }
+        Some(file) if file_types.contains(&file.as_str()) => Ok(Upload::File {
+            query: upload_query(uri)?,
+            media_type: file,
+            body,
+        }),
+        other => {
+            let accepted = match file_types {
+                [only] => format!("application/json or {only}"),
+                _ => format!("one of application/json, {}", file_types.join(", ")),
+            };
+            Err(ApiError::unsupported_media_type(format!(
+                "send {accepted}, not {}",
+                other.as_deref().unwrap_or("a body without Content-Type")
+            )))
+        }
     }
 }

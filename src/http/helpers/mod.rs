@@ -16,6 +16,22 @@ pub const MOTION_SUFFIX: &str = ".motion";
 /// What `<name>.motion` serves, for the Allow header of its 405s.
 pub const MOTION_METHODS: &str = "GET,HEAD";
 
+/// A resource just made: 201 with its `Location` and the resource as JSON.
+pub fn created<T: serde::Serialize>(
+    location: String,
+    resource: T,
+) -> (
+    axum::http::StatusCode,
+    [(axum::http::HeaderName, String); 1],
+    axum::Json<T>,
+) {
+    (
+        axum::http::StatusCode::CREATED,
+        [(axum::http::header::LOCATION, location)],
+        axum::Json(resource),
+    )
+}
+
 /// Whether a request that matched `route` at `path` is for the `.motion` export.
 pub fn is_motion_export(route: &str, path: &str) -> bool {
     route == PRIMITIVE_ROUTE && path.ends_with(MOTION_SUFFIX)
