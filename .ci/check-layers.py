@@ -3,10 +3,10 @@
 
 1. The pure crates under crates/ depend (normally or to build, transitively) on none of the
    I/O crates below, nor on the service crate.
-2. HTTP handlers (src/http/handlers/) import no other handler and reach storage only through
-   the application layer.
-3. The application layer (src/app/) knows nothing of HTTP, and storage (src/storage/) nothing
-   of the layers above it.
+2. HTTP handlers (src/http/handlers/) import no other handler, and the HTTP layer reaches
+   storage only through the application layer.
+3. The application layer (src/app/) knows nothing of HTTP; storage (src/storage/) and the job
+   queue (src/worker.rs) nothing of the layers above them.
 Reads `cargo metadata` and the source files; prints every violation; exits 1 if any.
 """
 import json
@@ -21,9 +21,13 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 # (files, forbidden pattern, why)
 SOURCE_RULES = [
     ("src/http/handlers/*.rs", r"\bsuper::|\bhandlers::", "a handler imports another handler module"),
-    ("src/http/handlers/*.rs", r"\bcrate::storage\b|\bsqlx\b", "a handler bypasses the use cases"),
-    ("src/app/**/*.rs", r"\baxum\b|\bcrate::http\b|\btower\b", "the application layer knows HTTP"),
+    ("src/http/**/*.rs", r"\bcrate::storage\b", "the HTTP layer bypasses the use cases"),
+    ("src/http/handlers/*.rs", r"\bsqlx\b", "a handler bypasses the use cases"),
+    ("src/http/helpers/*.rs", r"\bsqlx\b", "an HTTP helper bypasses the use cases"),
+    ("src/app/**/*.rs", r"\b(axum|hyper|tower|tower_http)\b|\bcrate::http\b|\bStatusCode\b",
+     "the application layer knows HTTP"),
     ("src/storage/**/*.rs", r"\bcrate::(app|http|worker)\b", "storage knows a layer above it"),
+    ("src/worker.rs", r"\bcrate::(app|http)\b", "the job queue knows a layer above it"),
 ]
 
 

@@ -22,7 +22,7 @@ use tracing::Instrument;
 /// (covers jobs queued by another process on the same database).
 const IDLE_POLL: Duration = Duration::from_secs(2);
 
-/// Handle to the pool, shared with the HTTP layer (to wake workers and cancel jobs).
+/// Handle to the pool, shared with the application layer (to wake workers and cancel jobs).
 #[derive(Clone)]
 pub struct Workers {
     inner: Arc<Inner>,
@@ -78,6 +78,11 @@ impl Workers {
             .collect())
     }
 
+    /// The simulator settings every job runs with.
+    pub fn settings(&self) -> &Settings {
+        &self.inner.settings
+    }
+
     /// Tells idle workers that jobs were queued.
     pub fn wake(&self) {
         self.inner.wake.notify_waiters();
@@ -125,7 +130,7 @@ impl Workers {
             return Ok(Ran::QueueEmpty);
         };
         let id = job.id;
-        // Every log line of the run, the worker's and the use cases', carries the job.
+        // Every log line of the run carries the job.
         let span = tracing::info_span!(
             "job",
             job = id,

@@ -266,3 +266,35 @@ pub async fn list(app: &App, robot: &str, after: i64, limit: u32) -> Result<Page
     let page = storage::evaluations::list(&mut conn, robot.id, after, limit).await?;
     page.try_map(EvaluationView::try_from)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A report as the service stored it before reports were typed (`json!`, keys sorted).
+    const STORED_BEFORE_TYPING: &str = r#"{
+        "params": {"acc_threshold": 0.005, "axis": "y", "fallen_threshold": 1.0, "step_multiplier_dec": 0.001},
+        "points": [
+            {"fn": 1, "fp": 0, "inertial_multiplier": 10.0, "precision": null, "recall": 0.0, "tn": 1, "tp": 0},
+            {"fn": 0, "fp": 1, "inertial_multiplier": 90.0, "precision": 0.5, "recall": 1.0, "tn": 0, "tp": 1}
+        ],
+        "recommended_inertial_multiplier": 90.0,
+        "robot": "nao",
+        "sequences": [
+            {"fell": true, "runs": 3, "runs_fell": 2, "sequence": ["A", "B"]},
+            {"fell": false, "runs": 1, "runs_fell": 0, "sequence": ["B", "A"]}
+        ],
+        "source": "any",
+        "stitch_only": {"fn": 1, "fp": 0, "precision": null, "recall": 0.0, "tn": 1, "tp": 0},
+        "target_recall": 1.0
+    }"#;
+
+    #[test]
+    fn reports_stored_before_typing_read_and_answer_the_same() {
+        let stored: serde_json::Value = serde_json::from_str(STORED_BEFORE_TYPING).unwrap();
+        let report: EvaluationReport = serde_json::from_value(stored.clone()).unwrap();
+        assert_eq!(report.recommended_inertial_multiplier, Some(90.0));
+        assert_eq!(report.points[1].scores.counts.fp, 1);
+        assert_eq!(serde_json::to_value(&report).unwrap(), stored);
+    }
+}

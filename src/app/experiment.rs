@@ -17,7 +17,7 @@ use profeasm_core::algorithms::{LabelOrder, Params, generate_sequences};
 use profeasm_core::batch::needed_keys;
 use profeasm_core::domain::{JobKind, JobStatus, Keyframe, Model, Name, RecordingKey};
 use profeasm_core::nao;
-use profeasm_sim::{Execution, RobotSetup, Settings, iteration_seed};
+use profeasm_sim::{Execution, RobotSetup, iteration_seed};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Mutex;
@@ -30,7 +30,7 @@ const LABELS: [&str; 3] = ["angry", "sad", "surprised"];
 /// Seeded runs per sequence for the truth, and per primitive for the stability check.
 pub const TRIAL_RUNS: usize = 10;
 /// The most sequences the labels may generate (the charades library gives 48).
-const MAX_SEQUENCES: usize = 1000;
+const MAX_CHARADES_SEQUENCES: usize = 1000;
 
 /// One primitive of the shipped library.
 #[derive(Debug, Clone, Deserialize)]
@@ -166,7 +166,7 @@ pub async fn charades(app: &App, out: &Path, iterations: u64) -> Result<Experime
     std::fs::create_dir_all(out).map_err(Error::internal)?;
     let started = Instant::now();
     let sequences = charades_sequences(&library)?;
-    let settings = Settings::default();
+    let settings = app.workers().settings();
     let mut reports = Vec::new();
     for (c, condition) in conditions(iterations).into_iter().enumerate() {
         reports.push(run_condition(app, out, &library, &sequences, c, condition).await?);
@@ -189,8 +189,13 @@ pub async fn charades(app: &App, out: &Path, iterations: u64) -> Result<Experime
 fn charades_sequences(library: &[LibraryPrimitive]) -> Result<Vec<Vec<usize>>> {
     let labels: Vec<String> = LABELS.map(String::from).into();
     let primitive_labels: Vec<Vec<String>> = library.iter().map(|p| p.labels.clone()).collect();
-    generate_sequences(&labels, &primitive_labels, LabelOrder::Any, MAX_SEQUENCES)
-        .map_err(Error::internal)
+    generate_sequences(
+        &labels,
+        &primitive_labels,
+        LabelOrder::Any,
+        MAX_CHARADES_SEQUENCES,
+    )
+    .map_err(Error::internal)
 }
 
 /// One condition, stage by stage.
@@ -209,13 +214,11 @@ async fn run_condition(
         .map(|p| keyframes_for(condition.model, &p.keyframes))
         .collect();
     let robot = register(app, condition, library, &keyframes).await?;
-    let (singles, singles_stable) = check_singles(library, &keyframes, c, condition).await?;
+    let (singles, singles_stable) = check_singles(app, library, &keyframes, c, condition).await?;
     record(app, &robot, library, sequences, c, condition).await?;
     run_trials(app, &robot, library, sequences, c).await?;
-    let stored = evaluations::evaluate(app, &robot, EvaluationRequest::default()).await?;
-    let mut evaluation = stored.report;
-    order_as_generated(&mut evaluation, library, sequences);
-    let figures = draw(app, out, &robot, condition, &evaluation, stored.id).await?;
+    let (evaluation_id, evaluation) = evaluate(app, &robot, library, sequences).await?;
+    let figures = draw(app, out, &robot, condition, &evaluation, evaluation_id).await?;
     let falling = evaluation.sequences.iter().filter(|s| s.fell).count();
     tracing::info!(falling, sequences = sequences.len(), "condition done");
     Ok(ConditionReport {
@@ -293,6 +296,7 @@ async fn register(
 /// Stage 2: each primitive alone, [`TRIAL_RUNS`] seeded runs: the library's premise. These
 /// runs are a check, not data ProFeaSM uses, so they are simulated here and not stored.
 async fn check_singles(
+    app: &App,
     library: &[LibraryPrimitive],
     keyframes: &[Vec<Keyframe>],
     c: usize,
@@ -300,20 +304,23 @@ async fn check_singles(
 ) -> Result<(Vec<SingleRuns>, bool)> {
     let keyframes = keyframes.to_vec();
     let n = keyframes.len();
-    let runs = tokio::task::spawn_blocking(move || {
-        let setup = RobotSetup {
-            velocity_fraction: condition.velocity_fraction,
-            ..RobotSetup::new(condition.model)
-        };
-        let settings = Settings::default();
-        on_every_core(n * TRIAL_RUNS, |i| {
-            let (p, run) = (i / TRIAL_RUNS, i % TRIAL_RUNS);
-            let seed = iteration_seed(series_seed(c, 0, p), run as i64);
-            let execution = Execution::Single(&keyframes[p]);
-            profeasm_sim::simulate(&setup, &execution, seed, &settings, &|| false).map(|t| t.fell)
+    let settings = app.workers().settings().clone();
+    // One CPU slot for the whole check, which spreads over every core itself.
+    let runs = app
+        .run_cpu(move || {
+            let setup = RobotSetup {
+                velocity_fraction: condition.velocity_fraction,
+                ..RobotSetup::new(condition.model)
+            };
+            on_every_core(n * TRIAL_RUNS, |i| {
+                let (p, run) = (i / TRIAL_RUNS, i % TRIAL_RUNS);
+                let seed = iteration_seed(series_seed(c, 0, p), run as i64);
+                let execution = Execution::Single(&keyframes[p]);
+                profeasm_sim::simulate(&setup, &execution, seed, &settings, &|| false)
+                    .map(|t| t.fell)
+            })
         })
-    })
-    .await?;
+        .await?;
     let singles: Vec<SingleRuns> = library
         .iter()
         .zip(runs.chunks(TRIAL_RUNS))
@@ -449,13 +456,17 @@ async fn run_jobs(app: &App, robot: &str, stage: &str) -> Result<()> {
     Ok(())
 }
 
-/// Lists the evaluation's sequences in the order the labels generated them (the evaluation
-/// lists them by name).
-fn order_as_generated(
-    evaluation: &mut EvaluationReport,
+/// Stage 5: ProFeaSM over the paper's sweep against the stored trials, as
+/// `POST …/evaluations` runs it; its id and its report, with the sequences in the order the
+/// labels generated them (the evaluation lists them by name).
+async fn evaluate(
+    app: &App,
+    robot: &str,
     library: &[LibraryPrimitive],
     sequences: &[Vec<usize>],
-) {
+) -> Result<(i64, EvaluationReport)> {
+    let stored = evaluations::evaluate(app, robot, EvaluationRequest::default()).await?;
+    let mut evaluation = stored.report;
     let generated: Vec<Vec<&Name>> = sequences
         .iter()
         .map(|s| s.iter().map(|&p| &library[p].name).collect())
@@ -464,6 +475,7 @@ fn order_as_generated(
         let names: Vec<&Name> = truth.sequence.iter().collect();
         generated.iter().position(|g| *g == names)
     });
+    Ok((stored.id, evaluation))
 }
 
 /// Stage 6: Fig. 2 for one sequence that falls and one that stands, and Fig. 3.

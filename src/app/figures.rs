@@ -114,5 +114,7 @@ pub async fn evaluation(app: &App, robot: &str, id: i64, title: Option<String>) 
             evaluation.report.robot
         )
     });
-    figures::precision_recall_figure(&title, &points).map_err(Error::internal)
+    app.run_cpu(move || figures::precision_recall_figure(&title, &points))
+        .await?
+        .map_err(Error::internal)
 }

@@ -19,6 +19,9 @@ pub mod simulations;
 pub mod trials;
 
 use crate::storage::{self, robots::Robot};
+
+/// A page of a list, oldest first, as every list use case answers it.
+pub use crate::storage::Page;
 use crate::worker::Workers;
 use error::{Error, Result};
 use serde::Deserialize;
@@ -76,8 +79,7 @@ impl App {
 
     /// Whether the database answers.
     pub async fn health(&self) -> Result<()> {
-        sqlx::query("SELECT 1").execute(&self.db).await?;
-        Ok(())
+        Ok(storage::ping(&self.db).await?)
     }
 
     /// Runs CPU-bound work on the blocking pool, at most `cpu_workers` at a time, so the

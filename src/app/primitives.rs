@@ -44,7 +44,7 @@ pub struct ImportQuery {
     labels: String,
 }
 
-/// The keyframe files a primitive can be imported from, by the media type they are sent as.
+/// The keyframe files a primitive can be imported from.
 #[derive(Debug, Clone, Copy, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MotionFormat {
@@ -57,24 +57,6 @@ pub enum MotionFormat {
 }
 
 impl MotionFormat {
-    /// Each format by the media type it is sent as.
-    pub const MEDIA_TYPES: [(&str, MotionFormat); 3] = [
-        ("text/x-webots-motion", MotionFormat::WebotsMotion),
-        ("text/x-choregraphe-python", MotionFormat::ChoregraphePython),
-        (
-            "application/x-choregraphe-xar",
-            MotionFormat::ChoregrapheXar,
-        ),
-    ];
-
-    /// The format a media type names.
-    pub fn of(media_type: &str) -> Option<Self> {
-        Self::MEDIA_TYPES
-            .iter()
-            .find(|(name, _)| *name == media_type)
-            .map(|&(_, format)| format)
-    }
-
     fn parse(self, text: &str) -> std::result::Result<Vec<Pose>, FormatError> {
         match self {
             MotionFormat::WebotsMotion => webots::parse(text),

@@ -152,11 +152,7 @@ pub(super) fn check_samples(angle_x: &[f64], angle_y: &[f64]) -> Result<()> {
             ),
         });
     }
-    if errors.is_empty() {
-        Ok(())
-    } else {
-        Err(Error::Invalid(errors))
-    }
+    Error::check(errors)
 }
 
 fn check_rate(robot: &Robot, given: Option<f64>) -> Result<()> {
@@ -206,7 +202,7 @@ async fn resolve_key(
 /// A recording without its samples, as lists show it.
 #[derive(Debug, Serialize)]
 pub struct SummaryView {
-    /// Its id, in the robot\'s list.
+    /// Its id, in the robot's list.
     pub id: i64,
     #[serde(flatten)]
     key: RecordingKey,

@@ -5,10 +5,10 @@ use super::error::{Error, FieldError, Result};
 use super::jobs::JobView;
 use super::sequences::check_sequence;
 use super::{App, find_robot, present};
+use crate::storage;
 use crate::storage::jobs::NewJob;
 use crate::storage::primitives::Primitive;
 use crate::storage::robots::Robot;
-use crate::storage::{self};
 use profeasm_core::domain::{JobKind, Name, RecordingKey};
 use serde::{Deserialize, Serialize};
 use sqlx::SqliteConnection;
@@ -18,6 +18,18 @@ use std::collections::{BTreeSet, HashMap};
 pub const MAX_ITERATIONS: i64 = 100;
 /// The paper's m for simulation (Section 4.1).
 pub const DEFAULT_ITERATIONS: i64 = 10;
+
+impl SimulationRequest {
+    /// Each field that names what a job executes, and whether it is given.
+    fn target_fields(&self) -> [(&'static str, bool); 4] {
+        [
+            ("primitive", self.primitive.is_some()),
+            ("from", self.from.is_some()),
+            ("to", self.to.is_some()),
+            ("sequence", self.sequence.is_some()),
+        ]
+    }
+}
 
 /// Which recordings a fill simulates.
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
@@ -122,11 +134,7 @@ fn check_simulatable(
             Some(_) => {}
         }
     }
-    if errors.is_empty() {
-        Ok(())
-    } else {
-        Err(Error::Invalid(errors))
-    }
+    Error::check(errors)
 }
 
 /// How many more iterations each key needs to reach `iterations`, counting what is recorded
@@ -313,15 +321,11 @@ pub async fn simulate(app: &App, robot: &str, request: SimulationRequest) -> Res
 }
 
 fn check_no_target(request: &SimulationRequest) -> Result<()> {
-    let given: Vec<&str> = [
-        ("primitive", request.primitive.is_some()),
-        ("from", request.from.is_some()),
-        ("to", request.to.is_some()),
-        ("sequence", request.sequence.is_some()),
-    ]
-    .into_iter()
-    .filter_map(|(field, set)| set.then_some(field))
-    .collect();
+    let given: Vec<&str> = request
+        .target_fields()
+        .into_iter()
+        .filter_map(|(field, set)| set.then_some(field))
+        .collect();
     if given.is_empty() {
         Ok(())
     } else {
@@ -335,12 +339,7 @@ fn check_no_target(request: &SimulationRequest) -> Result<()> {
 /// The primitives a job of this kind executes, each with the pointer of the field naming it,
 /// checking that exactly the fields of its kind are given.
 fn job_primitives(request: &SimulationRequest, kind: JobKind) -> Result<Vec<(String, &Name)>> {
-    let fields = [
-        ("primitive", request.primitive.is_some()),
-        ("from", request.from.is_some()),
-        ("to", request.to.is_some()),
-        ("sequence", request.sequence.is_some()),
-    ];
+    let fields = request.target_fields();
     fn named<'a>(field: &str, name: &'a Option<Name>) -> Vec<(String, &'a Name)> {
         name.iter().map(|n| (format!("/{field}"), n)).collect()
     }
@@ -387,9 +386,6 @@ fn job_primitives(request: &SimulationRequest, kind: JobKind) -> Result<Vec<(Str
     if let Some(sequence) = &request.sequence {
         check_sequence(sequence, "/sequence", &mut errors);
     }
-    if errors.is_empty() {
-        Ok(names)
-    } else {
-        Err(Error::Invalid(errors))
-    }
+    Error::check(errors)?;
+    Ok(names)
 }

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 /// A trial as clients see it.
 #[derive(Debug, Serialize)]
 pub struct TrialView {
-    /// Its id, in the robot\'s list.
+    /// Its id, in the robot's list.
     pub id: i64,
     sequence: Vec<Name>,
     fell: bool,

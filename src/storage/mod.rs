@@ -1,5 +1,5 @@
 //! SQLite storage through sqlx: connection setup, embedded migrations, and one module of
-//! named queries per table. Handlers own transaction boundaries; query functions take a
+//! named queries per table. Use cases (`crate::app`) own transaction boundaries; query functions take a
 //! connection (or transaction) so several of them can share one.
 //!
 //! Rows decode through `#[derive(sqlx::FromRow)]`: enum and name columns through their
@@ -55,6 +55,11 @@ pub async fn open(path: &Path) -> Result<SqlitePool, sqlx::Error> {
         .await?;
     MIGRATIONS.run(&pool).await?;
     Ok(pool)
+}
+
+/// Whether the database answers a trivial query.
+pub async fn ping(pool: &SqlitePool) -> Result<(), sqlx::Error> {
+    sqlx::query("SELECT 1").execute(pool).await.map(drop)
 }
 
 /// Starts a write transaction that takes SQLite's write lock at once, so two writers never

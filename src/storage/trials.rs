@@ -82,17 +82,17 @@ macro_rules! columns {
 
 /// A trial with its sample blobs, which are NULL together when it has no body angles.
 #[derive(sqlx::FromRow)]
-struct TrialWithAngles {
+struct TrialRow {
     #[sqlx(flatten)]
     trial: Trial,
     angle_x: Option<Vec<u8>>,
     angle_y: Option<Vec<u8>>,
 }
 
-impl TryFrom<TrialWithAngles> for (Trial, Option<Angles>) {
+impl TryFrom<TrialRow> for (Trial, Option<Angles>) {
     type Error = sqlx::Error;
 
-    fn try_from(row: TrialWithAngles) -> Result<Self, sqlx::Error> {
+    fn try_from(row: TrialRow) -> Result<Self, sqlx::Error> {
         let angles = match (row.trial.sample_rate_hz, row.angle_x, row.angle_y) {
             (Some(sample_rate_hz), Some(angle_x), Some(angle_y)) => {
                 let (angle_x, angle_y) = AngleBlobs { angle_x, angle_y }.decode()?;
@@ -141,7 +141,7 @@ pub async fn find(
     robot_id: i64,
     id: i64,
 ) -> Result<Option<(Trial, Option<Angles>)>, sqlx::Error> {
-    sqlx::query_as::<_, TrialWithAngles>(concat!(
+    sqlx::query_as::<_, TrialRow>(concat!(
         "SELECT ",
         columns!(),
         ", angle_x, angle_y FROM trials WHERE robot_id = ? AND id = ?"

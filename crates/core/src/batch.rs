@@ -1,6 +1,6 @@
 //! ProFeaSM over a robot's recordings (Algorithm 1): which recordings a batch needs, Process
-//! per recording key and axis, Feasibility per axis, and the axes combined. Pure: the HTTP
-//! layer loads the recordings and shapes the answer.
+//! per recording key and axis, Feasibility per axis, and the axes combined. Pure: the service
+//! loads the recordings and shapes the answer.
 
 use crate::algorithms::{self, Library, Params, Trajectories};
 use crate::domain::{Axis, RecordingKey};

@@ -1,5 +1,5 @@
-//! The service's vocabulary: validated names and the enums shared by the HTTP and storage
-//! layers. Pure data, no I/O.
+//! The service's vocabulary: validated names, recording keys, keyframes and the enums that
+//! the wire format, the database and the simulator share. Pure data, no I/O.
 
 use serde::{Deserialize, Serialize};
 use std::fmt;

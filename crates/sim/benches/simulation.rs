@@ -1,11 +1,11 @@
 //! Speed and fidelity of the NAO simulator (docs/simulation.md §Speed and fidelity).
 //!
-//! `cargo bench --bench simulation` runs every test motion at `Settings::default()`
+//! `cargo bench -p profeasm-sim --bench simulation` runs every test motion at `Settings::default()`
 //! and at `Settings::high_fidelity()` for seeds 0 (no perturbation) to 3, and prints per motion
 //! whether (and when) it fell, whether the default setting agrees (same outcome, fall time
 //! within 0.05 s) and how many simulated seconds the default setting computes per CPU second
 //! of this single-threaded process (settling included).
-//! `cargo bench --bench simulation -- HZ ITERS [HZ ITERS …]` checks other settings.
+//! `cargo bench -p profeasm-sim --bench simulation -- HZ ITERS [HZ ITERS …]` checks other settings.
 //! `SEEDS=0,1` picks the seeds, `ONLY=stand,squat` the motions, `MODEL=nao-h21` the model; `WALL=1` measures wall time
 //! instead of CPU time.
 use profeasm_core::domain::{Axis, Keyframe, Model};
