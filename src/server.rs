@@ -115,9 +115,19 @@ pub struct ServeArgs {
     /// SQLite database file, created and migrated on start.
     #[arg(long, env = "PROFEASM_DB", default_value = "./profeasm.db")]
     pub db: PathBuf,
-    /// When set, every /v1 request needs `Authorization: Bearer <token>`.
-    #[arg(long, env = "PROFEASM_TOKEN", hide_env_values = true)]
+    /// When set, every /v1 request needs `Authorization: Bearer <token>`. Visible in `ps`:
+    /// prefer `--token-file` or the environment.
+    #[arg(
+        long,
+        env = "PROFEASM_TOKEN",
+        hide_env_values = true,
+        conflicts_with = "token_file"
+    )]
     pub token: Option<String>,
+    /// A file whose content (a trailing newline aside) is the token, so the secret stays out
+    /// of the process list.
+    #[arg(long, env = "PROFEASM_TOKEN_FILE")]
+    pub token_file: Option<PathBuf>,
     /// Largest accepted request body in bytes (larger ones get 413).
     #[arg(long, env = "PROFEASM_MAX_BODY_BYTES", default_value_t = http::DEFAULT_MAX_BODY_BYTES)]
     pub max_body_bytes: usize,
@@ -148,12 +158,42 @@ pub fn init_tracing(format: LogFormat) {
     }
 }
 
+/// The bearer token from `--token` or `--token-file`, if either is given. An empty one is an
+/// error rather than "no auth": an unset secret in a deploy template must not open the service.
+fn configured_token(
+    token: Option<String>,
+    token_file: Option<&std::path::Path>,
+) -> Result<Option<String>, Box<dyn std::error::Error>> {
+    let (token, source) = match (token, token_file) {
+        (Some(token), _) => (token, "--token (PROFEASM_TOKEN)".to_string()),
+        (None, Some(path)) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| format!("cannot read the token file {}: {e}", path.display()))?;
+            let token = text.strip_suffix('\n').unwrap_or(&text);
+            let token = token.strip_suffix('\r').unwrap_or(token).to_string();
+            (token, format!("the token file {}", path.display()))
+        }
+        (None, None) => return Ok(None),
+    };
+    if token.trim().is_empty() {
+        return Err(format!(
+            "{source} is empty; give a token, or neither --token nor --token-file for no authentication"
+        )
+        .into());
+    }
+    Ok(Some(token))
+}
+
 /// Serves until SIGINT or SIGTERM, then stops accepting, lets in-flight requests finish (for
 /// at most `drain_seconds`), and closes the database so the WAL is checkpointed.
 pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let token = configured_token(args.token, args.token_file.as_deref())?;
+    if token.is_none() && !args.addr.ip().is_loopback() {
+        tracing::warn!(addr = %args.addr, "listening beyond loopback without a token: anyone who reaches this address can write; set --token-file");
+    }
     let db = storage::open(&args.db).await?;
     let config = ServiceConfig {
-        token: args.token.filter(|t| !t.is_empty()),
+        token,
         max_body_bytes: args.max_body_bytes,
         ..ServiceConfig::default()
     };

@@ -37,6 +37,7 @@ impl Server {
             .env("PROFEASM_LOG", "info")
             .env("NO_COLOR", "1")
             .env_remove("PROFEASM_TOKEN")
+            .env_remove("PROFEASM_TOKEN_FILE")
             .stderr(Stdio::piped())
             .spawn()
             .expect("the binary starts");
@@ -398,5 +399,53 @@ fn acknowledged_writes_survive_sigkill() {
         assert_eq!(recording["angle_y"], json!([0.25, sample]));
     }
     drop(server);
+    remove_db(&db);
+}
+
+#[test]
+fn an_empty_token_is_a_start_up_error_not_an_open_door() {
+    let db = temp_db_path("empty-token");
+    let empty_file = db.with_extension("token");
+    std::fs::write(&empty_file, "\n").unwrap();
+    for (what, args) in [
+        ("--token \"\"", vec!["--token".to_string(), String::new()]),
+        (
+            "an empty --token-file",
+            vec!["--token-file".to_string(), empty_file.display().to_string()],
+        ),
+    ] {
+        let output = Command::new(env!("CARGO_BIN_EXE_profeasm"))
+            .args(["serve", "--addr", "127.0.0.1:0", "--db"])
+            .arg(&db)
+            .args(&args)
+            .env_remove("PROFEASM_TOKEN")
+            .env_remove("PROFEASM_TOKEN_FILE")
+            .env("NO_COLOR", "1")
+            .output()
+            .expect("the binary runs");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!output.status.success(), "{what} started the service");
+        assert!(stderr.contains("is empty"), "{what}: {stderr}");
+    }
+    std::fs::remove_file(&empty_file).unwrap();
+    remove_db(&db);
+}
+
+#[test]
+fn a_token_file_guards_v1() {
+    let db = temp_db_path("token-file");
+    let token_file = db.with_extension("token");
+    std::fs::write(&token_file, "s3cret-from-a-file\n").unwrap();
+    let server = Server::start_with(&db, &["--token-file", token_file.to_str().unwrap()]);
+    server.call(Method::GET, "/v1/robots", None).problem(401);
+    let allowed = server.call_with(
+        Method::GET,
+        "/v1/robots",
+        None,
+        "Authorization: Bearer s3cret-from-a-file\r\n",
+    );
+    allowed.expect(200);
+    drop(server);
+    std::fs::remove_file(&token_file).unwrap();
     remove_db(&db);
 }
