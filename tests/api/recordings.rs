@@ -473,3 +473,85 @@ async fn coverage_lists_counts_and_what_is_missing() {
     assert_eq!(coverage["complete"], false);
     app.get("/v1/robots/ghost/coverage").await.problem(404);
 }
+
+/// Finite doubles over the whole range: random bit patterns (so subnormals and extreme
+/// exponents come up), with the edge cases named.
+fn awkward_doubles(n: usize) -> Vec<f64> {
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut values = vec![
+        5e-324,
+        2.225_073_858_507_200_9e-308,
+        -0.0,
+        f64::MAX,
+        0.1 + 0.2,
+        1.000_000_000_000_000_2,
+    ];
+    while values.len() < n {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        let value = f64::from_bits(state);
+        if value.is_finite() {
+            values.push(value);
+        }
+    }
+    values
+}
+
+fn bits(values: &Value) -> Vec<u64> {
+    values
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap().to_bits())
+        .collect()
+}
+
+#[tokio::test]
+async fn samples_are_stored_bit_for_bit_as_the_decimals_sent() {
+    let app = TestApp::new().await;
+    library(&app).await;
+    let values = awkward_doubles(400);
+    let expected: Vec<u64> = values.iter().map(|v| v.to_bits()).collect();
+    // The same doubles as shortest round-trip decimals and as 17 significant digits.
+    for (form, text) in [
+        (
+            "shortest",
+            values.iter().map(|v| format!("{v:?}")).collect::<Vec<_>>(),
+        ),
+        (
+            "17 digits",
+            values.iter().map(|v| format!("{v:.16e}")).collect(),
+        ),
+    ] {
+        let list = text.join(",");
+        let body = format!(
+            r#"{{"kind": "single", "primitive": "A", "angle_x": [{list}], "angle_y": [{list}]}}"#
+        );
+        let created = app
+            .post_raw("/v1/robots/nao/recordings", Some("application/json"), body)
+            .await
+            .expect(201);
+        let stored = app
+            .get(&format!("/v1/robots/nao/recordings/{}", created["id"]))
+            .await
+            .expect(200);
+        assert_eq!(bits(&stored["angle_x"]), expected, "JSON, {form}");
+        assert_eq!(bits(&stored["angle_y"]), expected, "JSON, {form}");
+
+        let rows: String = text
+            .iter()
+            .enumerate()
+            .map(|(k, v)| format!("{}.{:02},{v},{v}\n", k / 100, k % 100))
+            .collect();
+        let stored = app
+            .record_csv(
+                "nao",
+                "kind=single&primitive=A",
+                format!("t,angle_x,angle_y\n{rows}"),
+            )
+            .await;
+        assert_eq!(bits(&stored["angle_x"]), expected, "CSV, {form}");
+        assert_eq!(bits(&stored["angle_y"]), expected, "CSV, {form}");
+    }
+}
