@@ -16,7 +16,7 @@ use handlers::{
     trials,
 };
 use helpers::telemetry::Metrics;
-use helpers::{auth, telemetry};
+use helpers::{auth, limits, telemetry};
 use sqlx::SqlitePool;
 use std::sync::Arc;
 use tower_http::catch_panic::CatchPanicLayer;
@@ -173,6 +173,7 @@ pub fn router(state: AppState) -> Router {
         .method_not_allowed_fallback(meta::method_not_allowed)
         .layer(DefaultBodyLimit::max(state.config.max_body_bytes))
         .layer(CatchPanicLayer::custom(meta::panic_response))
+        .layer(axum::middleware::from_fn(limits::check_head))
         .layer(axum::middleware::from_fn_with_state(
             state.metrics.clone(),
             telemetry::observe,

@@ -209,3 +209,28 @@ async fn health_and_contract_are_served() {
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/openapi.yaml")).unwrap()
     );
 }
+
+#[tokio::test]
+async fn oversized_request_heads_are_414_and_431_as_problems() {
+    let app = TestApp::new().await;
+    let long = format!("/v1/robots?cursor={}", "9".repeat(9000));
+    let problem = app.get(&long).await.problem(414);
+    assert_eq!(problem["type"], "urn:profeasm:problem:uri-too-long");
+
+    let mut request = Request::builder().method(Method::GET).uri("/v1/robots");
+    for i in 0..70 {
+        request = request.header(format!("x-filler-{i}"), "x".repeat(20));
+    }
+    let problem = app
+        .send(request.body(Body::empty()).unwrap())
+        .await
+        .problem(431);
+    assert_eq!(
+        problem["type"],
+        "urn:profeasm:problem:request-header-fields-too-large"
+    );
+    // Just under the limits is an ordinary request.
+    app.get(&format!("/v1/robots?cursor={}", "9".repeat(100)))
+        .await
+        .problem(400);
+}

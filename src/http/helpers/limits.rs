@@ -1,0 +1,47 @@
+//! Limits on a request's head, answered as problem+json. hyper refuses heads past its own
+//! buffer with bare 414 and 431 answers; these lower limits come first, so a client that
+//! overdoes it learns why in the API's format.
+
+use super::error::ApiError;
+use axum::extract::Request;
+use axum::http::StatusCode;
+use axum::middleware::Next;
+use axum::response::Response;
+
+/// The longest path and query a request may have, in bytes.
+pub const MAX_URI_BYTES: usize = 8 * 1024;
+/// The most header fields a request may have.
+pub const MAX_HEADER_FIELDS: usize = 64;
+/// The most bytes a request's header fields may hold, names and values.
+pub const MAX_HEADER_BYTES: usize = 32 * 1024;
+
+/// Answers 414 or 431 for a request head past the limits; passes every other request on.
+pub async fn check_head(request: Request, next: Next) -> Result<Response, ApiError> {
+    let uri_bytes = request
+        .uri()
+        .path_and_query()
+        .map_or(0, |p| p.as_str().len());
+    if uri_bytes > MAX_URI_BYTES {
+        return Err(ApiError::Client {
+            status: StatusCode::URI_TOO_LONG,
+            detail: format!(
+                "the path and query are {uri_bytes} bytes, more than the {MAX_URI_BYTES} this server reads"
+            ),
+        });
+    }
+    let headers = request.headers();
+    let header_bytes: usize = headers
+        .iter()
+        .map(|(name, value)| name.as_str().len() + value.len())
+        .sum();
+    if headers.len() > MAX_HEADER_FIELDS || header_bytes > MAX_HEADER_BYTES {
+        return Err(ApiError::Client {
+            status: StatusCode::REQUEST_HEADER_FIELDS_TOO_LARGE,
+            detail: format!(
+                "the request has {} header fields of {header_bytes} bytes; this server reads at most {MAX_HEADER_FIELDS} fields of {MAX_HEADER_BYTES} bytes",
+                headers.len()
+            ),
+        });
+    }
+    Ok(next.run(request).await)
+}
