@@ -51,7 +51,8 @@ info:
     job's progress in one transaction, so `GET /v1/jobs/{id}` shows how far a job is.
     Simulated recordings get `source: simulated` and their iteration's `seed`; a `sequence`
     job stores a trial per iteration instead. A graceful shutdown puts running jobs back in
-    the queue, and jobs left running by a crash are re-queued when the server starts. Either
+    the queue, and jobs left running by a crashed process are re-queued, by any process on the
+    same database, once their lease expires (`--lease-seconds`, 30 by default). Either
     way they resume from their completed iterations: no finished iteration is lost or
     repeated. `DELETE /v1/jobs/{id}` cancels a job. A prediction can queue the simulations
     it lacks itself (`missing: simulate`).
@@ -61,7 +62,7 @@ info:
     If the server is started with `PROFEASM_TOKEN` set, every `/v1` request must carry
     `Authorization: Bearer <token>`. A request without a valid token gets 401 with
     `WWW-Authenticate: Bearer`. If the variable is not set, no authentication is needed.
-    `/healthz`, `/metrics` and `/openapi.yaml` are always open.
+    `/healthz`, `/readyz`, `/metrics` and `/openapi.yaml` are always open.
 
     ## Request ids
 
@@ -156,6 +157,35 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+  /readyz:
+    get:
+      tags: [meta]
+      summary: Check that the service can do its work
+      operationId: getReadiness
+      description: |
+        Answers 200 when the database takes writes (its write lock can be taken), every
+        migration of this build is applied, and every simulation worker that was started
+        still runs; 503 with the same body otherwise. It needs no token. Unlike `/healthz`,
+        it may wait for a long write transaction of another process.
+      responses:
+        '200':
+          description: The service can do its work.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Readiness'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+        '503':
+          description: Something the service needs is not there; the body says what.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Readiness'
   /openapi.yaml:
     get:
       tags: [meta]
@@ -253,6 +283,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '431':
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
     get:
@@ -337,6 +369,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '431':
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
   /v1/robots/{robot}/primitives:
@@ -464,6 +498,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '431':
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
     get:
@@ -552,6 +588,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '431':
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
   /v1/robots/{robot}/primitives/{primitive}.motion:
@@ -719,6 +757,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '431':
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
     get:
@@ -833,6 +873,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '431':
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
   /v1/robots/{robot}/coverage:
@@ -978,6 +1020,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '431':
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
   /v1/robots/{robot}/simulations:
@@ -1071,6 +1115,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '431':
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
   /v1/robots/{robot}/jobs:
@@ -1171,6 +1217,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '431':
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
   /v1/robots/{robot}/trials:
@@ -1225,6 +1273,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '431':
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
     get:
@@ -1373,6 +1423,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '431':
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
     get:
@@ -1754,6 +1806,19 @@ components:
             title: Request Header Fields Too Large
             status: 431
             detail: the request has 70 header fields of 1820 bytes; this server reads at most 64 fields of 32768 bytes
+    InsufficientStorage:
+      description: |
+        The disk under the database is full. Nothing of the request was stored, reads still
+        work, and the same request succeeds once space is freed.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: urn:profeasm:problem:insufficient-storage
+            title: Insufficient Storage
+            status: 507
+            detail: the server's disk is full, so nothing was stored; reads still work. Free space on the database's volume (or delete recordings, trials or robots), then retry
     InternalServerError:
       description: The server failed. The cause is in its log, not in the answer.
       content:
@@ -1794,6 +1859,24 @@ components:
       type: string
       format: date-time
       description: UTC with millisecond precision, such as 2024-05-01T12:34:56.789Z.
+    Readiness:
+      type: object
+      additionalProperties: false
+      required: [ready, database_writable, migrations_current, workers_alive, workers_started]
+      properties:
+        ready:
+          type: boolean
+          description: Every check below passed.
+        database_writable:
+          type: boolean
+        migrations_current:
+          type: boolean
+        workers_alive:
+          type: integer
+          minimum: 0
+        workers_started:
+          type: integer
+          minimum: 0
     Health:
       type: object
       additionalProperties: false

@@ -3,6 +3,9 @@
 use clap::Parser;
 use profeasm::server::{Cli, Command, experiment, healthcheck, init_tracing, serve};
 
+/// The exit status when the database could not be opened, was corrupt or not ours.
+const DATABASE_REFUSED: u8 = 3;
+
 #[tokio::main]
 async fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
@@ -16,7 +19,15 @@ async fn main() -> std::process::ExitCode {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(error) => {
             tracing::error!(%error, "profeasm failed");
-            std::process::ExitCode::FAILURE
+            // A database refused at start-up is told apart from other failures.
+            if error
+                .downcast_ref::<profeasm::storage::OpenError>()
+                .is_some()
+            {
+                std::process::ExitCode::from(DATABASE_REFUSED)
+            } else {
+                std::process::ExitCode::FAILURE
+            }
         }
     }
 }

@@ -112,9 +112,14 @@ pub struct ServeArgs {
     /// Address to listen on; port 0 picks a free port (the bound address is logged).
     #[arg(long, env = "PROFEASM_ADDR", default_value = "127.0.0.1:8080")]
     pub addr: SocketAddr,
-    /// SQLite database file, created and migrated on start.
+    /// SQLite database file, created and migrated on start. An existing file must pass
+    /// SQLite's quick integrity check and be a profeasm database.
     #[arg(long, env = "PROFEASM_DB", default_value = "./profeasm.db")]
     pub db: PathBuf,
+    /// Serve an existing database without reading it whole first (`PRAGMA quick_check`
+    /// takes a while on a file of many gigabytes).
+    #[arg(long, env = "PROFEASM_SKIP_INTEGRITY_CHECK")]
+    pub skip_integrity_check: bool,
     /// When set, every /v1 request needs `Authorization: Bearer <token>`. Visible in `ps`:
     /// prefer `--token-file` or the environment.
     #[arg(
@@ -134,9 +139,17 @@ pub struct ServeArgs {
     /// How many simulation jobs run at once (default: one per core; 0: queue only).
     #[arg(long, env = "PROFEASM_SIMULATION_WORKERS")]
     pub simulation_workers: Option<usize>,
+    /// How long a job this process runs stays its without a renewal (renewed every third of
+    /// it); after a crash its jobs resume in another process once their lease expires.
+    #[arg(long, env = "PROFEASM_LEASE_SECONDS", default_value_t = crate::worker::Lease::DEFAULT_SECONDS, value_parser = clap::value_parser!(u64).range(1..))]
+    pub lease_seconds: u64,
     /// After SIGINT/SIGTERM, how long in-flight requests may take before the service stops anyway.
     #[arg(long, env = "PROFEASM_DRAIN_SECONDS", default_value_t = 30)]
     pub drain_seconds: u64,
+    /// The most iterations one recording key may have, uploaded or simulated (beyond: 422
+    /// naming the key).
+    #[arg(long, env = "PROFEASM_MAX_ITERATIONS_PER_KEY", default_value_t = app::DEFAULT_MAX_ITERATIONS_PER_KEY, value_parser = clap::value_parser!(i64).range(1..))]
+    pub max_iterations_per_key: i64,
 }
 
 pub fn init_tracing(format: LogFormat) {
@@ -191,11 +204,18 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
     if token.is_none() && !args.addr.ip().is_loopback() {
         tracing::warn!(addr = %args.addr, "listening beyond loopback without a token: anyone who reaches this address can write; set --token-file");
     }
-    let db = storage::open(&args.db).await?;
+    let checks = storage::OpenChecks {
+        skip_integrity_check: args.skip_integrity_check,
+    };
+    let db = storage::open_checked(&args.db, checks).await?;
     let config = ServiceConfig {
         token,
         max_body_bytes: args.max_body_bytes,
-        ..ServiceConfig::default()
+        app: app::Config {
+            max_iterations_per_key: args.max_iterations_per_key,
+            job_lease: crate::worker::Lease::of(std::time::Duration::from_secs(args.lease_seconds)),
+            ..app::Config::default()
+        },
     };
     let state = AppState::new(db.clone(), config);
     let workers = state.app.workers().clone();

@@ -2,6 +2,13 @@
 //! simulation on the blocking pool, and stores every finished iteration in a short
 //! transaction together with the job's progress, so a crash or restart loses no finished
 //! work and repeats none.
+//!
+//! Several processes may serve one database file. Each pool has an instance id, and a job it
+//! claims is leased to it ([`Lease`]): a heartbeat task per running job extends the lease,
+//! and a job whose lease expired (its process died or hung) goes back to the queue for any
+//! process to resume. A store counts its iteration only while the job is still this pool's, in
+//! the same transaction as the insert; a heartbeat that finds the job no longer this pool's
+//! stops its simulation.
 
 use crate::storage::jobs::Job;
 use crate::storage::recordings::NewRecording;
@@ -12,15 +19,50 @@ use profeasm_sim::{Execution, RobotSetup, Settings, SimError, Trace, iteration_s
 use sqlx::SqlitePool;
 use std::collections::HashMap;
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
-use std::time::Duration;
-use tokio::sync::Notify;
+use std::time::{Duration, Instant};
+use tokio::sync::{Notify, oneshot};
 use tracing::Instrument;
 
 /// How long an idle worker sleeps before looking at the queue again without being woken
 /// (covers jobs queued by another process on the same database).
 const IDLE_POLL: Duration = Duration::from_secs(2);
+
+/// How long a claimed job stays this process's without being renewed, and how often the
+/// heartbeat of each running job renews it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Lease {
+    /// How long after the last renewal another process may take the job over.
+    pub duration: Duration,
+    /// How often a running job's lease is renewed; well below `duration`.
+    pub heartbeat: Duration,
+}
+
+impl Lease {
+    /// The lease `--lease-seconds` sets by default.
+    pub const DEFAULT_SECONDS: u64 = 30;
+
+    /// A lease of `duration`, renewed every third of it (so two renewals may fail in a row
+    /// before it expires).
+    ///
+    /// # Panics
+    /// If `duration` is zero.
+    pub fn of(duration: Duration) -> Self {
+        assert!(!duration.is_zero(), "a job lease must last some time");
+        Lease {
+            duration,
+            heartbeat: duration / 3,
+        }
+    }
+}
+
+impl Default for Lease {
+    /// 30 s, renewed every 10 s.
+    fn default() -> Self {
+        Lease::of(Duration::from_secs(Self::DEFAULT_SECONDS))
+    }
+}
 
 /// Handle to the pool, shared with the application layer (to wake workers and cancel jobs).
 #[derive(Clone)]
@@ -31,10 +73,16 @@ pub struct Workers {
 struct Inner {
     db: SqlitePool,
     settings: Settings,
+    /// The instance id this pool's jobs are owned by.
+    owner: String,
+    lease: Lease,
     wake: Notify,
     shutting_down: AtomicBool,
     /// Cancellation flags of the jobs running in this process.
     running: Mutex<HashMap<i64, Arc<AtomicBool>>>,
+    /// Workers started, and those still running (for readiness).
+    started: AtomicUsize,
+    alive: Arc<AtomicUsize>,
 }
 
 /// What one claimed job came to.
@@ -44,36 +92,78 @@ pub enum Ran {
     QueueEmpty,
 }
 
+/// A new instance id: `<pid>-<start time in unix ms, hex>-<n>`, where n counts the pools
+/// of the process (0 in `serve`, which has one): unique among the processes on one machine,
+/// which SQLite's file locking needs anyway.
+fn instance_id() -> String {
+    static POOLS: AtomicU64 = AtomicU64::new(0);
+    let started = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis());
+    format!(
+        "{}-{started:x}-{}",
+        std::process::id(),
+        POOLS.fetch_add(1, Ordering::Relaxed)
+    )
+}
+
 impl Workers {
-    pub fn new(db: SqlitePool, settings: Settings) -> Self {
+    /// A pool over the database that leases the jobs it claims for `lease`; its workers are not
+    /// started (see [`Workers::start`]), but [`Workers::run_next`] runs one job.
+    pub fn new(db: SqlitePool, settings: Settings, lease: Lease) -> Self {
         Workers {
             inner: Arc::new(Inner {
                 db,
                 settings,
+                owner: instance_id(),
+                lease,
                 wake: Notify::new(),
                 shutting_down: AtomicBool::new(false),
                 running: Mutex::new(HashMap::new()),
+                started: AtomicUsize::new(0),
+                alive: Arc::new(AtomicUsize::new(0)),
             }),
         }
     }
 
-    /// Re-queues what a previous process left running, then starts `count` workers.
+    /// How many workers still run, and how many were started.
+    pub fn alive(&self) -> (usize, usize) {
+        (
+            self.inner.alive.load(Ordering::Relaxed),
+            self.inner.started.load(Ordering::Relaxed),
+        )
+    }
+
+    /// Re-queues the jobs a stopped process left running (those whose lease expired, and
+    /// those a process from before leases left), then starts `count` workers.
     pub async fn start(
         &self,
         count: usize,
     ) -> Result<Vec<tokio::task::JoinHandle<()>>, sqlx::Error> {
         let requeued =
             storage::jobs::requeue_interrupted(&mut *self.inner.db.acquire().await?).await?;
-        if requeued > 0 {
+        if !requeued.is_empty() {
             tracing::info!(
-                requeued,
-                "re-queued jobs left running by an earlier process"
+                jobs = ?requeued,
+                "re-queued jobs left running by a process that stopped"
             );
         }
+        tracing::info!(
+            instance = %self.inner.owner,
+            workers = count,
+            lease_ms = self.inner.lease.duration.as_millis() as u64,
+            heartbeat_ms = self.inner.lease.heartbeat.as_millis() as u64,
+            "simulation workers started"
+        );
+        self.inner.started.fetch_add(count, Ordering::Relaxed);
         Ok((0..count)
             .map(|_| {
                 let workers = self.clone();
-                tokio::spawn(async move { workers.work().await })
+                let alive = Alive::enter(self.inner.alive.clone());
+                tokio::spawn(async move {
+                    let _alive = alive;
+                    workers.work().await
+                })
             })
             .collect())
     }
@@ -123,10 +213,22 @@ impl Workers {
         }
     }
 
-    /// Claims the oldest queued job and runs it to its end (or until cancelled).
+    /// Re-queues the jobs whose lease expired, claims the oldest queued job and runs it to its
+    /// end (or until cancelled, or until its lease passes to another process).
     pub async fn run_next(&self) -> Result<Ran, sqlx::Error> {
-        let Some(job) = storage::jobs::claim_next(&mut *self.inner.db.acquire().await?).await?
-        else {
+        let owner = self.inner.owner.as_str();
+        let job = {
+            let mut conn = self.inner.db.acquire().await?;
+            let expired = storage::jobs::requeue_expired(&mut conn).await?;
+            if !expired.is_empty() {
+                tracing::warn!(
+                    jobs = ?expired,
+                    "re-queued jobs whose lease expired (their process stopped renewing it)"
+                );
+            }
+            storage::jobs::claim(&mut conn, owner, self.inner.lease.duration).await?
+        };
+        let Some(job) = job else {
             return Ok(Ran::QueueEmpty);
         };
         let id = job.id;
@@ -137,35 +239,61 @@ impl Workers {
             kind = %job.kind,
             robot = tracing::field::Empty
         );
+        span.in_scope(|| {
+            tracing::info!(
+                instance = owner,
+                completed = job.completed,
+                iterations = job.iterations,
+                "claimed the job"
+            )
+        });
         let flag = Arc::new(AtomicBool::new(false));
         self.inner
             .running
             .lock()
             .expect("not poisoned")
             .insert(id, flag.clone());
+        // Dropping `beating` (here, or with this future) ends the heartbeat.
+        let (beating, stopped) = oneshot::channel::<()>();
+        let heartbeat = tokio::spawn(
+            heartbeat(self.inner.clone(), id, flag.clone(), stopped).instrument(span.clone()),
+        );
         let outcome = self.run(job, &flag).instrument(span.clone()).await;
+        drop(beating);
+        let _ = heartbeat.await;
         self.inner.running.lock().expect("not poisoned").remove(&id);
         let mut conn = self.inner.db.acquire().await?;
-        match outcome {
-            Ok(()) => storage::jobs::finish(&mut conn, id, JobStatus::Succeeded, None).await?,
-            Err(Stop::Interrupted) if self.inner.shutting_down.load(Ordering::Relaxed) => {
-                storage::jobs::requeue_interrupted_job(&mut conn, id).await?
+        let released = match outcome {
+            Ok(()) => {
+                storage::jobs::finish(&mut conn, id, owner, JobStatus::Succeeded, None).await?
             }
-            Err(Stop::Interrupted) => {} // cancelled: the canceller has set the status
+            Err(Stop::Interrupted) if self.inner.shutting_down.load(Ordering::Relaxed) => {
+                storage::jobs::requeue_interrupted_job(&mut conn, id, owner).await?;
+                true
+            }
+            // Cancelled (the canceller has set the status), or the lease passed to another
+            // process, which now runs the job.
+            Err(Stop::Interrupted) => true,
             Err(Stop::Failed(error)) => {
                 span.in_scope(|| tracing::warn!(%error, "job failed"));
-                storage::jobs::finish(&mut conn, id, JobStatus::Failed, Some(&error)).await?
+                storage::jobs::finish(&mut conn, id, owner, JobStatus::Failed, Some(&error)).await?
             }
             Err(Stop::Database(error)) => {
                 storage::jobs::finish(
                     &mut conn,
                     id,
+                    owner,
                     JobStatus::Failed,
                     Some("the job could not store its results"),
                 )
                 .await?;
                 return Err(error);
             }
+        };
+        if !released {
+            span.in_scope(|| {
+                tracing::warn!("the job was no longer this process's to finish; left as it is")
+            });
         }
         Ok(Ran::Job(id))
     }
@@ -306,7 +434,10 @@ impl Workers {
                 trials::insert(&mut tx, robot.id, &trial).await?;
             }
         }
-        if !storage::jobs::count_iteration(&mut tx, job.id).await? {
+        if !storage::jobs::count_iteration(&mut tx, job.id, &self.inner.owner).await? {
+            tracing::info!(
+                "the job was cancelled or passed to another process; its iteration is not stored"
+            );
             return Err(Stop::Interrupted); // dropping the transaction rolls the insert back
         }
         tx.commit().await?;
@@ -314,9 +445,67 @@ impl Workers {
     }
 }
 
+/// Renews the lease of a job this pool runs every [`Lease::heartbeat`] until `stop` resolves
+/// (its sender is dropped). When the job turns out to be no longer this pool's (cancelled, or
+/// re-queued after the lease expired), or renewals have failed for a whole lease, it raises
+/// the job's flag so the simulation stops.
+async fn heartbeat(
+    inner: Arc<Inner>,
+    id: i64,
+    flag: Arc<AtomicBool>,
+    mut stop: oneshot::Receiver<()>,
+) {
+    let Lease {
+        duration,
+        heartbeat,
+    } = inner.lease;
+    let mut ticks = tokio::time::interval(heartbeat);
+    ticks.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    ticks.tick().await; // the first tick is at once, and the claim has just set the lease
+    let mut renewed = Instant::now();
+    loop {
+        tokio::select! {
+            _ = &mut stop => return,
+            _ = ticks.tick() => {}
+        }
+        let asked = Instant::now();
+        let outcome = match inner.db.acquire().await {
+            Ok(mut conn) => storage::jobs::renew(&mut conn, id, &inner.owner, duration).await,
+            Err(error) => Err(error),
+        };
+        match outcome {
+            Ok(true) => renewed = asked,
+            Ok(false) => {
+                flag.store(true, Ordering::Relaxed);
+                let now = match inner.db.acquire().await {
+                    Ok(mut conn) => storage::jobs::get(&mut conn, id).await.ok().flatten(),
+                    Err(_) => None,
+                };
+                match now {
+                    Some(job) if job.status == JobStatus::Cancelled => {
+                        tracing::info!("the job was cancelled; stopping its simulation")
+                    }
+                    now => tracing::warn!(
+                        status = now.as_ref().map(|job| job.status.as_str()),
+                        owner = now.as_ref().and_then(|job| job.owner.as_deref()),
+                        "the job's lease was lost (it expired and the job was re-queued); stopping its simulation without storing"
+                    ),
+                }
+                return;
+            }
+            Err(error) if renewed.elapsed() >= duration => {
+                tracing::warn!(%error, "could not renew the job's lease before it expired; stopping its simulation");
+                flag.store(true, Ordering::Relaxed);
+                return;
+            }
+            Err(error) => tracing::warn!(%error, "could not renew the job's lease; retrying"),
+        }
+    }
+}
+
 /// Why a job stopped before its last iteration.
 enum Stop {
-    /// Cancelled, or interrupted by shutdown.
+    /// Cancelled, interrupted by shutdown, or no longer this pool's (its lease was lost).
     Interrupted,
     Failed(String),
     Database(sqlx::Error),
@@ -333,5 +522,22 @@ impl From<sqlx::Error> for Stop {
         } else {
             Stop::Database(error)
         }
+    }
+}
+
+/// Counts a worker as running from its start until its task ends, however it ends (a panic
+/// included).
+struct Alive(Arc<AtomicUsize>);
+
+impl Alive {
+    fn enter(count: Arc<AtomicUsize>) -> Self {
+        count.fetch_add(1, Ordering::Relaxed);
+        Alive(count)
+    }
+}
+
+impl Drop for Alive {
+    fn drop(&mut self) {
+        self.0.fetch_sub(1, Ordering::Relaxed);
     }
 }

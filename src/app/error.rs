@@ -30,6 +30,11 @@ pub enum Error {
     /// A batch needs recordings the robot does not have, all of them listed.
     #[error("{} recordings are missing", .0.len())]
     MissingRecordings(Vec<RecordingKey>),
+    /// The disk under the database is full: nothing was written, reads still work.
+    #[error(
+        "the server's disk is full, so nothing was stored; reads still work. Free space on the database's volume (or delete recordings, trials or robots), then retry"
+    )]
+    InsufficientStorage,
     /// Anything else: a database or thread-pool failure, a bug. Its cause is logged, never shown.
     #[error("internal error: {0}")]
     Internal(#[source] Box<dyn std::error::Error + Send + Sync>),
@@ -84,7 +89,12 @@ impl Error {
 
 impl From<sqlx::Error> for Error {
     fn from(error: sqlx::Error) -> Self {
-        Self::internal(error)
+        if crate::storage::is_disk_full(&error) {
+            tracing::error!(%error, "the database's disk is full");
+            Self::InsufficientStorage
+        } else {
+            Self::internal(error)
+        }
     }
 }
 

@@ -192,6 +192,11 @@ pub async fn evaluate(
     }
     let named: Vec<Vec<Name>> = runs.keys().cloned().collect();
     let sequences = resolve_sequences(&named, &primitives)?;
+    // The slot before the recordings, so waiting requests hold no samples; and no
+    // connection while they wait.
+    drop(conn);
+    let slot = app.cpu_slot().await?;
+    let mut conn = app.db.acquire().await?;
     let iterations = load_complete(&mut conn, robot.id, &primitives, &sequences).await?;
     drop(conn);
     let actual: Vec<bool> = runs
@@ -201,8 +206,8 @@ pub async fn evaluate(
 
     let axis = params.axis;
     let base = params.core;
-    let (points, stitch_only) = app
-        .run_cpu(move || {
+    let (points, stitch_only) = slot
+        .run(move || {
             let processed = iterations.processed(axis);
             sweep(&processed, &sequences, &actual, &base, &multipliers)
         })

@@ -33,6 +33,11 @@ pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<
     let robot = find_robot(&mut conn, robot).await?;
     let primitives = storage::primitives::all(&mut conn, robot.id).await?;
     let sequences = resolve_sequences(std::slice::from_ref(&names), &primitives)?;
+    // The slot before the recordings, so waiting requests hold no samples; and no
+    // connection while they wait.
+    drop(conn);
+    let slot = app.cpu_slot().await?;
+    let mut conn = app.db.acquire().await?;
     let iterations = load_complete(&mut conn, robot.id, &primitives, &sequences).await?;
     // `samples` is set exactly when a trial kept its angles: only that trial's are read.
     let latest_with_angles = storage::trials::all(&mut conn, robot.id)
@@ -63,7 +68,7 @@ pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<
                 .join(", ")
         )
     });
-    app.run_cpu(move || {
+    slot.run(move || {
         let processed = iterations.processed(Axis::Y);
         let trajectories = processed
             .predict(&sequences, &params, true)

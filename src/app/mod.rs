@@ -24,6 +24,7 @@ use crate::storage::{self, robots::Robot};
 pub use crate::storage::Page;
 use crate::worker::Workers;
 use error::{Error, Result};
+use profeasm_core::domain::RecordingKey;
 use serde::Deserialize;
 use sqlx::{SqliteConnection, SqlitePool};
 use std::sync::Arc;
@@ -36,13 +37,24 @@ pub struct Config {
     pub cpu_workers: usize,
     /// The simulator's step and solver settings for every job.
     pub simulation: profeasm_sim::Settings,
+    /// How long a claimed job stays this process's without a renewal, and how often it is
+    /// renewed (several processes may serve one database file).
+    pub job_lease: crate::worker::Lease,
+    /// The most iterations one recording key may have: Process (Algorithm 2) reads every
+    /// iteration of a key into memory, so this bounds what one key costs a prediction.
+    pub max_iterations_per_key: i64,
 }
+
+/// [`Config::max_iterations_per_key`] by default: ten times the paper's m.
+pub const DEFAULT_MAX_ITERATIONS_PER_KEY: i64 = 100;
 
 impl Default for Config {
     fn default() -> Self {
         Config {
             cpu_workers: cores(),
             simulation: profeasm_sim::Settings::default(),
+            job_lease: crate::worker::Lease::default(),
+            max_iterations_per_key: DEFAULT_MAX_ITERATIONS_PER_KEY,
         }
     }
 }
@@ -59,6 +71,7 @@ pub struct App {
     db: SqlitePool,
     workers: Workers,
     cpu: Arc<Semaphore>,
+    max_iterations_per_key: i64,
 }
 
 impl App {
@@ -67,7 +80,8 @@ impl App {
     pub fn new(db: SqlitePool, config: Config) -> Self {
         App {
             cpu: Arc::new(Semaphore::new(config.cpu_workers.max(1))),
-            workers: Workers::new(db.clone(), config.simulation),
+            workers: Workers::new(db.clone(), config.simulation, config.job_lease),
+            max_iterations_per_key: config.max_iterations_per_key,
             db,
         }
     }
@@ -75,6 +89,42 @@ impl App {
     /// The simulation worker pool, to start, drain or shut down.
     pub fn workers(&self) -> &Workers {
         &self.workers
+    }
+
+    /// Refuses to add `adding` iterations to a key that has `have` (recorded or queued) when
+    /// that passes [`Config::max_iterations_per_key`].
+    pub(crate) fn check_room(&self, key: &RecordingKey, have: i64, adding: i64) -> Result<()> {
+        let most = self.max_iterations_per_key;
+        if have + adding <= most {
+            return Ok(());
+        }
+        let key = match key {
+            RecordingKey::Single { primitive } => format!("single {primitive}"),
+            RecordingKey::StartSingle { primitive } => format!("start_single {primitive}"),
+            RecordingKey::Interpolation { from, to } => format!("interpolation {from} -> {to}"),
+        };
+        Err(Error::invalid(
+            "",
+            format!(
+                "recording {key} has {have} iterations recorded or queued; {adding} more would pass the {most} a key may have (--max-iterations-per-key)"
+            ),
+        ))
+    }
+
+    /// Whether the service can do its work: the database takes writes, its migrations are
+    /// those of this build, and every simulation worker that was started still runs.
+    pub async fn readiness(&self) -> Result<Readiness> {
+        let database = storage::readiness(&self.db).await?;
+        let (workers_alive, workers_started) = self.workers.alive();
+        Ok(Readiness {
+            ready: database.writable
+                && database.migrations_current
+                && workers_alive == workers_started,
+            database_writable: database.writable,
+            migrations_current: database.migrations_current,
+            workers_alive,
+            workers_started,
+        })
     }
 
     /// Whether the database answers.
@@ -88,16 +138,53 @@ impl App {
         &self,
         work: impl FnOnce() -> T + Send + 'static,
     ) -> Result<T> {
+        self.cpu_slot().await?.run(work).await
+    }
+
+    /// Waits for one of the `cpu_workers` slots. A use case that loads data for CPU work takes
+    /// its slot first, so at most that many requests hold their loaded data at once, however
+    /// many wait.
+    pub(crate) async fn cpu_slot(&self) -> Result<CpuSlot> {
         let permit = self
             .cpu
             .clone()
             .acquire_owned()
             .await
             .map_err(Error::internal)?;
-        // The permit moves into the task: a client that hangs up does not free a slot while
-        // its computation still runs.
+        Ok(CpuSlot { _permit: permit })
+    }
+}
+
+/// What [`App::readiness`] found.
+#[derive(Debug, serde::Serialize)]
+pub struct Readiness {
+    /// Every check below passed.
+    pub ready: bool,
+    /// The database took its write lock.
+    pub database_writable: bool,
+    /// Every migration of this build is applied.
+    pub migrations_current: bool,
+    /// Simulation workers still running.
+    pub workers_alive: usize,
+    /// Simulation workers started.
+    pub workers_started: usize,
+}
+
+/// One of the slots for CPU-heavy work (see [`App::cpu_slot`]).
+pub(crate) struct CpuSlot {
+    _permit: tokio::sync::OwnedSemaphorePermit,
+}
+
+impl CpuSlot {
+    /// Runs the work on the blocking pool, keeping the slot until it is done.
+    pub(crate) async fn run<T: Send + 'static>(
+        self,
+        work: impl FnOnce() -> T + Send + 'static,
+    ) -> Result<T> {
+        // The slot moves into the task: a client that hangs up does not free it while the
+        // computation still runs.
         Ok(tokio::task::spawn_blocking(move || {
-            let _permit = permit;
+            let _slot = self;
             work()
         })
         .await?)

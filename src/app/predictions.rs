@@ -263,6 +263,11 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
         ));
     }
 
+    // The slot before the recordings, so waiting requests hold no samples; and no
+    // connection while they wait.
+    drop(conn);
+    let slot = app.cpu_slot().await?;
+    let mut conn = app.db.acquire().await?;
     let (iterations, missing) =
         load_iterations(&mut conn, robot.id, &primitives, &sequences).await?;
     drop(conn);
@@ -291,8 +296,8 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
     )?;
 
     let with_trajectories = request.include_trajectories;
-    let (sequences, predictions) = app
-        .run_cpu(move || {
+    let (sequences, predictions) = slot
+        .run(move || {
             let predictions = batch::predict(
                 &iterations,
                 &sequences,

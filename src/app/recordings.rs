@@ -327,6 +327,12 @@ pub async fn upload<B: AsRef<[u8]> + Send + 'static>(
     let robot = find_robot(&mut tx, robot).await?;
     check_rate(&robot, given_rate)?;
     let ids = resolve_key(&mut tx, &robot, &key).await?;
+    let recorded = storage::recordings::counts(&mut tx, robot.id)
+        .await?
+        .into_iter()
+        .find_map(|(stored, n)| (stored == ids).then_some(n))
+        .unwrap_or(0);
+    app.check_room(&key, recorded, 1)?;
     let recording = NewRecording {
         key: ids,
         sample_rate_hz: robot.sample_rate_hz,

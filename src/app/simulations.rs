@@ -172,6 +172,38 @@ pub(super) fn plan_fill(
         .collect()
 }
 
+/// A fill tops every key up to `iterations`, which must not pass the cap on a key.
+fn check_fill_target(app: &App, iterations: i64) -> Result<()> {
+    if iterations > app.max_iterations_per_key {
+        return Err(Error::invalid(
+            "/iterations",
+            format!(
+                "{iterations} is more than the {} iterations a recording key may have (--max-iterations-per-key)",
+                app.max_iterations_per_key
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Iterations of one key that are recorded or that queued or running jobs will record.
+async fn recorded_or_queued(
+    conn: &mut SqliteConnection,
+    robot: &Robot,
+    primitives: &[Primitive],
+    key: &RecordingKey,
+) -> Result<i64> {
+    let id_of: HashMap<&Name, i64> = primitives.iter().map(|p| (&p.name, p.id)).collect();
+    let ids = key.map(|name| id_of[name]);
+    let recorded = storage::recordings::counts(conn, robot.id)
+        .await?
+        .into_iter()
+        .find_map(|(stored, n)| (stored == ids).then_some(n))
+        .unwrap_or(0);
+    let pending = pending_iterations(conn, robot, primitives).await?;
+    Ok(recorded + pending.get(&ids).copied().unwrap_or(0))
+}
+
 /// Iterations that queued or running jobs will still record, per key.
 async fn pending_iterations(
     conn: &mut SqliteConnection,
@@ -243,6 +275,7 @@ pub(super) async fn queue_missing(
     iterations: i64,
 ) -> Result<Vec<JobView>> {
     // `iterations` was checked with the prediction request.
+    check_fill_target(app, iterations)?;
     let mut tx = storage::begin_write(&app.db).await?;
     let primitives = storage::primitives::all(&mut tx, robot.id).await?;
     let involved: BTreeSet<i64> = missing
@@ -292,11 +325,19 @@ pub async fn simulate(app: &App, robot: &str, request: SimulationRequest) -> Res
         (Some(Fill::Missing), None) => {
             check_no_target(&request)?;
             check_model(&robot)?;
+            check_fill_target(app, iterations)?;
             queue_fill(&mut tx, &robot, &primitives, iterations, seed, |_| true).await?
         }
         (None, Some(kind)) => {
             let names = job_primitives(&request, kind)?;
             check_simulatable(&robot, &primitives, &names)?;
+            if let Some(recording) = kind.recording_kind() {
+                let named: Vec<Name> = names.iter().map(|(_, n)| (*n).clone()).collect();
+                let key = RecordingKey::of(recording, &named)
+                    .expect("job_primitives gives as many primitives as the kind needs");
+                let have = recorded_or_queued(&mut tx, &robot, &primitives, &key).await?;
+                app.check_room(&key, have, iterations)?;
+            }
             let job = NewJob {
                 kind,
                 primitives: names.iter().map(|(_, n)| (*n).clone()).collect(),

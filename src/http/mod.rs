@@ -116,6 +116,7 @@ impl Routes {
 fn public_routes() -> Routes {
     Routes::new()
         .add(Method::GET, "/healthz", meta::healthz)
+        .add(Method::GET, "/readyz", meta::readyz)
         .add(Method::GET, "/openapi.yaml", meta::openapi)
         .add(Method::GET, "/metrics", meta::metrics)
 }

@@ -2,12 +2,22 @@
 //! never held in a transaction while they run: claim, simulate, store each iteration in a
 //! short transaction.
 //!
+//! Several processes may serve one database file, so a claimed job is leased: it records its
+//! owner (the claiming process's instance id) and when the lease expires (unix milliseconds,
+//! SQLite's clock), which the owner's heartbeat keeps extending ([`renew`]). Only a job whose
+//! lease has expired goes back to the queue ([`requeue_expired`]), and every write a worker
+//! makes for a running job (counting an iteration, finishing, re-queueing) applies only while
+//! the row still names it as owner. Claims and stores take SQLite's write lock, so a job
+//! re-queued after its lease expired resumes exactly after the last iteration its old owner
+//! stored, and the old owner can store no more.
+//!
 //! Statuses are bound from [`JobStatus`], never quoted in the SQL.
 
 use super::Page;
 use profeasm_core::domain::{JobKind, JobStatus, Name};
 use sqlx::SqliteConnection;
 use sqlx::types::Json;
+use std::time::Duration;
 
 /// A stored job.
 #[derive(Debug, Clone, sqlx::FromRow)]
@@ -39,6 +49,11 @@ pub struct Job {
     pub started_at: Option<String>,
     /// When the job ended.
     pub finished_at: Option<String>,
+    /// The instance id of the process running the job; None unless it is running (and for a
+    /// job a process from before leases claimed).
+    pub owner: Option<String>,
+    /// Until when (unix milliseconds) the owner holds the job unless it renews the lease.
+    pub lease_expires_at: Option<i64>,
 }
 
 /// What a new job is given; it starts queued.
@@ -56,7 +71,7 @@ pub struct NewJob {
 /// The columns a [`Job`] is read from.
 macro_rules! columns {
     () => {
-        "id, robot_id, kind, primitives, iterations, completed, seed, status, error, created_at, started_at, finished_at"
+        "id, robot_id, kind, primitives, iterations, completed, seed, status, error, created_at, started_at, finished_at, owner, lease_expires_at"
     };
 }
 
@@ -65,6 +80,19 @@ macro_rules! now {
     () => {
         "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')"
     };
+}
+
+/// The current time in unix milliseconds, as leases are kept (SQLite's clock, so every process
+/// on the database file compares with the same one).
+macro_rules! now_ms {
+    () => {
+        "CAST((julianday('now') - 2440587.5) * 86400000 AS INTEGER)"
+    };
+}
+
+/// A lease's length as the SQL adds it to [`now_ms!`].
+fn millis(lease: Duration) -> i64 {
+    i64::try_from(lease.as_millis()).unwrap_or(i64::MAX)
 }
 
 /// The statuses of a job that has not ended, bound to `status IN (?, ?)`.
@@ -144,10 +172,33 @@ pub async fn count_by_status(
         .await
 }
 
-/// Takes the oldest queued job and marks it running, atomically.
+/// Takes the oldest queued job and marks it running, owned by `owner` for `lease` from now,
+/// atomically.
+pub async fn claim(
+    conn: &mut SqliteConnection,
+    owner: &str,
+    lease: Duration,
+) -> Result<Option<Job>, sqlx::Error> {
+    claim_as(conn, Some(owner), Some(millis(lease))).await
+}
+
+/// Takes the oldest queued job and marks it running with no owner and no lease, as a process
+/// from before job leases did: nothing can be stored for such a job, and the next start-up
+/// re-queues it ([`requeue_interrupted`]). Workers claim with [`claim`]; this is for tools
+/// and tests that leave a job as such a process would.
 pub async fn claim_next(conn: &mut SqliteConnection) -> Result<Option<Job>, sqlx::Error> {
+    claim_as(conn, None, None).await
+}
+
+async fn claim_as(
+    conn: &mut SqliteConnection,
+    owner: Option<&str>,
+    lease_ms: Option<i64>,
+) -> Result<Option<Job>, sqlx::Error> {
     sqlx::query_as(concat!(
-        "UPDATE jobs SET status = ?1, started_at = coalesce(started_at, ",
+        "UPDATE jobs SET status = ?1, owner = ?3, lease_expires_at = ",
+        now_ms!(),
+        " + ?4, started_at = coalesce(started_at, ",
         now!(),
         ")
          WHERE id = (SELECT id FROM jobs WHERE status = ?2 ORDER BY id LIMIT 1)
@@ -156,47 +207,88 @@ pub async fn claim_next(conn: &mut SqliteConnection) -> Result<Option<Job>, sqlx
     ))
     .bind(JobStatus::Running.as_str())
     .bind(JobStatus::Queued.as_str())
+    .bind(owner)
+    .bind(lease_ms)
     .fetch_optional(conn)
     .await
 }
 
-/// Counts one more finished iteration of a running job; false when the job is no longer
-/// running (it was cancelled), in which case the caller rolls back what it stored.
-pub async fn count_iteration(conn: &mut SqliteConnection, id: i64) -> Result<bool, sqlx::Error> {
-    let done = sqlx::query("UPDATE jobs SET completed = completed + 1 WHERE id = ? AND status = ?")
-        .bind(id)
-        .bind(JobStatus::Running.as_str())
-        .execute(conn)
-        .await?;
+/// Extends the lease of a job `owner` runs to `lease` from now; false when the job is no
+/// longer running or no longer `owner`'s (cancelled, or re-queued after its lease expired),
+/// in which case the owner must stop it.
+pub async fn renew(
+    conn: &mut SqliteConnection,
+    id: i64,
+    owner: &str,
+    lease: Duration,
+) -> Result<bool, sqlx::Error> {
+    let done = sqlx::query(concat!(
+        "UPDATE jobs SET lease_expires_at = ",
+        now_ms!(),
+        " + ? WHERE id = ? AND owner = ? AND status = ?"
+    ))
+    .bind(millis(lease))
+    .bind(id)
+    .bind(owner)
+    .bind(JobStatus::Running.as_str())
+    .execute(conn)
+    .await?;
     Ok(done.rows_affected() == 1)
 }
 
-/// Ends a running job as succeeded or failed (a cancelled job stays cancelled).
+/// Counts one more finished iteration of a job `owner` runs; false when the job is no longer
+/// running or no longer `owner`'s (it was cancelled, or re-queued after its lease expired), in
+/// which case the caller rolls back what it stored in the same transaction.
+///
+/// An expired lease that nobody has taken over still counts as held: claims and stores are
+/// ordered by SQLite's write lock, and re-queueing clears the owner, so whoever claims the job
+/// next resumes after the iterations counted here.
+pub async fn count_iteration(
+    conn: &mut SqliteConnection,
+    id: i64,
+    owner: &str,
+) -> Result<bool, sqlx::Error> {
+    let done = sqlx::query(
+        "UPDATE jobs SET completed = completed + 1 WHERE id = ? AND owner = ? AND status = ?",
+    )
+    .bind(id)
+    .bind(owner)
+    .bind(JobStatus::Running.as_str())
+    .execute(conn)
+    .await?;
+    Ok(done.rows_affected() == 1)
+}
+
+/// Ends a job `owner` runs as succeeded or failed and releases its lease; false (and nothing
+/// changes) when the job is no longer running or no longer `owner`'s (a cancelled job stays
+/// cancelled, a job another process took over stays its).
 pub async fn finish(
     conn: &mut SqliteConnection,
     id: i64,
+    owner: &str,
     status: JobStatus,
     error: Option<&str>,
-) -> Result<(), sqlx::Error> {
-    sqlx::query(concat!(
-        "UPDATE jobs SET status = ?, error = ?, finished_at = ",
+) -> Result<bool, sqlx::Error> {
+    let done = sqlx::query(concat!(
+        "UPDATE jobs SET status = ?, error = ?, owner = NULL, lease_expires_at = NULL, finished_at = ",
         now!(),
-        " WHERE id = ? AND status = ?"
+        " WHERE id = ? AND owner = ? AND status = ?"
     ))
     .bind(status.as_str())
     .bind(error)
     .bind(id)
+    .bind(owner)
     .bind(JobStatus::Running.as_str())
     .execute(conn)
     .await?;
-    Ok(())
+    Ok(done.rows_affected() == 1)
 }
 
 /// Cancels a job that has not ended and returns it as it is afterwards; None when the job is
 /// unknown or had ended already.
 pub async fn cancel(conn: &mut SqliteConnection, id: i64) -> Result<Option<Job>, sqlx::Error> {
     sqlx::query_as(concat!(
-        "UPDATE jobs SET status = ?, finished_at = ",
+        "UPDATE jobs SET status = ?, owner = NULL, lease_expires_at = NULL, finished_at = ",
         now!(),
         " WHERE id = ? AND status IN (?, ?) RETURNING ",
         columns!()
@@ -209,27 +301,203 @@ pub async fn cancel(conn: &mut SqliteConnection, id: i64) -> Result<Option<Job>,
     .await
 }
 
-/// Puts back in the queue the jobs a previous process left running when it stopped or crashed;
-/// their finished iterations are kept, so they resume where they were.
-pub async fn requeue_interrupted(conn: &mut SqliteConnection) -> Result<u64, sqlx::Error> {
-    let done = sqlx::query("UPDATE jobs SET status = ? WHERE status = ?")
-        .bind(JobStatus::Queued.as_str())
-        .bind(JobStatus::Running.as_str())
-        .execute(conn)
-        .await?;
-    Ok(done.rows_affected())
+/// At start-up, puts back in the queue the running jobs whose lease has expired (their process
+/// stopped or crashed) and those with no owner (left running by a process from before job
+/// leases); jobs whose lease still holds are another live process's and stay its. Finished
+/// iterations are kept, so the jobs resume where they were. Returns their ids.
+pub async fn requeue_interrupted(conn: &mut SqliteConnection) -> Result<Vec<i64>, sqlx::Error> {
+    sqlx::query_scalar(concat!(
+        "UPDATE jobs SET status = ?, owner = NULL, lease_expires_at = NULL
+         WHERE status = ? AND (owner IS NULL OR lease_expires_at IS NULL OR lease_expires_at <= ",
+        now_ms!(),
+        ") RETURNING id"
+    ))
+    .bind(JobStatus::Queued.as_str())
+    .bind(JobStatus::Running.as_str())
+    .fetch_all(conn)
+    .await
 }
 
-/// Puts one interrupted job back in the queue (this process is shutting down).
+/// Puts back in the queue the running jobs whose lease has expired: their owner stopped
+/// renewing it (it crashed, was killed, or cannot reach the database). Returns their ids.
+pub async fn requeue_expired(conn: &mut SqliteConnection) -> Result<Vec<i64>, sqlx::Error> {
+    sqlx::query_scalar(concat!(
+        "UPDATE jobs SET status = ?, owner = NULL, lease_expires_at = NULL
+         WHERE status = ? AND lease_expires_at <= ",
+        now_ms!(),
+        " RETURNING id"
+    ))
+    .bind(JobStatus::Queued.as_str())
+    .bind(JobStatus::Running.as_str())
+    .fetch_all(conn)
+    .await
+}
+
+/// Puts a job `owner` runs back in the queue at once and releases its lease (this process is
+/// shutting down); nothing changes when the job is no longer `owner`'s.
 pub async fn requeue_interrupted_job(
     conn: &mut SqliteConnection,
     id: i64,
+    owner: &str,
 ) -> Result<(), sqlx::Error> {
-    sqlx::query("UPDATE jobs SET status = ? WHERE id = ? AND status = ?")
-        .bind(JobStatus::Queued.as_str())
-        .bind(id)
-        .bind(JobStatus::Running.as_str())
-        .execute(conn)
-        .await?;
+    sqlx::query(
+        "UPDATE jobs SET status = ?, owner = NULL, lease_expires_at = NULL
+         WHERE id = ? AND owner = ? AND status = ?",
+    )
+    .bind(JobStatus::Queued.as_str())
+    .bind(id)
+    .bind(owner)
+    .bind(JobStatus::Running.as_str())
+    .execute(conn)
+    .await?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::storage::MIGRATIONS;
+    use crate::storage::robots::{self, NewRobot};
+    use profeasm_core::domain::{InterpolationProfile, Model};
+    use sqlx::Connection;
+
+    /// A migrated in-memory database with one robot and `count` queued single jobs.
+    async fn queue(count: usize) -> SqliteConnection {
+        let mut conn = SqliteConnection::connect("sqlite::memory:").await.unwrap();
+        MIGRATIONS.run(&mut conn).await.unwrap();
+        let name = Name::try_from("nao".to_string()).unwrap();
+        let robot = robots::insert(
+            &mut conn,
+            &NewRobot {
+                name: &name,
+                model: Model::NaoH25,
+                sample_rate_hz: 100.0,
+                initial_pose: None,
+                velocity_fraction: 0.7,
+                interpolation: InterpolationProfile::Linear,
+            },
+        )
+        .await
+        .unwrap();
+        for seed in 0..count {
+            let job = NewJob {
+                kind: JobKind::Single,
+                primitives: vec![Name::try_from("A".to_string()).unwrap()],
+                iterations: 3,
+                seed: seed as i64,
+            };
+            insert(&mut conn, robot.id, &job).await.unwrap();
+        }
+        conn
+    }
+
+    const LONG: Duration = Duration::from_secs(60);
+
+    #[tokio::test]
+    async fn only_the_owner_counts_renews_finishes_or_requeues_its_job() {
+        let mut conn = queue(2).await;
+        let job = claim(&mut conn, "a", LONG).await.unwrap().unwrap();
+        assert_eq!(job.owner.as_deref(), Some("a"));
+        assert!(job.lease_expires_at.is_some());
+        assert!(count_iteration(&mut conn, job.id, "a").await.unwrap());
+        assert!(!count_iteration(&mut conn, job.id, "b").await.unwrap());
+        assert!(renew(&mut conn, job.id, "a", LONG).await.unwrap());
+        assert!(!renew(&mut conn, job.id, "b", LONG).await.unwrap());
+        assert!(
+            !finish(&mut conn, job.id, "b", JobStatus::Failed, None)
+                .await
+                .unwrap()
+        );
+        requeue_interrupted_job(&mut conn, job.id, "b")
+            .await
+            .unwrap();
+        assert_eq!(
+            get(&mut conn, job.id).await.unwrap().unwrap().status,
+            JobStatus::Running
+        );
+
+        // A lease that holds is another live process's: neither start-up nor a worker takes it.
+        assert!(requeue_expired(&mut conn).await.unwrap().is_empty());
+        assert!(requeue_interrupted(&mut conn).await.unwrap().is_empty());
+        let other = claim(&mut conn, "b", LONG).await.unwrap().unwrap();
+        assert_ne!(other.id, job.id, "a running job is not claimed again");
+        assert!(claim(&mut conn, "b", LONG).await.unwrap().is_none());
+
+        assert!(
+            finish(&mut conn, job.id, "a", JobStatus::Succeeded, None)
+                .await
+                .unwrap()
+        );
+        let done = get(&mut conn, job.id).await.unwrap().unwrap();
+        assert_eq!((done.status, done.completed), (JobStatus::Succeeded, 1));
+        assert_eq!((done.owner, done.lease_expires_at), (None, None));
+        assert!(!renew(&mut conn, job.id, "a", LONG).await.unwrap());
+    }
+
+    #[tokio::test]
+    async fn an_expired_lease_goes_back_to_the_queue_and_its_old_owner_stores_nothing() {
+        let mut conn = queue(1).await;
+        let job = claim(&mut conn, "a", Duration::from_millis(30))
+            .await
+            .unwrap()
+            .unwrap();
+        assert!(count_iteration(&mut conn, job.id, "a").await.unwrap());
+        tokio::time::sleep(Duration::from_millis(60)).await;
+        // Expired but not taken over: still the owner's.
+        assert!(count_iteration(&mut conn, job.id, "a").await.unwrap());
+        assert_eq!(requeue_expired(&mut conn).await.unwrap(), [job.id]);
+        let resumed = claim(&mut conn, "b", LONG).await.unwrap().unwrap();
+        assert_eq!(
+            (resumed.id, resumed.completed),
+            (job.id, 2),
+            "resumes after the last stored iteration"
+        );
+        assert_eq!(
+            resumed.started_at, job.started_at,
+            "a re-queued job keeps its start"
+        );
+        assert!(!count_iteration(&mut conn, job.id, "a").await.unwrap());
+        assert!(!renew(&mut conn, job.id, "a", LONG).await.unwrap());
+        assert!(
+            !finish(&mut conn, job.id, "a", JobStatus::Succeeded, None)
+                .await
+                .unwrap()
+        );
+        assert!(count_iteration(&mut conn, job.id, "b").await.unwrap());
+        assert!(requeue_expired(&mut conn).await.unwrap().is_empty());
+    }
+
+    #[tokio::test]
+    async fn start_up_requeues_expired_and_unowned_jobs_and_cancelling_releases_the_lease() {
+        let mut conn = queue(3).await;
+        let unowned = claim_next(&mut conn).await.unwrap().unwrap();
+        assert_eq!(
+            (unowned.owner.clone(), unowned.lease_expires_at),
+            (None, None)
+        );
+        assert!(!count_iteration(&mut conn, unowned.id, "a").await.unwrap());
+        let expired = claim(&mut conn, "a", Duration::from_millis(1))
+            .await
+            .unwrap()
+            .unwrap();
+        let live = claim(&mut conn, "b", LONG).await.unwrap().unwrap();
+        tokio::time::sleep(Duration::from_millis(10)).await;
+        let mut requeued = requeue_interrupted(&mut conn).await.unwrap();
+        requeued.sort();
+        assert_eq!(requeued, [unowned.id, expired.id]);
+        assert_eq!(
+            get(&mut conn, live.id)
+                .await
+                .unwrap()
+                .unwrap()
+                .owner
+                .as_deref(),
+            Some("b")
+        );
+        let cancelled = cancel(&mut conn, live.id).await.unwrap().unwrap();
+        assert_eq!(cancelled.status, JobStatus::Cancelled);
+        assert_eq!((cancelled.owner, cancelled.lease_expires_at), (None, None));
+        assert!(!renew(&mut conn, live.id, "b", LONG).await.unwrap());
+        assert!(!count_iteration(&mut conn, live.id, "b").await.unwrap());
+    }
 }

@@ -37,11 +37,148 @@ use std::time::Duration;
 /// applied them, so an applied file never changes (sqlx checks their checksums).
 pub static MIGRATIONS: sqlx::migrate::Migrator = sqlx::migrate!();
 
-/// Opens (creating if needed) and migrates the database file. Every pooled connection gets the
-/// same settings: WAL so readers never block the writer, FULL sync so an acknowledged write
-/// survives a crash, a busy timeout so concurrent writers queue instead of failing, and
-/// enforced foreign keys so deletes cascade.
-pub async fn open(path: &Path) -> Result<SqlitePool, sqlx::Error> {
+/// Why a database file was not opened.
+#[derive(Debug, thiserror::Error)]
+pub enum OpenError {
+    /// SQLite's integrity check found damage.
+    #[error(
+        "{path} fails SQLite's integrity check ({findings}); restore it from a backup, or start with --skip-integrity-check to serve it anyway"
+    )]
+    Corrupt {
+        /// The file.
+        path: String,
+        /// What `PRAGMA quick_check` reported, first lines.
+        findings: String,
+    },
+    /// The file holds tables but none of our migration history: another program's database.
+    #[error(
+        "{path} is a SQLite database of another program (tables {tables}, no profeasm migrations); give a new or a profeasm database"
+    )]
+    Foreign {
+        /// The file.
+        path: String,
+        /// Some of its tables.
+        tables: String,
+    },
+    /// The file could not be opened, read or migrated.
+    #[error(transparent)]
+    Database(#[from] sqlx::Error),
+    /// Its migrations could not be applied (for example one we do not know was applied).
+    #[error(transparent)]
+    Migrate(#[from] sqlx::migrate::MigrateError),
+}
+
+/// How [`open`] treats an existing file.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct OpenChecks {
+    /// Skip `PRAGMA quick_check`, which reads the whole file (slow on huge ones).
+    pub skip_integrity_check: bool,
+}
+
+/// Opens (creating if needed), checks and migrates the database file. An existing file must
+/// pass SQLite's quick integrity check (unless skipped) and be ours: a file with tables but no
+/// migration table is refused, never migrated. Every pooled connection gets the same settings:
+/// WAL so readers never block the writer, FULL sync so an acknowledged write survives a crash,
+/// a busy timeout so concurrent writers queue instead of failing, and enforced foreign keys so
+/// deletes cascade.
+pub async fn open_checked(path: &Path, checks: OpenChecks) -> Result<SqlitePool, OpenError> {
+    let corrupt = |findings: String| OpenError::Corrupt {
+        path: path.display().to_string(),
+        findings,
+    };
+    // SQLITE_CORRUPT, SQLITE_NOTADB: damage that stops SQLite before the check can report it.
+    let is_damage =
+        |error: &sqlx::Error| sqlite_code(error).is_some_and(|c| c == "11" || c == "26");
+    let pool = match connect(path).await {
+        Ok(pool) => pool,
+        Err(error) if is_damage(&error) => return Err(corrupt(error.to_string())),
+        Err(error) => return Err(error.into()),
+    };
+    if !checks.skip_integrity_check {
+        let findings: Vec<String> = match sqlx::query_scalar("PRAGMA quick_check(5)")
+            .fetch_all(&pool)
+            .await
+        {
+            Ok(findings) => findings,
+            Err(error) if is_damage(&error) => vec![error.to_string()],
+            Err(error) => return Err(error.into()),
+        };
+        if findings != ["ok"] {
+            return Err(corrupt(findings.join("; ")));
+        }
+    }
+    let tables: Vec<String> = sqlx::query_scalar(
+        "SELECT name FROM sqlite_schema WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name",
+    )
+    .fetch_all(&pool)
+    .await?;
+    if !tables.is_empty() && !tables.iter().any(|t| t == MIGRATION_TABLE) {
+        return Err(OpenError::Foreign {
+            path: path.display().to_string(),
+            tables: tables
+                .iter()
+                .take(5)
+                .cloned()
+                .collect::<Vec<_>>()
+                .join(", "),
+        });
+    }
+    MIGRATIONS.run(&pool).await?;
+    Ok(pool)
+}
+
+/// Whether SQLite failed because the disk (or the file-size limit) is full: SQLITE_FULL, its
+/// extended codes, or an I/O error writing past the end of the space.
+pub fn is_disk_full(error: &sqlx::Error) -> bool {
+    sqlite_code(error).is_some_and(|code| code.parse::<i64>().is_ok_and(|c| c & 0xff == 13))
+}
+
+/// SQLite's primary result code of a database error.
+fn sqlite_code(error: &sqlx::Error) -> Option<String> {
+    error
+        .as_database_error()
+        .and_then(|e| e.code())
+        .map(|code| code.into_owned())
+}
+
+/// The table in which sqlx records the migrations it applied.
+const MIGRATION_TABLE: &str = "_sqlx_migrations";
+
+/// [`open_checked`] with every check.
+pub async fn open(path: &Path) -> Result<SqlitePool, OpenError> {
+    open_checked(path, OpenChecks::default()).await
+}
+
+/// Whether the database takes writes (it takes SQLite's write lock and lets it go) and has
+/// every migration of this build applied, none failed.
+pub async fn readiness(pool: &SqlitePool) -> Result<Readiness, sqlx::Error> {
+    let writable = match pool.begin_with("BEGIN IMMEDIATE").await {
+        Ok(tx) => tx.rollback().await.is_ok(),
+        Err(_) => false,
+    };
+    let applied: Vec<(i64, bool)> = sqlx::query_as("SELECT version, success FROM _sqlx_migrations")
+        .fetch_all(pool)
+        .await?;
+    let migrations_current = MIGRATIONS
+        .iter()
+        .all(|m| applied.iter().any(|&(v, ok)| v == m.version && ok));
+    Ok(Readiness {
+        writable,
+        migrations_current,
+    })
+}
+
+/// What [`readiness`] found.
+#[derive(Debug, Clone, Copy)]
+pub struct Readiness {
+    /// The write lock could be taken.
+    pub writable: bool,
+    /// Every migration of this build is applied.
+    pub migrations_current: bool,
+}
+
+/// A pool over the file with the settings every connection needs.
+async fn connect(path: &Path) -> Result<SqlitePool, sqlx::Error> {
     let options = SqliteConnectOptions::new()
         .filename(path)
         .create_if_missing(true)
@@ -49,12 +186,10 @@ pub async fn open(path: &Path) -> Result<SqlitePool, sqlx::Error> {
         .synchronous(SqliteSynchronous::Full)
         .busy_timeout(Duration::from_secs(10))
         .foreign_keys(true);
-    let pool = SqlitePoolOptions::new()
+    SqlitePoolOptions::new()
         .max_connections(8)
         .connect_with(options)
-        .await?;
-    MIGRATIONS.run(&pool).await?;
-    Ok(pool)
+        .await
 }
 
 /// Whether the database answers a trivial query.

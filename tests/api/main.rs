@@ -6,6 +6,7 @@ mod errors;
 mod evaluations;
 mod helpers;
 mod imports;
+mod leases;
 mod predictions;
 mod primitives;
 mod process;

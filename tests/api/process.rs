@@ -10,11 +10,11 @@ use std::process::{Child, Command, Stdio};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
-struct Server {
-    child: Child,
-    addr: SocketAddr,
+pub(crate) struct Server {
+    pub(crate) child: Child,
+    pub(crate) addr: SocketAddr,
     /// Every line the server has written to stderr so far.
-    log: Arc<Mutex<Vec<String>>>,
+    pub(crate) log: Arc<Mutex<Vec<String>>>,
 }
 
 impl Server {
@@ -76,7 +76,7 @@ impl Server {
     }
 
     /// One HTTP/1.1 request over a fresh connection, checked against the contract.
-    fn call(&self, method: Method, path: &str, body: Option<Value>) -> TestResponse {
+    pub(crate) fn call(&self, method: Method, path: &str, body: Option<Value>) -> TestResponse {
         self.call_with(method, path, body, "")
     }
 
@@ -152,7 +152,7 @@ impl Server {
         response
     }
 
-    fn signal(&self, signal: &str) {
+    pub(crate) fn signal(&self, signal: &str) {
         let status = Command::new("kill")
             .args([&format!("-{signal}"), &self.child.id().to_string()])
             .status()
@@ -445,7 +445,192 @@ fn a_token_file_guards_v1() {
         "Authorization: Bearer s3cret-from-a-file\r\n",
     );
     allowed.expect(200);
+    // Readiness needs no token, and sees the workers the server started.
+    let ready = server.call(Method::GET, "/readyz", None).expect(200);
+    assert_eq!(ready["ready"], true, "{ready}");
+    assert!(ready["workers_started"].as_u64().unwrap() >= 1, "{ready}");
+    assert_eq!(ready["workers_alive"], ready["workers_started"], "{ready}");
     drop(server);
     std::fs::remove_file(&token_file).unwrap();
     remove_db(&db);
+}
+
+/// Runs `profeasm serve` on `db` until it exits by itself (it should refuse to start).
+fn refused_start(db: &Path, args: &[&str]) -> (Option<i32>, String) {
+    let output = Command::new(env!("CARGO_BIN_EXE_profeasm"))
+        .args(["serve", "--addr", "127.0.0.1:0", "--db"])
+        .arg(db)
+        .args(args)
+        .env_remove("PROFEASM_TOKEN")
+        .env_remove("PROFEASM_TOKEN_FILE")
+        .env("NO_COLOR", "1")
+        .output()
+        .expect("the binary runs");
+    (
+        output.status.code(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
+
+#[tokio::test]
+async fn a_foreign_sqlite_file_is_refused_not_migrated() {
+    let db = temp_db_path("foreign");
+    let options = sqlx::sqlite::SqliteConnectOptions::new()
+        .filename(&db)
+        .create_if_missing(true);
+    let pool = sqlx::SqlitePool::connect_with(options).await.unwrap();
+    sqlx::query("CREATE TABLE notes (body TEXT)")
+        .execute(&pool)
+        .await
+        .unwrap();
+    pool.close().await;
+    let (code, stderr) = tokio::task::spawn_blocking({
+        let db = db.clone();
+        move || refused_start(&db, &[])
+    })
+    .await
+    .unwrap();
+    assert_eq!(code, Some(3), "{stderr}");
+    assert!(stderr.contains("another program"), "{stderr}");
+    let pool =
+        sqlx::SqlitePool::connect_with(sqlx::sqlite::SqliteConnectOptions::new().filename(&db))
+            .await
+            .unwrap();
+    let tables: Vec<String> =
+        sqlx::query_scalar("SELECT name FROM sqlite_schema WHERE type = 'table' ORDER BY name")
+            .fetch_all(&pool)
+            .await
+            .unwrap();
+    assert_eq!(tables, ["notes"], "nothing of ours was added");
+    pool.close().await;
+    remove_db(&db);
+}
+
+#[tokio::test]
+async fn a_corrupt_database_is_refused_unless_the_check_is_skipped() {
+    let db = temp_db_path("corrupt");
+    let pool = profeasm::storage::open(&db).await.unwrap();
+    let app = profeasm::app::App::new(pool.clone(), profeasm::app::Config::default());
+    let robot =
+        serde_json::from_value(json!({"name": "nao", "model": "nao-h25", "sample_rate_hz": 100}))
+            .unwrap();
+    profeasm::app::robots::register(&app, robot).await.unwrap();
+    for i in 0..300 {
+        let primitive =
+            serde_json::from_value(json!({"name": format!("P{i}"), "labels": ["x".repeat(60)]}))
+                .unwrap();
+        profeasm::app::primitives::create(&app, "nao", primitive)
+            .await
+            .unwrap();
+    }
+    pool.close().await; // checkpoints the WAL into the file
+    // Zero the last page (primitives rows or an index of them): the file still opens.
+    let mut bytes = std::fs::read(&db).unwrap();
+    let pages = bytes.len() / 4096;
+    let page = pages - 1;
+    bytes[page * 4096..(page + 1) * 4096].fill(0);
+    std::fs::write(&db, &bytes).unwrap();
+
+    let (code, stderr) = tokio::task::spawn_blocking({
+        let db = db.clone();
+        move || refused_start(&db, &[])
+    })
+    .await
+    .unwrap();
+    assert_eq!(code, Some(3), "{stderr}");
+    assert!(stderr.contains("integrity check"), "{stderr}");
+    let server = tokio::task::spawn_blocking({
+        let db = db.clone();
+        move || Server::start_with(&db, &["--skip-integrity-check"])
+    })
+    .await
+    .unwrap();
+    server.call(Method::GET, "/healthz", None).expect(200);
+    drop(server);
+    remove_db(&db);
+}
+
+/// A small tmpfs, unmounted when dropped; None where this process may not mount one.
+struct Tmpfs(std::path::PathBuf);
+
+impl Tmpfs {
+    fn mount(size: &str) -> Option<Tmpfs> {
+        let dir = temp_db_path("tmpfs").with_extension("dir");
+        std::fs::create_dir_all(&dir).unwrap();
+        let mounted = Command::new("mount")
+            .args(["-t", "tmpfs", "-o", &format!("size={size}"), "tmpfs"])
+            .arg(&dir)
+            .stderr(Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success());
+        if mounted {
+            Some(Tmpfs(dir))
+        } else {
+            let _ = std::fs::remove_dir(&dir);
+            None
+        }
+    }
+}
+
+impl Drop for Tmpfs {
+    fn drop(&mut self) {
+        let _ = Command::new("umount").arg(&self.0).status();
+        let _ = std::fs::remove_dir(&self.0);
+    }
+}
+
+#[test]
+fn a_full_disk_is_507_stores_nothing_and_recovers_once_space_is_freed() {
+    let Some(disk) = Tmpfs::mount("8m") else {
+        eprintln!("skipped: cannot mount a tmpfs here (it needs root on Linux)");
+        return;
+    };
+    let db = disk.0.join("profeasm.db");
+    let server = Server::start_with(&db, &["--simulation-workers", "0"]);
+    server
+        .call(
+            Method::POST,
+            "/v1/robots",
+            Some(json!({"name": "nao", "model": "nao-h25", "sample_rate_hz": 100})),
+        )
+        .expect(201);
+    server
+        .call(
+            Method::POST,
+            "/v1/robots/nao/primitives",
+            Some(json!({"name": "A"})),
+        )
+        .expect(201);
+    // Fill what is left of the disk.
+    let filler = disk.0.join("filler");
+    let mut file = std::fs::File::create(&filler).unwrap();
+    let chunk = vec![7u8; 64 * 1024];
+    while file.write_all(&chunk).is_ok() {}
+    drop(file);
+
+    let samples: Vec<f64> = (0..20_000).map(|i| f64::from(i) * 1e-5).collect();
+    let recording =
+        json!({"kind": "single", "primitive": "A", "angle_x": samples, "angle_y": samples});
+    let full = server.call(
+        Method::POST,
+        "/v1/robots/nao/recordings",
+        Some(recording.clone()),
+    );
+    let problem = full.problem(507);
+    assert_eq!(problem["type"], "urn:profeasm:problem:insufficient-storage");
+    assert!(
+        problem["detail"].as_str().unwrap().contains("Free space"),
+        "{problem}"
+    );
+    // Reads still work, and nothing of the refused upload was stored.
+    let listed = server
+        .call(Method::GET, "/v1/robots/nao/recordings", None)
+        .expect(200);
+    assert_eq!(listed["items"], json!([]));
+
+    std::fs::remove_file(&filler).unwrap();
+    server
+        .call(Method::POST, "/v1/robots/nao/recordings", Some(recording))
+        .expect(201);
+    drop(server);
 }

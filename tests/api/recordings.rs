@@ -480,7 +480,7 @@ fn awkward_doubles(n: usize) -> Vec<f64> {
     let mut state = 0x9E37_79B9_7F4A_7C15u64;
     let mut values = vec![
         5e-324,
-        2.225_073_858_507_200_9e-308,
+        f64::from_bits(0x000F_FFFF_FFFF_FFFF), // the largest subnormal
         -0.0,
         f64::MAX,
         0.1 + 0.2,
@@ -554,4 +554,71 @@ async fn samples_are_stored_bit_for_bit_as_the_decimals_sent() {
         assert_eq!(bits(&stored["angle_x"]), expected, "CSV, {form}");
         assert_eq!(bits(&stored["angle_y"]), expected, "CSV, {form}");
     }
+}
+
+#[tokio::test]
+async fn iterations_per_key_are_capped_for_uploads_and_simulations() {
+    let app = TestApp::with_config(profeasm::http::ServiceConfig {
+        app: profeasm::app::Config {
+            max_iterations_per_key: 2,
+            ..profeasm::app::Config::default()
+        },
+        ..profeasm::http::ServiceConfig::default()
+    })
+    .await;
+    library(&app).await;
+    let key = json!({"kind": "single", "primitive": "A"});
+    for _ in 0..2 {
+        app.record("nao", key.clone(), &[0.0, 0.1], &[0.0, 0.1])
+            .await;
+    }
+    let mut third = key.clone();
+    third["angle_x"] = json!([0.0]);
+    third["angle_y"] = json!([0.0]);
+    let problem = app
+        .post("/v1/robots/nao/recordings", third)
+        .await
+        .problem(422);
+    let detail = problem["detail"].as_str().unwrap();
+    assert!(
+        detail.contains("single A") && detail.contains("--max-iterations-per-key"),
+        "{detail}"
+    );
+    // Other keys still take uploads.
+    app.record(
+        "nao",
+        json!({"kind": "single", "primitive": "B"}),
+        &[0.0],
+        &[0.0],
+    )
+    .await;
+    let fill = app
+        .post(
+            "/v1/robots/nao/simulations",
+            json!({"fill": "missing", "iterations": 3}),
+        )
+        .await
+        .problem(422);
+    assert_eq!(fill["errors"][0]["pointer"], "/iterations", "{fill}");
+    app.post(
+        "/v1/robots/nao/primitives",
+        json!({"name": "K", "keyframes": [{"duration_s": 1.0, "joints": {"HeadYaw": 0.1}}]}),
+    )
+    .await
+    .expect(201);
+    let job = json!({"kind": "single", "primitive": "K", "iterations": 2});
+    app.post("/v1/robots/nao/simulations", job.clone())
+        .await
+        .expect(202);
+    // Two queued already: one more would pass the cap.
+    let mut one_more = job;
+    one_more["iterations"] = json!(1);
+    let problem = app
+        .post("/v1/robots/nao/simulations", one_more)
+        .await
+        .problem(422);
+    assert!(
+        problem["detail"].as_str().unwrap().contains("single K"),
+        "{problem}"
+    );
 }

@@ -143,3 +143,19 @@ async fn a_callers_request_id_comes_back_and_ours_are_distinct() {
         "{ours:?}"
     );
 }
+
+#[tokio::test]
+async fn readyz_reports_each_check() {
+    let app = TestApp::new().await;
+    let ready = app.get("/readyz").await.expect(200);
+    assert_eq!(
+        ready,
+        json!({
+            "ready": true,
+            "database_writable": true,
+            "migrations_current": true,
+            "workers_alive": 0,
+            "workers_started": 0
+        })
+    );
+}

@@ -20,6 +20,18 @@ pub async fn healthz(State(app): State<App>) -> ApiResult<Json<serde_json::Value
     Ok(Json(serde_json::json!({ "status": "ok" })))
 }
 
+/// 200 when the service can do its work, 503 with what failed otherwise (for load balancers
+/// and orchestrators; `/healthz` only says the process and its database answer).
+pub async fn readyz(State(app): State<App>) -> ApiResult<impl IntoResponse> {
+    let readiness = app.readiness().await?;
+    let status = if readiness.ready {
+        StatusCode::OK
+    } else {
+        StatusCode::SERVICE_UNAVAILABLE
+    };
+    Ok((status, Json(readiness)))
+}
+
 /// `openapi.yaml`.
 pub async fn openapi() -> impl IntoResponse {
     ([(header::CONTENT_TYPE, "application/yaml")], OPENAPI_YAML)

@@ -71,6 +71,7 @@ impl ApiError {
             Self::App(E::Conflict(_)) => StatusCode::CONFLICT,
             Self::App(E::Invalid(_) | E::MissingRecordings(_)) => StatusCode::UNPROCESSABLE_ENTITY,
             Self::App(E::Internal(_)) => StatusCode::INTERNAL_SERVER_ERROR,
+            Self::App(E::InsufficientStorage) => StatusCode::INSUFFICIENT_STORAGE,
             Self::Unauthorized => StatusCode::UNAUTHORIZED,
             Self::MethodNotAllowed { .. } => StatusCode::METHOD_NOT_ALLOWED,
         }
