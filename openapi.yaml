@@ -157,6 +157,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /readyz:
     get:
       tags: [meta]
@@ -181,11 +183,16 @@ paths:
         '500':
           $ref: '#/components/responses/InternalServerError'
         '503':
-          description: Something the service needs is not there; the body says what.
+          description: |
+            Something the service needs is not there (the body says what), or the check
+            itself took longer than the request timeout (a problem document then).
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/Readiness'
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /openapi.yaml:
     get:
       tags: [meta]
@@ -225,6 +232,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots:
     post:
       tags: [robots]
@@ -257,6 +266,8 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/NewRobot'
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
       responses:
         '201':
           description: The robot was created.
@@ -287,6 +298,8 @@ paths:
           $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
     get:
       tags: [robots]
       summary: List robots
@@ -315,6 +328,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -345,6 +360,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
     delete:
       tags: [robots]
       summary: Delete a robot and everything recorded for it
@@ -373,6 +390,8 @@ paths:
           $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/primitives:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -429,6 +448,7 @@ paths:
         named they must have the same angle. On `other` robots, joint names must follow the
         name rule and angles must be finite. All violations are reported together.
       parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
         - name: name
           in: query
           required: false
@@ -502,6 +522,8 @@ paths:
           $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
     get:
       tags: [primitives]
       summary: List a robot's primitives
@@ -532,6 +554,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/primitives/{primitive}:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -563,6 +587,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
     delete:
       tags: [primitives]
       summary: Delete a primitive and its recordings
@@ -592,6 +618,8 @@ paths:
           $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/primitives/{primitive}.motion:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -638,6 +666,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/recordings:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -683,6 +713,7 @@ paths:
         deserialize (a missing or unknown `kind`, an invalid name, an unknown parameter)
         gets 422 like a JSON body would.
       parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
         - name: kind
           in: query
           required: false
@@ -751,6 +782,8 @@ paths:
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
+        '409':
+          $ref: '#/components/responses/IdempotencyInProgress'
         '422':
           $ref: '#/components/responses/UnprocessableEntity'
         '414':
@@ -761,6 +794,8 @@ paths:
           $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
     get:
       tags: [recordings]
       summary: List a robot's recordings
@@ -819,6 +854,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/recordings/{id}:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -850,6 +887,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
     delete:
       tags: [recordings]
       summary: Delete a recording
@@ -877,6 +916,8 @@ paths:
           $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/coverage:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -912,6 +953,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/predictions:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -989,6 +1032,8 @@ paths:
                   sequences: [[wave, bow]]
                   missing: simulate
                   iterations: 5
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
       responses:
         '200':
           description: One result per sequence, in request order, and the parameters used.
@@ -1014,6 +1059,8 @@ paths:
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
+        '409':
+          $ref: '#/components/responses/IdempotencyInProgress'
         '422':
           $ref: '#/components/responses/UnprocessableEntity'
         '414':
@@ -1024,6 +1071,8 @@ paths:
           $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/simulations:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -1090,6 +1139,8 @@ paths:
                   kind: sequence
                   sequence: [wave, bow, clap]
                   iterations: 3
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
       responses:
         '202':
           description: |
@@ -1109,6 +1160,8 @@ paths:
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
+        '409':
+          $ref: '#/components/responses/IdempotencyInProgress'
         '422':
           $ref: '#/components/responses/UnprocessableEntity'
         '414':
@@ -1119,6 +1172,8 @@ paths:
           $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/jobs:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -1152,6 +1207,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/jobs/{id}:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -1185,6 +1242,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
     delete:
       tags: [jobs]
       summary: Cancel a simulation job
@@ -1221,6 +1280,8 @@ paths:
           $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/trials:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -1247,6 +1308,8 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/NewTrial'
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
       responses:
         '201':
           description: The trial was stored.
@@ -1267,6 +1330,8 @@ paths:
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
+        '409':
+          $ref: '#/components/responses/IdempotencyInProgress'
         '422':
           $ref: '#/components/responses/UnprocessableEntity'
         '414':
@@ -1277,6 +1342,8 @@ paths:
           $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
     get:
       tags: [trials]
       summary: List a robot's trials
@@ -1307,6 +1374,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/trials/{id}:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -1338,6 +1407,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/evaluations:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -1397,6 +1468,8 @@ paths:
                   params: {axis: both}
                   source: simulated
                   target_recall: 0.9
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
       responses:
         '201':
           description: The evaluation was run and stored.
@@ -1417,6 +1490,8 @@ paths:
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
+        '409':
+          $ref: '#/components/responses/IdempotencyInProgress'
         '422':
           $ref: '#/components/responses/UnprocessableEntity'
         '414':
@@ -1427,6 +1502,8 @@ paths:
           $ref: '#/components/responses/InsufficientStorage'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
     get:
       tags: [evaluations]
       summary: List a robot's evaluations
@@ -1457,6 +1534,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/evaluations/{id}:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -1488,6 +1567,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/evaluations/{id}/plot.svg:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -1522,6 +1603,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/predictions/plot.svg:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -1575,6 +1658,8 @@ paths:
           $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
         '500':
           $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
 components:
   securitySchemes:
     bearer:
@@ -1595,6 +1680,25 @@ components:
         type: string
         const: Bearer
   parameters:
+    IdempotencyKey:
+      name: Idempotency-Key
+      in: header
+      required: false
+      description: |
+        Makes a retry of this POST safe. The first answer (status, `Content-Type`,
+        `Location` and body) is stored for 24 hours (`--idempotency-hours`) and replayed,
+        with the header `Idempotency-Replayed: true`, for a request with the same key and the
+        same method, path, query, content type and body; nothing runs again. The same key with
+        a different request is 422 `urn:profeasm:problem:idempotency-key-reused`; while the
+        first request with the key is still being handled, another one is 409 (retry later).
+        A 5xx answer is not stored, so a retry runs again. Keys are global (not scoped per
+        token): use unique ones, such as UUIDs. A key must be 1–255 visible ASCII characters,
+        else 400. Without the header a POST runs every time it is sent.
+      schema:
+        type: string
+        minLength: 1
+        maxLength: 255
+        pattern: '^[!-~]+$'
     Robot:
       name: robot
       in: path
@@ -1661,6 +1765,19 @@ components:
       schema:
         type: string
   responses:
+    IdempotencyInProgress:
+      description: |
+        A request with the same `Idempotency-Key` is still being handled; retry once it has
+        answered (the retry then gets its answer replayed).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: urn:profeasm:problem:conflict
+            title: Conflict
+            status: 409
+            detail: a request with this Idempotency-Key is still being handled; retry
     BadRequest:
       description: |
         The request is malformed. Examples are malformed JSON, an invalid query
@@ -1701,7 +1818,9 @@ components:
             status: 404
             detail: there is no robot named "nao-7"
     Conflict:
-      description: The name is taken already (by a robot, or by a primitive of the same robot).
+      description: |
+        The name is taken already (by a robot, or by a primitive of the same robot), or, on a
+        POST, a request with the same `Idempotency-Key` is still being handled (retry later).
       content:
         application/problem+json:
           schema:
@@ -1756,6 +1875,9 @@ components:
         * `urn:profeasm:problem:unprocessable-entity`, when the JSON body does not
           deserialize (an unknown or missing field, a wrong type, an invalid name or enum
           value). It has no extension member.
+        * `urn:profeasm:problem:idempotency-key-reused` (POST only), when the request's
+          `Idempotency-Key` was used for a different request (method, path, query, content
+          type or body).
       content:
         application/problem+json:
           schema:
@@ -1819,6 +1941,20 @@ components:
             title: Insufficient Storage
             status: 507
             detail: the server's disk is full, so nothing was stored; reads still work. Free space on the database's volume (or delete recordings, trials or robots), then retry
+    ServiceUnavailable:
+      description: |
+        The request took longer than the server allows (`--request-timeout-seconds`, 60 by
+        default). Nothing is half-written: an open transaction rolls back, but a write that
+        had committed stays, so retry a POST with an `Idempotency-Key`.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: urn:profeasm:problem:service-unavailable
+            title: Service Unavailable
+            status: 503
+            detail: the request took longer than the 60 s this server allows (--request-timeout-seconds); retry it, or split the work
     InternalServerError:
       description: The server failed. The cause is in its log, not in the answer.
       content:

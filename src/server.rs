@@ -143,9 +143,23 @@ pub struct ServeArgs {
     /// it); after a crash its jobs resume in another process once their lease expires.
     #[arg(long, env = "PROFEASM_LEASE_SECONDS", default_value_t = crate::worker::Lease::DEFAULT_SECONDS, value_parser = clap::value_parser!(u64).range(1..))]
     pub lease_seconds: u64,
+    /// A request head must arrive within this many seconds: on a new connection, and between
+    /// requests on a kept-alive one (the idle timeout).
+    #[arg(long, env = "PROFEASM_HEADER_TIMEOUT_SECONDS", default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..))]
+    pub header_timeout_seconds: u64,
+    /// How long a handler may take before the request is answered 503 (its writes roll back).
+    #[arg(long, env = "PROFEASM_REQUEST_TIMEOUT_SECONDS", default_value_t = 60, value_parser = clap::value_parser!(u64).range(1..))]
+    pub request_timeout_seconds: u64,
+    /// Connections served at once; more clients wait to be accepted. Keep it under the
+    /// process's open-file limit (`ulimit -n`) with room for the database's files.
+    #[arg(long, env = "PROFEASM_MAX_CONNECTIONS", default_value_t = 1000)]
+    pub max_connections: usize,
     /// After SIGINT/SIGTERM, how long in-flight requests may take before the service stops anyway.
     #[arg(long, env = "PROFEASM_DRAIN_SECONDS", default_value_t = 30)]
     pub drain_seconds: u64,
+    /// How long the answer to a POST with an `Idempotency-Key` is kept for replay.
+    #[arg(long, env = "PROFEASM_IDEMPOTENCY_HOURS", default_value_t = 24, value_parser = clap::value_parser!(u64).range(1..=8760))]
+    pub idempotency_hours: u64,
     /// The most iterations one recording key may have, uploaded or simulated (beyond: 422
     /// naming the key).
     #[arg(long, env = "PROFEASM_MAX_ITERATIONS_PER_KEY", default_value_t = app::DEFAULT_MAX_ITERATIONS_PER_KEY, value_parser = clap::value_parser!(i64).range(1..))]
@@ -211,8 +225,10 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
     let config = ServiceConfig {
         token,
         max_body_bytes: args.max_body_bytes,
+        request_timeout: std::time::Duration::from_secs(args.request_timeout_seconds),
         app: app::Config {
             max_iterations_per_key: args.max_iterations_per_key,
+            idempotency_retention: std::time::Duration::from_secs(args.idempotency_hours * 3600),
             job_lease: crate::worker::Lease::of(std::time::Duration::from_secs(args.lease_seconds)),
             ..app::Config::default()
         },
@@ -225,19 +241,12 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
     let app = http::router(state);
     let listener = TcpListener::bind(args.addr).await?;
     tracing::info!(addr = %listener.local_addr()?, db = %args.db.display(), "listening");
-    let (stopping, mut stop_requested) = tokio::sync::watch::channel(false);
-    let server = axum::serve(listener, app).with_graceful_shutdown(async move {
-        shutdown_signal().await;
-        let _ = stopping.send(true);
-    });
-    let drain = std::time::Duration::from_secs(args.drain_seconds);
-    tokio::select! {
-        served = server => served?,
-        _ = async {
-            let _ = stop_requested.wait_for(|&stop| stop).await;
-            tokio::time::sleep(drain).await;
-        } => tracing::warn!(seconds = args.drain_seconds, "in-flight requests did not finish in time; stopping anyway"),
-    }
+    let limits = ConnectionLimits {
+        header_timeout: std::time::Duration::from_secs(args.header_timeout_seconds),
+        max_connections: args.max_connections,
+        drain: std::time::Duration::from_secs(args.drain_seconds),
+    };
+    serve_connections(listener, app, limits, shutdown_signal()).await;
     // Running simulations stop at their next check and go back to the queue.
     workers.shut_down();
     for task in worker_tasks {
@@ -246,6 +255,70 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
     db.close().await;
     tracing::info!("stopped");
     Ok(())
+}
+
+/// How the accept loop treats connections.
+struct ConnectionLimits {
+    /// A request head must arrive within this, on a new connection and between requests on a
+    /// kept-alive one (so it is also the idle timeout).
+    header_timeout: std::time::Duration,
+    /// Connections served at once; further clients wait in the listen backlog, holding no
+    /// file descriptor of ours.
+    max_connections: usize,
+    /// After the stop signal, how long in-flight requests may take.
+    drain: std::time::Duration,
+}
+
+/// Serves HTTP/1.1 connections until `stop`, then closes idle connections at once and lets
+/// in-flight requests finish for at most `limits.drain`.
+async fn serve_connections(
+    listener: TcpListener,
+    app: axum::Router,
+    limits: ConnectionLimits,
+    stop: impl Future<Output = ()>,
+) {
+    let slots = std::sync::Arc::new(tokio::sync::Semaphore::new(limits.max_connections.max(1)));
+    let graceful = hyper_util::server::graceful::GracefulShutdown::new();
+    let mut http = hyper::server::conn::http1::Builder::new();
+    http.timer(hyper_util::rt::TokioTimer::new())
+        .header_read_timeout(limits.header_timeout);
+    tokio::pin!(stop);
+    loop {
+        // A slot first: at the cap, the next connection is not even accepted.
+        let slot = tokio::select! {
+            slot = slots.clone().acquire_owned() => slot.expect("the semaphore is never closed"),
+            () = &mut stop => break,
+        };
+        let stream = tokio::select! {
+            accepted = listener.accept() => match accepted {
+                Ok((stream, _)) => stream,
+                Err(error) => {
+                    // EMFILE and the like: wait a little rather than spin.
+                    tracing::warn!(%error, "could not accept a connection");
+                    tokio::time::sleep(std::time::Duration::from_millis(100)).await;
+                    continue;
+                }
+            },
+            () = &mut stop => break,
+        };
+        let service = hyper_util::service::TowerToHyperService::new(app.clone());
+        let connection =
+            graceful.watch(http.serve_connection(hyper_util::rt::TokioIo::new(stream), service));
+        tokio::spawn(async move {
+            let _slot = slot;
+            if let Err(error) = connection.await {
+                tracing::debug!(%error, "connection ended");
+            }
+        });
+    }
+    drop(listener);
+    tokio::select! {
+        () = graceful.shutdown() => {}
+        () = tokio::time::sleep(limits.drain) => tracing::warn!(
+            seconds = limits.drain.as_secs(),
+            "in-flight requests did not finish in time; stopping anyway"
+        ),
+    }
 }
 
 async fn shutdown_signal() {

@@ -9,6 +9,7 @@ pub mod error;
 pub mod evaluations;
 pub mod experiment;
 pub mod figures;
+pub mod idempotency;
 pub mod jobs;
 pub mod predictions;
 pub mod primitives;
@@ -43,7 +44,14 @@ pub struct Config {
     /// The most iterations one recording key may have: Process (Algorithm 2) reads every
     /// iteration of a key into memory, so this bounds what one key costs a prediction.
     pub max_iterations_per_key: i64,
+    /// How long the first answer to a request with an `Idempotency-Key` is kept and
+    /// replayed for retries with the same key (`--idempotency-hours`).
+    pub idempotency_retention: std::time::Duration,
 }
+
+/// [`Config::idempotency_retention`] by default: 24 hours.
+pub const DEFAULT_IDEMPOTENCY_RETENTION: std::time::Duration =
+    std::time::Duration::from_secs(24 * 60 * 60);
 
 /// [`Config::max_iterations_per_key`] by default: ten times the paper's m.
 pub const DEFAULT_MAX_ITERATIONS_PER_KEY: i64 = 100;
@@ -55,6 +63,7 @@ impl Default for Config {
             simulation: profeasm_sim::Settings::default(),
             job_lease: crate::worker::Lease::default(),
             max_iterations_per_key: DEFAULT_MAX_ITERATIONS_PER_KEY,
+            idempotency_retention: DEFAULT_IDEMPOTENCY_RETENTION,
         }
     }
 }
@@ -72,6 +81,7 @@ pub struct App {
     workers: Workers,
     cpu: Arc<Semaphore>,
     max_iterations_per_key: i64,
+    idempotency_retention: std::time::Duration,
 }
 
 impl App {
@@ -82,6 +92,7 @@ impl App {
             cpu: Arc::new(Semaphore::new(config.cpu_workers.max(1))),
             workers: Workers::new(db.clone(), config.simulation, config.job_lease),
             max_iterations_per_key: config.max_iterations_per_key,
+            idempotency_retention: config.idempotency_retention,
             db,
         }
     }

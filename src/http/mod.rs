@@ -28,9 +28,14 @@ pub struct ServiceConfig {
     pub token: Option<String>,
     /// Larger request bodies are refused with 413.
     pub max_body_bytes: usize,
+    /// A handler that takes longer is answered 503; its open transaction rolls back.
+    pub request_timeout: std::time::Duration,
     /// The use cases' own settings.
     pub app: app::Config,
 }
+
+/// How long a handler may take by default.
+pub const DEFAULT_REQUEST_TIMEOUT: std::time::Duration = std::time::Duration::from_secs(60);
 
 /// The largest request body by default: 16 MiB.
 pub const DEFAULT_MAX_BODY_BYTES: usize = 16 * 1024 * 1024;
@@ -40,6 +45,7 @@ impl Default for ServiceConfig {
         ServiceConfig {
             token: None,
             max_body_bytes: DEFAULT_MAX_BODY_BYTES,
+            request_timeout: DEFAULT_REQUEST_TIMEOUT,
             app: app::Config::default(),
         }
     }
@@ -164,6 +170,10 @@ pub fn router(state: AppState) -> Router {
     let api = api_routes()
         .router
         .route_layer(axum::middleware::from_fn_with_state(
+            helpers::idempotency::Idempotency::new(state.app.clone(), state.config.max_body_bytes),
+            helpers::idempotency::replay,
+        ))
+        .route_layer(axum::middleware::from_fn_with_state(
             state.config.clone(),
             auth::require_token,
         ));
@@ -172,6 +182,10 @@ pub fn router(state: AppState) -> Router {
         .merge(api)
         .fallback(meta::not_found)
         .method_not_allowed_fallback(meta::method_not_allowed)
+        .layer(axum::middleware::from_fn_with_state(
+            state.config.request_timeout,
+            limits::time_out,
+        ))
         .layer(DefaultBodyLimit::max(state.config.max_body_bytes))
         .layer(CatchPanicLayer::custom(meta::panic_response))
         .layer(axum::middleware::from_fn(limits::check_head))

@@ -18,6 +18,7 @@
 #![warn(missing_docs)]
 
 pub mod evaluations;
+pub mod idempotency;
 pub mod jobs;
 pub mod primitives;
 pub mod recordings;

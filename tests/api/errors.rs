@@ -234,3 +234,45 @@ async fn oversized_request_heads_are_414_and_431_as_problems() {
         .await
         .problem(400);
 }
+
+#[tokio::test]
+async fn a_request_past_its_time_is_503_as_a_problem() {
+    let db = crate::helpers::temp_db_path("timeout");
+    let setup = TestApp::open(&db, ServiceConfig::default()).await;
+    setup.create_robot("nao").await;
+    for name in ["A", "B"] {
+        setup.create_primitive("nao", name, &[]).await;
+    }
+    let long: Vec<f64> = (0..100_000).map(|i| f64::from(i) * 1e-6).collect();
+    for key in [
+        json!({"kind": "single", "primitive": "A"}),
+        json!({"kind": "interpolation", "from": "A", "to": "B"}),
+        json!({"kind": "start_single", "primitive": "B"}),
+    ] {
+        setup.record("nao", key, &long, &long).await;
+    }
+    let path = setup.keep_database();
+    // The same database behind a 1 ms limit: loading 300,000 samples alone takes longer.
+    let impatient = TestApp::open(
+        &path,
+        ServiceConfig {
+            request_timeout: std::time::Duration::from_millis(1),
+            ..ServiceConfig::default()
+        },
+    )
+    .await;
+    let batch = vec![json!(["A", "B"]); 200];
+    let problem = impatient
+        .post("/v1/robots/nao/predictions", json!({"sequences": batch}))
+        .await
+        .problem(503);
+    assert_eq!(problem["type"], "urn:profeasm:problem:service-unavailable");
+    assert!(
+        problem["detail"]
+            .as_str()
+            .unwrap()
+            .contains("--request-timeout-seconds"),
+        "{problem}"
+    );
+    crate::helpers::remove_db(&path);
+}

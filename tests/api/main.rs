@@ -5,6 +5,7 @@ mod contract;
 mod errors;
 mod evaluations;
 mod helpers;
+mod idempotency;
 mod imports;
 mod leases;
 mod predictions;

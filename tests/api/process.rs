@@ -634,3 +634,58 @@ fn a_full_disk_is_507_stores_nothing_and_recovers_once_space_is_freed() {
         .expect(201);
     drop(server);
 }
+
+#[test]
+fn silent_sockets_cannot_lock_clients_out() {
+    let db = temp_db_path("silent");
+    let server = Server::start_with(
+        &db,
+        &["--max-connections", "4", "--header-timeout-seconds", "1"],
+    );
+    // More silent connections than the server serves at once: each sends nothing.
+    let silent: Vec<TcpStream> = (0..8)
+        .map(|_| TcpStream::connect(server.addr).unwrap())
+        .collect();
+    let started = std::time::Instant::now();
+    server.call(Method::GET, "/healthz", None).expect(200);
+    let waited = started.elapsed();
+    // Four silent ones hold the four slots and four more wait ahead of the client in the
+    // backlog: each four are dropped by the 1 s header timeout, then the client is served.
+    assert!(
+        waited >= Duration::from_millis(1500),
+        "served after {waited:?}: the connection cap did not hold"
+    );
+    assert!(
+        waited < Duration::from_secs(5),
+        "a client waited {waited:?}"
+    );
+    drop(silent);
+    drop(server);
+    remove_db(&db);
+}
+
+#[test]
+fn sigterm_is_not_held_by_idle_connections() {
+    let db = temp_db_path("idle");
+    let mut server = Server::start(&db);
+    server.call(Method::GET, "/healthz", None).expect(200);
+    // An idle connection that never sends a request, well inside the 10 s header timeout.
+    let _idle = TcpStream::connect(server.addr).unwrap();
+    std::thread::sleep(Duration::from_millis(100));
+    let started = std::time::Instant::now();
+    server.signal("TERM");
+    let status = loop {
+        if let Some(status) = server.child.try_wait().unwrap() {
+            break status;
+        }
+        assert!(
+            started.elapsed() < Duration::from_secs(5),
+            "the server still runs {:?} after SIGTERM",
+            started.elapsed()
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert!(status.success(), "{status}");
+    drop(server);
+    remove_db(&db);
+}

@@ -1,9 +1,9 @@
-//! Limits on a request's head, answered as problem+json. hyper refuses heads past its own
+//! Limits on a request's head and time, answered as problem+json. hyper refuses heads past its own
 //! buffer with bare 414 and 431 answers; these lower limits come first, so a client that
 //! overdoes it learns why in the API's format.
 
 use super::error::ApiError;
-use axum::extract::Request;
+use axum::extract::{Request, State};
 use axum::http::StatusCode;
 use axum::middleware::Next;
 use axum::response::Response;
@@ -44,4 +44,24 @@ pub async fn check_head(request: Request, next: Next) -> Result<Response, ApiErr
         });
     }
     Ok(next.run(request).await)
+}
+
+/// Answers 503 when the handler takes longer than `timeout`. Dropping the handler drops its
+/// open transaction, which rolls back, so nothing is half-written; a write it had committed,
+/// or one statement already handed to SQLite, stays, so clients retry with an
+/// `Idempotency-Key`.
+pub async fn time_out(
+    State(timeout): State<std::time::Duration>,
+    request: Request,
+    next: Next,
+) -> Result<Response, ApiError> {
+    tokio::time::timeout(timeout, next.run(request))
+        .await
+        .map_err(|_| ApiError::Client {
+            status: StatusCode::SERVICE_UNAVAILABLE,
+            detail: format!(
+                "the request took longer than the {} s this server allows (--request-timeout-seconds); retry it, or split the work",
+                timeout.as_secs_f64()
+            ),
+        })
 }
