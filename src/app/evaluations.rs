@@ -197,7 +197,8 @@ pub async fn evaluate(
     drop(conn);
     let slot = app.cpu_slot().await?;
     let mut conn = app.db.acquire().await?;
-    let iterations = load_complete(&mut conn, robot.id, &primitives, &sequences).await?;
+    let iterations =
+        load_complete(&mut conn, robot.id, &primitives, &sequences, params.axis).await?;
     drop(conn);
     let actual: Vec<bool> = runs
         .values()

@@ -38,7 +38,7 @@ pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<
     drop(conn);
     let slot = app.cpu_slot().await?;
     let mut conn = app.db.acquire().await?;
-    let iterations = load_complete(&mut conn, robot.id, &primitives, &sequences).await?;
+    let iterations = load_complete(&mut conn, robot.id, &primitives, &sequences, Axis::Y).await?;
     // `samples` is set exactly when a trial kept its angles: only that trial's are read.
     let latest_with_angles = storage::trials::all(&mut conn, robot.id)
         .await?

@@ -269,7 +269,7 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
     let slot = app.cpu_slot().await?;
     let mut conn = app.db.acquire().await?;
     let (iterations, missing) =
-        load_iterations(&mut conn, robot.id, &primitives, &sequences).await?;
+        load_iterations(&mut conn, robot.id, &primitives, &sequences, params.axis).await?;
     drop(conn);
     if !missing.is_empty() {
         return match request.missing {

@@ -4,7 +4,7 @@
 use super::error::{Error, FieldError, Result};
 use crate::storage::{self, primitives::Primitive};
 use profeasm_core::batch::{Iterations, needed_keys};
-use profeasm_core::domain::{Name, RecordingKey};
+use profeasm_core::domain::{Axis, Name, RecordingKey};
 use sqlx::SqliteConnection;
 use std::collections::{BTreeSet, HashMap};
 
@@ -90,12 +90,14 @@ pub fn missing_recordings(missing: &[RecordingKey<usize>], primitives: &[Primiti
 }
 
 /// Every iteration of every recording the sequences need (primitives by index into
-/// `primitives`), and the needed keys that have none.
+/// `primitives`), on the axes `axis` watches (the other axis is left empty), and the needed
+/// keys that have none.
 pub async fn load_iterations(
     conn: &mut SqliteConnection,
     robot_id: i64,
     primitives: &[Primitive],
     sequences: &[Vec<usize>],
+    axis: Axis,
 ) -> Result<(Iterations, Vec<RecordingKey<usize>>)> {
     let needed: BTreeSet<RecordingKey<usize>> =
         sequences.iter().flat_map(|s| needed_keys(s)).collect();
@@ -109,7 +111,9 @@ pub async fn load_iterations(
         .map(|key| key.map(|&i| primitives[i].id))
         .collect();
     let mut iterations = Iterations::default();
-    for recorded in storage::recordings::samples_of(conn, robot_id, &needed_ids).await? {
+    for recorded in
+        storage::recordings::samples_of(conn, robot_id, &needed_ids, axis.into()).await?
+    {
         iterations.push(
             recorded.key.map(|id| index_of_id[id]),
             recorded.angle_x,
@@ -130,8 +134,10 @@ pub async fn load_complete(
     robot_id: i64,
     primitives: &[Primitive],
     sequences: &[Vec<usize>],
+    axis: Axis,
 ) -> Result<Iterations> {
-    let (iterations, missing) = load_iterations(conn, robot_id, primitives, sequences).await?;
+    let (iterations, missing) =
+        load_iterations(conn, robot_id, primitives, sequences, axis).await?;
     if missing.is_empty() {
         Ok(iterations)
     } else {

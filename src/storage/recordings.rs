@@ -6,7 +6,8 @@
 //! filtering keys by primitive name is the point of those queries.
 
 use super::{AngleBlobs, Page, encode_samples};
-use profeasm_core::domain::{Name, RecordingKey, RecordingKind, Source};
+use futures_util::TryStreamExt;
+use profeasm_core::domain::{Axis, Name, RecordingKey, RecordingKind, Source};
 use sqlx::SqliteConnection;
 use sqlx::types::Json;
 
@@ -332,10 +333,14 @@ pub async fn counts(
 /// The samples of every recording of the given keys, iterations of a key in iteration order.
 /// The keys travel as one JSON parameter and the join walks the key index, so only the rows
 /// asked for are read, however large the robot's library is.
+///
+/// Only the axes asked for are read (the other comes back empty), and rows are decoded one at a
+/// time, so a large batch holds its samples once, not its raw rows as well.
 pub async fn samples_of(
     conn: &mut SqliteConnection,
     robot_id: i64,
     keys: &[RecordingKey<i64>],
+    axes: Axes,
 ) -> Result<Vec<KeyedSamples>, sqlx::Error> {
     // Each key as [kind, primitive_id, from_id, to_id], a missing id as 0 (as the index has it).
     let wanted: Vec<(&str, i64, i64, i64)> = keys
@@ -350,10 +355,11 @@ pub async fn samples_of(
             )
         })
         .collect();
-    let rows: Vec<KeyedRow> = sqlx::query_as(concat!(
+    let mut rows = sqlx::query_as::<_, KeyedRow>(concat!(
         "SELECT ",
         key_by_id!(),
-        ", r.angle_x, r.angle_y
+        ", CASE WHEN ?3 THEN r.angle_x ELSE X'' END AS angle_x,
+           CASE WHEN ?4 THEN r.angle_y ELSE X'' END AS angle_y
          FROM json_each(?2) k
          JOIN recordings r
            ON r.robot_id = ?1
@@ -365,7 +371,30 @@ pub async fn samples_of(
     ))
     .bind(robot_id)
     .bind(Json(wanted))
-    .fetch_all(conn)
-    .await?;
-    rows.into_iter().map(KeyedSamples::try_from).collect()
+    .bind(axes.x)
+    .bind(axes.y)
+    .fetch(conn);
+    let mut samples = Vec::new();
+    while let Some(row) = rows.try_next().await? {
+        samples.push(KeyedSamples::try_from(row)?);
+    }
+    Ok(samples)
+}
+
+/// Which body angles [`samples_of`] reads.
+#[derive(Debug, Clone, Copy)]
+pub struct Axes {
+    /// AngleX.
+    pub x: bool,
+    /// AngleY.
+    pub y: bool,
+}
+
+impl From<Axis> for Axes {
+    fn from(axis: Axis) -> Self {
+        Axes {
+            x: matches!(axis, Axis::X | Axis::Both),
+            y: matches!(axis, Axis::Y | Axis::Both),
+        }
+    }
 }

@@ -61,15 +61,20 @@ impl Iterations {
     }
 
     /// An upper bound of the length of the sequence's stitched trajectory (the longest
-    /// iteration of every key it needs): what predicting it costs, per axis.
+    /// iteration of every key it needs): what predicting it costs, per axis. Iterations pushed
+    /// with one axis empty (a batch that watches only the other) count by the other.
     pub fn stitched_length_bound(&self, sequence: &[usize]) -> u64 {
         needed_keys(sequence)
             .enumerate()
             .map(|(i, key)| {
-                let longest = self
-                    .y
-                    .get(&key)
-                    .map_or(0, |runs| runs.iter().map(Vec::len).max().unwrap_or(0));
+                // A batch may hold one axis only (the other left empty): the longer counts.
+                let longest = [&self.x, &self.y]
+                    .into_iter()
+                    .filter_map(|axis| axis.get(&key))
+                    .flatten()
+                    .map(Vec::len)
+                    .max()
+                    .unwrap_or(0);
                 // Stitch keeps single_{P1} whole and appends the deltas of the rest.
                 if i == 0 {
                     longest
