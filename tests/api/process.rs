@@ -152,6 +152,22 @@ impl Server {
         response
     }
 
+    /// Registers the robot `nao` (H25, 100 Hz) with one recording-only primitive.
+    fn robot_with_primitive(&self, primitive: &str) {
+        self.call(
+            Method::POST,
+            "/v1/robots",
+            Some(json!({"name": "nao", "model": "nao-h25", "sample_rate_hz": 100})),
+        )
+        .expect(201);
+        self.call(
+            Method::POST,
+            "/v1/robots/nao/primitives",
+            Some(json!({"name": primitive})),
+        )
+        .expect(201);
+    }
+
     pub(crate) fn signal(&self, signal: &str) {
         let status = Command::new("kill")
             .args([&format!("-{signal}"), &self.child.id().to_string()])
@@ -220,20 +236,7 @@ fn json_logs_carry_the_request_id_the_response_has() {
     assert_eq!(ours["span"]["route"], "/v1/robots/{robot}");
 
     // A line a use case writes inside its own span still names the request.
-    server
-        .call(
-            Method::POST,
-            "/v1/robots",
-            Some(json!({"name": "nao", "model": "nao-h25", "sample_rate_hz": 100})),
-        )
-        .expect(201);
-    server
-        .call(
-            Method::POST,
-            "/v1/robots/nao/primitives",
-            Some(json!({"name": "Wave"})),
-        )
-        .expect(201);
+    server.robot_with_primitive("Wave");
     let log: String = (0..5)
         .map(|i| format!("{},0.1,0.2\n", f64::from(i) / 100.0))
         .collect();
@@ -587,20 +590,7 @@ fn a_full_disk_is_507_stores_nothing_and_recovers_once_space_is_freed() {
     };
     let db = disk.0.join("profeasm.db");
     let server = Server::start_with(&db, &["--simulation-workers", "0"]);
-    server
-        .call(
-            Method::POST,
-            "/v1/robots",
-            Some(json!({"name": "nao", "model": "nao-h25", "sample_rate_hz": 100})),
-        )
-        .expect(201);
-    server
-        .call(
-            Method::POST,
-            "/v1/robots/nao/primitives",
-            Some(json!({"name": "A"})),
-        )
-        .expect(201);
+    server.robot_with_primitive("A");
     // Fill what is left of the disk.
     let filler = disk.0.join("filler");
     let mut file = std::fs::File::create(&filler).unwrap();
