@@ -150,6 +150,10 @@ pub struct ServeArgs {
     /// How long a handler may take before the request is answered 503 (its writes roll back).
     #[arg(long, env = "PROFEASM_REQUEST_TIMEOUT_SECONDS", default_value_t = 60, value_parser = clap::value_parser!(u64).range(1..))]
     pub request_timeout_seconds: u64,
+    /// Requests with a body over 1 MiB handled at once (default: two per core); more wait, so
+    /// memory for uploads stays within this many times --max-body-bytes.
+    #[arg(long, env = "PROFEASM_MAX_LARGE_UPLOADS", value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..))]
+    pub max_large_uploads: Option<usize>,
     /// Connections served at once; more clients wait to be accepted. Keep it under the
     /// process's open-file limit (`ulimit -n`) with room for the database's files.
     #[arg(long, env = "PROFEASM_MAX_CONNECTIONS", default_value_t = 1000)]
@@ -226,6 +230,9 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
         token,
         max_body_bytes: args.max_body_bytes,
         request_timeout: std::time::Duration::from_secs(args.request_timeout_seconds),
+        max_large_uploads: args
+            .max_large_uploads
+            .unwrap_or_else(|| ServiceConfig::default().max_large_uploads),
         app: app::Config {
             max_iterations_per_key: args.max_iterations_per_key,
             idempotency_retention: std::time::Duration::from_secs(args.idempotency_hours * 3600),

@@ -30,6 +30,9 @@ pub struct ServiceConfig {
     pub max_body_bytes: usize,
     /// A handler that takes longer is answered 503; its open transaction rolls back.
     pub request_timeout: std::time::Duration,
+    /// Requests with a body over 1 MiB handled at once (more wait), so concurrent uploads
+    /// hold at most this many bodies of up to `max_body_bytes`.
+    pub max_large_uploads: usize,
     /// The use cases' own settings.
     pub app: app::Config,
 }
@@ -46,6 +49,7 @@ impl Default for ServiceConfig {
             token: None,
             max_body_bytes: DEFAULT_MAX_BODY_BYTES,
             request_timeout: DEFAULT_REQUEST_TIMEOUT,
+            max_large_uploads: 2 * app::cores(),
             app: app::Config::default(),
         }
     }
@@ -59,6 +63,7 @@ pub struct AppState {
     pub app: App,
     config: Arc<ServiceConfig>,
     metrics: Arc<Metrics>,
+    large_uploads: Arc<tokio::sync::Semaphore>,
 }
 
 impl AppState {
@@ -67,6 +72,7 @@ impl AppState {
     pub fn new(db: SqlitePool, config: ServiceConfig) -> Self {
         AppState {
             app: App::new(db, config.app.clone()),
+            large_uploads: Arc::new(tokio::sync::Semaphore::new(config.max_large_uploads.max(1))),
             config: Arc::new(config),
             metrics: Arc::default(),
         }
@@ -187,6 +193,10 @@ pub fn router(state: AppState) -> Router {
             limits::time_out,
         ))
         .layer(DefaultBodyLimit::max(state.config.max_body_bytes))
+        .layer(axum::middleware::from_fn_with_state(
+            state.large_uploads.clone(),
+            limits::bound_large_bodies,
+        ))
         .layer(CatchPanicLayer::custom(meta::panic_response))
         .layer(axum::middleware::from_fn(limits::check_head))
         .layer(axum::middleware::from_fn_with_state(

@@ -679,3 +679,43 @@ fn sigterm_is_not_held_by_idle_connections() {
     drop(server);
     remove_db(&db);
 }
+
+#[test]
+fn large_uploads_wait_for_a_slot_small_requests_do_not() {
+    let db = temp_db_path("uploads");
+    let server = Server::start_with(
+        &db,
+        &["--max-large-uploads", "1", "--simulation-workers", "0"],
+    );
+    server.robot_with_primitive("A");
+    // A slow client holds the one slot: it declares 2 MB and sends a few bytes.
+    let mut slow = TcpStream::connect(server.addr).unwrap();
+    write!(
+        slow,
+        "POST /v1/robots/nao/recordings HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 2000000\r\n\r\n{{\"kind\":"
+    )
+    .unwrap();
+    std::thread::sleep(Duration::from_millis(200));
+
+    let samples: Vec<f64> = (0..100_000).map(|i| f64::from(i) * 1e-6).collect();
+    let body = json!({"kind": "single", "primitive": "A", "angle_x": samples, "angle_y": samples});
+    assert!(body.to_string().len() > 1024 * 1024, "a large body");
+    let (done, finished) = std::sync::mpsc::channel();
+    std::thread::scope(|scope| {
+        let server = &server;
+        scope.spawn(move || {
+            let answer = server.call(Method::POST, "/v1/robots/nao/recordings", Some(body));
+            done.send(answer.status.as_u16()).unwrap();
+        });
+        // A small request is not held up.
+        server.call(Method::GET, "/healthz", None).expect(200);
+        assert!(
+            finished.recv_timeout(Duration::from_millis(1500)).is_err(),
+            "the second large upload did not wait for the slot"
+        );
+        drop(slow); // the slow client gives up: its slot frees
+        assert_eq!(finished.recv_timeout(Duration::from_secs(20)).unwrap(), 201);
+    });
+    drop(server);
+    remove_db(&db);
+}

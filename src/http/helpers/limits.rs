@@ -46,6 +46,34 @@ pub async fn check_head(request: Request, next: Next) -> Result<Response, ApiErr
     Ok(next.run(request).await)
 }
 
+/// A body declared longer than this (or of undeclared length) is large: it waits for one of
+/// the [`bound_large_bodies`] slots.
+pub const LARGE_BODY_BYTES: u64 = 1024 * 1024;
+
+/// Lets at most as many requests with a large body in at once as `slots` has permits, for
+/// their whole life (the body is buffered and parsed while it runs), so concurrent uploads
+/// cost at most that many times the body limit, however many clients send at once.
+pub async fn bound_large_bodies(
+    State(slots): State<std::sync::Arc<tokio::sync::Semaphore>>,
+    request: Request,
+    next: Next,
+) -> Result<Response, ApiError> {
+    let declared = request
+        .headers()
+        .get(axum::http::header::CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.parse::<u64>().ok());
+    let chunked = request
+        .headers()
+        .get(axum::http::header::TRANSFER_ENCODING)
+        .is_some();
+    if !(chunked || declared.is_some_and(|n| n > LARGE_BODY_BYTES)) {
+        return Ok(next.run(request).await);
+    }
+    let _slot = slots.acquire_owned().await.map_err(ApiError::internal)?;
+    Ok(next.run(request).await)
+}
+
 /// Answers 503 when the handler takes longer than `timeout`. Dropping the handler drops its
 /// open transaction, which rolls back, so nothing is half-written; a write it had committed,
 /// or one statement already handed to SQLite, stays, so clients retry with an
