@@ -6,10 +6,10 @@
 //! filtering keys by primitive name is the point of those queries.
 
 use super::{AngleBlobs, Page, encode_samples};
-use futures_util::TryStreamExt;
 use profeasm_core::domain::{Axis, Name, RecordingKey, RecordingKind, Source};
 use sqlx::SqliteConnection;
 use sqlx::types::Json;
+use std::collections::HashMap;
 
 /// A recording without its samples, as lists show it.
 #[derive(Debug, Clone, sqlx::FromRow)]
@@ -184,26 +184,21 @@ impl TryFrom<RecordingRow> for Recording {
     }
 }
 
-/// [`KeyedSamples`] as a row holds them.
+/// A recording [`samples_of`] will read: its id, key and length.
 #[derive(sqlx::FromRow)]
-struct KeyedRow {
+struct KeyedRef {
+    id: i64,
+    samples: i64,
     #[sqlx(flatten, try_from = "KeyColumns<i64>")]
     key: RecordingKey<i64>,
-    #[sqlx(flatten)]
-    angles: AngleBlobs,
 }
 
-impl TryFrom<KeyedRow> for KeyedSamples {
-    type Error = sqlx::Error;
-
-    fn try_from(row: KeyedRow) -> Result<Self, sqlx::Error> {
-        let (angle_x, angle_y) = row.angles.decode()?;
-        Ok(KeyedSamples {
-            key: row.key,
-            angle_x,
-            angle_y,
-        })
-    }
+/// The blobs of one recording, by id.
+#[derive(sqlx::FromRow)]
+struct BlobRow {
+    id: i64,
+    #[sqlx(flatten)]
+    angles: AngleBlobs,
 }
 
 /// How many recordings a key has.
@@ -334,8 +329,9 @@ pub async fn counts(
 /// The keys travel as one JSON parameter and the join walks the key index, so only the rows
 /// asked for are read, however large the robot's library is.
 ///
-/// Only the axes asked for are read (the other comes back empty), and rows are decoded one at a
-/// time, so a large batch holds its samples once, not its raw rows as well.
+/// Only the axes asked for are read (the other comes back empty), and the blobs are read in
+/// chunks of at most [`MAX_SAMPLES_PER_READ`] samples, so a large batch holds its decoded
+/// samples and one chunk of raw blobs, not every raw blob as well.
 pub async fn samples_of(
     conn: &mut SqliteConnection,
     robot_id: i64,
@@ -355,12 +351,12 @@ pub async fn samples_of(
             )
         })
         .collect();
-    let mut rows = sqlx::query_as::<_, KeyedRow>(concat!(
-        "SELECT ",
+    // One read transaction: the blobs come from the same snapshot as the list of them.
+    let mut snapshot = sqlx::Connection::begin(&mut *conn).await?;
+    let found: Vec<KeyedRef> = sqlx::query_as(concat!(
+        "SELECT r.id, r.samples, ",
         key_by_id!(),
-        ", CASE WHEN ?3 THEN r.angle_x ELSE X'' END AS angle_x,
-           CASE WHEN ?4 THEN r.angle_y ELSE X'' END AS angle_y
-         FROM json_each(?2) k
+        " FROM json_each(?2) k
          JOIN recordings r
            ON r.robot_id = ?1
           AND r.kind = json_extract(k.value, '$[0]')
@@ -371,14 +367,62 @@ pub async fn samples_of(
     ))
     .bind(robot_id)
     .bind(Json(wanted))
-    .bind(axes.x)
-    .bind(axes.y)
-    .fetch(conn);
-    let mut samples = Vec::new();
-    while let Some(row) = rows.try_next().await? {
-        samples.push(KeyedSamples::try_from(row)?);
+    .fetch_all(&mut *snapshot)
+    .await?;
+    // The blobs in chunks of bounded size: the driver buffers a query's rows, so one query for
+    // everything would hold every raw blob beside its decoded samples.
+    let mut samples = Vec::with_capacity(found.len());
+    for chunk in chunks_of_samples(&found, MAX_SAMPLES_PER_READ) {
+        let ids: Vec<i64> = chunk.iter().map(|r| r.id).collect();
+        let mut blobs: HashMap<i64, AngleBlobs> = sqlx::query_as::<_, BlobRow>(
+            "SELECT r.id,
+                    CASE WHEN ?2 THEN r.angle_x ELSE X'' END AS angle_x,
+                    CASE WHEN ?3 THEN r.angle_y ELSE X'' END AS angle_y
+             FROM json_each(?1) j JOIN recordings r ON r.id = j.value",
+        )
+        .bind(Json(&ids))
+        .bind(axes.x)
+        .bind(axes.y)
+        .fetch_all(&mut *snapshot)
+        .await?
+        .into_iter()
+        .map(|row| (row.id, row.angles))
+        .collect();
+        for recording in chunk {
+            let angles = blobs
+                .remove(&recording.id)
+                .ok_or(sqlx::Error::RowNotFound)?; // one snapshot: cannot happen
+            let (angle_x, angle_y) = angles.decode()?;
+            samples.push(KeyedSamples {
+                key: recording.key,
+                angle_x,
+                angle_y,
+            });
+        }
     }
+    snapshot.commit().await?;
     Ok(samples)
+}
+
+/// The most samples (per axis) one read of blobs may hold: 16 MB of doubles.
+const MAX_SAMPLES_PER_READ: i64 = 2_000_000;
+
+/// Consecutive runs of recordings whose samples add up to at most `most` (a longer recording
+/// alone makes a run of its own).
+fn chunks_of_samples(recordings: &[KeyedRef], most: i64) -> Vec<&[KeyedRef]> {
+    let mut chunks = Vec::new();
+    let (mut start, mut total) = (0, 0);
+    for (i, recording) in recordings.iter().enumerate() {
+        if i > start && total + recording.samples > most {
+            chunks.push(&recordings[start..i]);
+            (start, total) = (i, 0);
+        }
+        total += recording.samples;
+    }
+    if start < recordings.len() {
+        chunks.push(&recordings[start..]);
+    }
+    chunks
 }
 
 /// Which body angles [`samples_of`] reads.
@@ -396,5 +440,30 @@ impl From<Axis> for Axes {
             x: matches!(axis, Axis::X | Axis::Both),
             y: matches!(axis, Axis::Y | Axis::Both),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn blob_reads_are_chunked_by_samples_and_keep_the_order() {
+        let recordings: Vec<KeyedRef> = [5, 5, 3, 12, 1, 1]
+            .into_iter()
+            .enumerate()
+            .map(|(id, samples)| KeyedRef {
+                id: id as i64,
+                samples,
+                key: RecordingKey::Single { primitive: 1 },
+            })
+            .collect();
+        let chunks: Vec<Vec<i64>> = chunks_of_samples(&recordings, 10)
+            .into_iter()
+            .map(|chunk| chunk.iter().map(|r| r.id).collect())
+            .collect();
+        // 5+5, then 3 (12 would pass 10), 12 alone, then 1+1.
+        assert_eq!(chunks, [vec![0, 1], vec![2], vec![3], vec![4, 5]]);
+        assert!(chunks_of_samples(&[], 10).is_empty());
     }
 }
