@@ -2789,7 +2789,7 @@ components:
     Job:
       type: object
       additionalProperties: false
-      required: [id, robot, kind, primitives, iterations, completed, progress, status, error, seed, created_at, started_at, finished_at]
+      required: [id, robot, kind, primitives, iterations, completed, progress, status, error, attempts, seed, created_at, started_at, finished_at]
       properties:
         id:
           type: integer
@@ -2842,6 +2842,13 @@ components:
           type: [string, 'null']
           format: date-time
           description: When the job succeeded, failed or was cancelled; null before.
+        attempts:
+          type: integer
+          minimum: 0
+          description: |
+            How many times storing an iteration failed (a full disk, say). After each the job
+            goes back to the queue, to be retried 1, 2, 4, 8 s later from its last stored
+            iteration, with `error` saying why; the fifth failure fails the job.
     JobPage:
       type: object
       additionalProperties: false

@@ -64,6 +64,15 @@ impl Default for Lease {
     }
 }
 
+/// How many times a job may fail to store an iteration before it fails for good.
+pub const STORE_ATTEMPTS: i64 = 5;
+
+/// How long a job waits after its `failed_attempts`-th failed store: 1, 2, 4, 8 … s, at most
+/// a minute.
+fn retry_delay(failed_attempts: i64) -> Duration {
+    Duration::from_secs(1u64 << failed_attempts.clamp(0, 6)).min(Duration::from_secs(60))
+}
+
 /// Handle to the pool, shared with the application layer (to wake workers and cancel jobs).
 #[derive(Clone)]
 pub struct Workers {
@@ -232,6 +241,7 @@ impl Workers {
             return Ok(Ran::QueueEmpty);
         };
         let id = job.id;
+        let failed_attempts = job.attempts;
         // Every log line of the run carries the job.
         let span = tracing::info_span!(
             "job",
@@ -278,16 +288,24 @@ impl Workers {
                 span.in_scope(|| tracing::warn!(%error, "job failed"));
                 storage::jobs::finish(&mut conn, id, owner, JobStatus::Failed, Some(&error)).await?
             }
+            Err(Stop::Database(error)) if failed_attempts + 1 < STORE_ATTEMPTS => {
+                // A full disk or a locked database passes: try again later, from the last
+                // stored iteration, rather than fail the job for good.
+                let delay = retry_delay(failed_attempts);
+                let why = format!(
+                    "storing an iteration failed (attempt {} of {STORE_ATTEMPTS}), retrying in {} s: {error}",
+                    failed_attempts + 1,
+                    delay.as_secs()
+                );
+                span.in_scope(|| tracing::warn!(%error, retry_in_s = delay.as_secs(), "could not store; the job is retried"));
+                storage::jobs::retry_later(&mut conn, id, owner, &why, delay).await?
+            }
             Err(Stop::Database(error)) => {
-                storage::jobs::finish(
-                    &mut conn,
-                    id,
-                    owner,
-                    JobStatus::Failed,
-                    Some("the job could not store its results"),
-                )
-                .await?;
-                return Err(error);
+                let why = format!(
+                    "the job could not store its results in {STORE_ATTEMPTS} attempts: {error}"
+                );
+                span.in_scope(|| tracing::warn!(%error, "job failed"));
+                storage::jobs::finish(&mut conn, id, owner, JobStatus::Failed, Some(&why)).await?
             }
         };
         if !released {

@@ -21,8 +21,10 @@ pub struct JobView {
     progress: f64,
     /// Where it is in its life.
     pub status: JobStatus,
-    /// Why it failed.
+    /// Why it failed, or why its last store attempt failed.
     pub error: Option<String>,
+    /// Failed store attempts, each followed by a retry.
+    attempts: i64,
     seed: i64,
     created_at: String,
     started_at: Option<String>,
@@ -42,6 +44,7 @@ impl JobView {
             completed: job.completed,
             status: job.status,
             error: job.error,
+            attempts: job.attempts,
             seed: job.seed,
             created_at: job.created_at,
             started_at: job.started_at,

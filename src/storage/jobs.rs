@@ -54,6 +54,8 @@ pub struct Job {
     pub owner: Option<String>,
     /// Until when (unix milliseconds) the owner holds the job unless it renews the lease.
     pub lease_expires_at: Option<i64>,
+    /// Attempts to store an iteration that failed; the job was re-queued after each.
+    pub attempts: i64,
 }
 
 /// What a new job is given; it starts queued.
@@ -71,7 +73,7 @@ pub struct NewJob {
 /// The columns a [`Job`] is read from.
 macro_rules! columns {
     () => {
-        "id, robot_id, kind, primitives, iterations, completed, seed, status, error, created_at, started_at, finished_at, owner, lease_expires_at"
+        "id, robot_id, kind, primitives, iterations, completed, seed, status, error, created_at, started_at, finished_at, owner, lease_expires_at, attempts"
     };
 }
 
@@ -201,7 +203,9 @@ async fn claim_as(
         " + ?4, started_at = coalesce(started_at, ",
         now!(),
         ")
-         WHERE id = (SELECT id FROM jobs WHERE status = ?2 ORDER BY id LIMIT 1)
+         WHERE id = (SELECT id FROM jobs WHERE status = ?2 AND (retry_at IS NULL OR retry_at <= ",
+        now_ms!(),
+        ") ORDER BY id LIMIT 1)
          RETURNING ",
         columns!()
     ))
@@ -211,6 +215,33 @@ async fn claim_as(
     .bind(lease_ms)
     .fetch_optional(conn)
     .await
+}
+
+/// Puts a job `owner` runs back in the queue, not to be claimed before `delay` from now, counting
+/// a failed store attempt and saying why in its error; false when the job is no longer running
+/// or no longer `owner`'s.
+pub async fn retry_later(
+    conn: &mut SqliteConnection,
+    id: i64,
+    owner: &str,
+    error: &str,
+    delay: Duration,
+) -> Result<bool, sqlx::Error> {
+    let done = sqlx::query(concat!(
+        "UPDATE jobs SET status = ?1, owner = NULL, lease_expires_at = NULL,
+                attempts = attempts + 1, error = ?2, retry_at = ",
+        now_ms!(),
+        " + ?3 WHERE id = ?4 AND owner = ?5 AND status = ?6"
+    ))
+    .bind(JobStatus::Queued.as_str())
+    .bind(error)
+    .bind(millis(delay))
+    .bind(id)
+    .bind(owner)
+    .bind(JobStatus::Running.as_str())
+    .execute(conn)
+    .await?;
+    Ok(done.rows_affected() == 1)
 }
 
 /// Extends the lease of a job `owner` runs to `lease` from now; false when the job is no

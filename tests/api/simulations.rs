@@ -445,3 +445,52 @@ async fn trials_from_a_real_robot_are_recorded_with_or_without_angles() {
     );
     app.get(&format!("{uri}/999")).await.problem(404);
 }
+
+#[tokio::test]
+async fn a_job_whose_store_fails_is_retried_later_from_where_it_stopped() {
+    let app = TestApp::new().await;
+    gentle_library(&app).await;
+    let queued = queue(
+        &app,
+        json!({"kind": "single", "primitive": "RaiseLeft", "iterations": 2, "seed": 7}),
+    )
+    .await;
+    let id = jobs_of(&queued)[0]["id"].clone();
+    // Another connection makes every recording insert fail, as a full disk would.
+    let options = sqlx::sqlite::SqliteConnectOptions::new().filename(&app.db_path);
+    let db = sqlx::SqlitePool::connect_with(options).await.unwrap();
+    sqlx::query(
+        "CREATE TRIGGER refuse_recordings BEFORE INSERT ON recordings
+         BEGIN SELECT RAISE(ABORT, 'no room'); END",
+    )
+    .execute(&db)
+    .await
+    .unwrap();
+    assert_eq!(app.drain_jobs().await, 1);
+    let retried = job(&app, &id).await;
+    assert_eq!(retried["status"], "queued", "{retried}");
+    assert_eq!(retried["attempts"], 1, "{retried}");
+    assert_eq!(retried["completed"], 0, "{retried}");
+    assert!(
+        retried["error"]
+            .as_str()
+            .unwrap()
+            .contains("retrying in 1 s"),
+        "{retried}"
+    );
+    // Not claimed again before its retry time.
+    assert_eq!(app.drain_jobs().await, 0);
+
+    sqlx::query("DROP TRIGGER refuse_recordings")
+        .execute(&db)
+        .await
+        .unwrap();
+    db.close().await;
+    tokio::time::sleep(std::time::Duration::from_millis(1100)).await;
+    assert_eq!(app.drain_jobs().await, 1);
+    let done = job(&app, &id).await;
+    assert_eq!(done["status"], "succeeded", "{done}");
+    assert_eq!(done["completed"], 2, "{done}");
+    assert_eq!(done["attempts"], 1, "{done}");
+    assert_eq!(done["error"], Value::Null, "{done}");
+}
