@@ -40,13 +40,21 @@ fn now_ms() -> i64 {
         .map_or(0, |d| i64::try_from(d.as_millis()).unwrap_or(i64::MAX))
 }
 
+/// A pending key older than this was claimed by a process that stopped (a crash) before it
+/// answered: no request runs this long (the request timeout is a minute by default), so a
+/// retry takes the key over instead of being refused until the retention ends.
+pub const PENDING_ABANDONED_AFTER: std::time::Duration = std::time::Duration::from_secs(600);
+
 /// Claims `key` for the request whose hash is `request_hash`, in one write transaction;
-/// expired keys are purged first, so they never count.
+/// expired keys, and pending keys abandoned by a stopped process, are purged first, so they
+/// never count.
 pub async fn claim(app: &App, key: &str, request_hash: &[u8]) -> Result<Claim> {
     let now = now_ms();
     let retention = i64::try_from(app.idempotency_retention.as_millis()).unwrap_or(i64::MAX);
     let mut tx = storage::begin_write(&app.db).await?;
     rows::purge_before(&mut tx, now.saturating_sub(retention)).await?;
+    let abandoned = i64::try_from(PENDING_ABANDONED_AFTER.as_millis()).unwrap_or(i64::MAX);
+    rows::purge_pending_before(&mut tx, now.saturating_sub(abandoned)).await?;
     let claim = match rows::find(&mut tx, key).await? {
         Some(row) if row.request_hash != request_hash => Claim::Reused,
         Some(row) => match row.status {

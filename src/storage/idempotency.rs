@@ -29,6 +29,20 @@ pub async fn purge_before(conn: &mut SqliteConnection, cutoff_ms: i64) -> Result
     )
 }
 
+/// Forgets pending keys claimed before `cutoff_ms`: their process stopped without answering.
+pub async fn purge_pending_before(
+    conn: &mut SqliteConnection,
+    cutoff_ms: i64,
+) -> Result<u64, sqlx::Error> {
+    Ok(
+        sqlx::query("DELETE FROM idempotency_keys WHERE status IS NULL AND created_at < ?")
+            .bind(cutoff_ms)
+            .execute(conn)
+            .await?
+            .rows_affected(),
+    )
+}
+
 /// The key's row, if it is stored.
 pub async fn find(
     conn: &mut SqliteConnection,

@@ -200,3 +200,29 @@ async fn expired_keys_run_again_and_bodies_past_the_limit_are_413() {
         .problem(413);
     assert_eq!(recordings(&app).await, 2);
 }
+
+#[tokio::test]
+async fn a_key_left_pending_by_a_crashed_process_is_taken_over_later() {
+    let app = TestApp::new().await;
+    library(&app).await;
+    let body = recording(&[0.1, 0.2]);
+    // As a process that crashed mid-request leaves it: pending, claimed 11 minutes ago.
+    let pool = profeasm::storage::open(&app.db_path).await.unwrap();
+    let eleven_minutes_ago = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap()
+        .as_millis() as i64
+        - 11 * 60 * 1000;
+    sqlx::query("INSERT INTO idempotency_keys (key, request_hash, created_at) VALUES (?, ?, ?)")
+        .bind("crashed")
+        .bind(vec![0u8; 32])
+        .bind(eleven_minutes_ago)
+        .execute(&pool)
+        .await
+        .unwrap();
+    pool.close().await;
+    post_with_key(&app, "/v1/robots/nao/recordings", "crashed", &body)
+        .await
+        .expect(201);
+    assert_eq!(recordings(&app).await, 1);
+}
