@@ -330,7 +330,7 @@ pub async fn counts(
 /// asked for are read, however large the robot's library is.
 ///
 /// Only the axes asked for are read (the other comes back empty), and the blobs are read in
-/// chunks of at most [`MAX_SAMPLES_PER_READ`] samples, so a large batch holds its decoded
+/// chunks of at most 2,000,000 samples, so a large batch holds its decoded
 /// samples and one chunk of raw blobs, not every raw blob as well.
 pub async fn samples_of(
     conn: &mut SqliteConnection,
