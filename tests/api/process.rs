@@ -417,17 +417,9 @@ fn an_empty_token_is_a_start_up_error_not_an_open_door() {
             vec!["--token-file".to_string(), empty_file.display().to_string()],
         ),
     ] {
-        let output = Command::new(env!("CARGO_BIN_EXE_profeasm"))
-            .args(["serve", "--addr", "127.0.0.1:0", "--db"])
-            .arg(&db)
-            .args(&args)
-            .env_remove("PROFEASM_TOKEN")
-            .env_remove("PROFEASM_TOKEN_FILE")
-            .env("NO_COLOR", "1")
-            .output()
-            .expect("the binary runs");
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        assert!(!output.status.success(), "{what} started the service");
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let (code, stderr) = refused_start(&db, &args);
+        assert!(code.is_some_and(|c| c != 0), "{what} started the service");
         assert!(stderr.contains("is empty"), "{what}: {stderr}");
     }
     std::fs::remove_file(&empty_file).unwrap();
