@@ -149,7 +149,11 @@ fn key_json(key: &RecordingKey<usize>, names: &[String]) -> Value {
 fn main() {
     let runtime = tokio::runtime::Runtime::new().unwrap();
     let db_path = std::env::temp_dir().join(format!("profeasm-bench-{}.db", std::process::id()));
-    let db = runtime.block_on(profeasm::storage::open(&db_path)).unwrap();
+    let db = runtime
+        .block_on(profeasm::storage::open(
+            &profeasm::storage::Location::Sqlite(db_path.clone()),
+        ))
+        .unwrap();
     let listener = runtime
         .block_on(tokio::net::TcpListener::bind("127.0.0.1:0"))
         .unwrap();

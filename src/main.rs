@@ -1,7 +1,7 @@
-//! The `profeasm` command: `serve`, `experiment charades`, `healthcheck` (see `server`).
+//! The `profeasm` command: `serve`, `worker`, `experiment charades`, `healthcheck` (see `server`).
 
 use clap::Parser;
-use profeasm::server::{Cli, Command, experiment, healthcheck, init_tracing, serve};
+use profeasm::server::{Cli, Command, experiment, healthcheck, init_tracing, serve, work};
 
 /// The exit status when the database could not be opened, was corrupt or not ours.
 const DATABASE_REFUSED: u8 = 3;
@@ -12,6 +12,7 @@ async fn main() -> std::process::ExitCode {
     init_tracing(cli.log_format);
     let result = match cli.command {
         Command::Serve(args) => serve(args).await,
+        Command::Worker(args) => work(args).await,
         Command::Experiment(which) => experiment(which).await,
         Command::Healthcheck { url } => healthcheck(&url),
     };

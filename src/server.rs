@@ -33,6 +33,10 @@ pub enum LogFormat {
 pub enum Command {
     /// Runs the HTTP service.
     Serve(ServeArgs),
+    /// Runs simulation jobs from the database's queue, with no HTTP listener: a worker of a
+    /// fleet on one PostgreSQL database (or beside `serve` on one SQLite file). SIGTERM
+    /// re-queues its running jobs, which resume after their last stored iteration.
+    Worker(WorkerArgs),
     /// Reproduces an experiment of the paper in the simulator.
     #[command(subcommand)]
     Experiment(Experiment),
@@ -83,7 +87,7 @@ pub async fn experiment(which: Experiment) -> Result<(), Box<dyn std::error::Err
                 Some(path) => (path, false),
                 None => (tempfile_path("profeasm-charades"), true),
             };
-            let pool = storage::open(&path).await?;
+            let pool = storage::open(&storage::Location::Sqlite(path.clone())).await?;
             let app = app::App::new(pool.clone(), app::Config::default());
             let report = app::experiment::charades(&app, &out, iterations).await;
             pool.close().await;
@@ -107,19 +111,55 @@ fn tempfile_path(prefix: &str) -> PathBuf {
     std::env::temp_dir().join(format!("{prefix}-{}-{nanos}.db", std::process::id()))
 }
 
+/// The database and the job leases, as `serve` and `worker` both take them.
+#[derive(Debug, clap::Args)]
+pub struct DatabaseArgs {
+    /// The database: a SQLite file path (or `sqlite://PATH`), created and migrated on start,
+    /// or a `postgres://user[:password]@host:port/dbname` URL of an existing database, which
+    /// is migrated on start. An existing SQLite file must pass SQLite's quick integrity check;
+    /// either must be a profeasm database.
+    #[arg(long, env = "PROFEASM_DB", default_value = "./profeasm.db")]
+    pub db: storage::Location,
+    /// Open an existing SQLite file without reading it whole first (`PRAGMA quick_check`
+    /// takes a while on a file of many gigabytes).
+    #[arg(long, env = "PROFEASM_SKIP_INTEGRITY_CHECK")]
+    pub skip_integrity_check: bool,
+    /// How long a job this process runs stays its without a renewal (renewed every third of
+    /// it); after a crash its jobs resume in another process once their lease expires.
+    #[arg(long, env = "PROFEASM_LEASE_SECONDS", default_value_t = crate::worker::Lease::DEFAULT_SECONDS, value_parser = clap::value_parser!(u64).range(1..))]
+    pub lease_seconds: u64,
+}
+
+impl DatabaseArgs {
+    /// Opens, checks and migrates the database.
+    async fn open(&self) -> Result<storage::Pool, storage::OpenError> {
+        let checks = storage::OpenChecks {
+            skip_integrity_check: self.skip_integrity_check,
+        };
+        storage::open_checked(&self.db, checks).await
+    }
+
+    fn lease(&self) -> crate::worker::Lease {
+        crate::worker::Lease::of(std::time::Duration::from_secs(self.lease_seconds))
+    }
+}
+
+#[derive(Debug, clap::Args)]
+pub struct WorkerArgs {
+    #[command(flatten)]
+    pub database: DatabaseArgs,
+    /// How many simulation jobs run at once (default: one per core).
+    #[arg(long, env = "PROFEASM_CONCURRENCY", value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..))]
+    pub concurrency: Option<usize>,
+}
+
 #[derive(Debug, clap::Args)]
 pub struct ServeArgs {
     /// Address to listen on; port 0 picks a free port (the bound address is logged).
     #[arg(long, env = "PROFEASM_ADDR", default_value = "127.0.0.1:8080")]
     pub addr: SocketAddr,
-    /// SQLite database file, created and migrated on start. An existing file must pass
-    /// SQLite's quick integrity check and be a profeasm database.
-    #[arg(long, env = "PROFEASM_DB", default_value = "./profeasm.db")]
-    pub db: PathBuf,
-    /// Serve an existing database without reading it whole first (`PRAGMA quick_check`
-    /// takes a while on a file of many gigabytes).
-    #[arg(long, env = "PROFEASM_SKIP_INTEGRITY_CHECK")]
-    pub skip_integrity_check: bool,
+    #[command(flatten)]
+    pub database: DatabaseArgs,
     /// When set, every /v1 request needs `Authorization: Bearer <token>`. Visible in `ps`:
     /// prefer `--token-file` or the environment.
     #[arg(
@@ -136,13 +176,10 @@ pub struct ServeArgs {
     /// Largest accepted request body in bytes (larger ones get 413).
     #[arg(long, env = "PROFEASM_MAX_BODY_BYTES", default_value_t = http::DEFAULT_MAX_BODY_BYTES)]
     pub max_body_bytes: usize,
-    /// How many simulation jobs run at once (default: one per core; 0: queue only).
+    /// How many simulation jobs run at once (default: one per core; 0: an API-only replica,
+    /// whose queued jobs `profeasm worker` processes run).
     #[arg(long, env = "PROFEASM_SIMULATION_WORKERS")]
     pub simulation_workers: Option<usize>,
-    /// How long a job this process runs stays its without a renewal (renewed every third of
-    /// it); after a crash its jobs resume in another process once their lease expires.
-    #[arg(long, env = "PROFEASM_LEASE_SECONDS", default_value_t = crate::worker::Lease::DEFAULT_SECONDS, value_parser = clap::value_parser!(u64).range(1..))]
-    pub lease_seconds: u64,
     /// A request head must arrive within this many seconds: on a new connection, and between
     /// requests on a kept-alive one (the idle timeout).
     #[arg(long, env = "PROFEASM_HEADER_TIMEOUT_SECONDS", default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..))]
@@ -222,10 +259,7 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
     if token.is_none() && !args.addr.ip().is_loopback() {
         tracing::warn!(addr = %args.addr, "listening beyond loopback without a token: anyone who reaches this address can write; set --token-file");
     }
-    let checks = storage::OpenChecks {
-        skip_integrity_check: args.skip_integrity_check,
-    };
-    let db = storage::open_checked(&args.db, checks).await?;
+    let db = args.database.open().await?;
     let config = ServiceConfig {
         token,
         max_body_bytes: args.max_body_bytes,
@@ -236,18 +270,20 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
         app: app::Config {
             max_iterations_per_key: args.max_iterations_per_key,
             idempotency_retention: std::time::Duration::from_secs(args.idempotency_hours * 3600),
-            job_lease: crate::worker::Lease::of(std::time::Duration::from_secs(args.lease_seconds)),
+            job_lease: args.database.lease(),
             ..app::Config::default()
         },
     };
     let state = AppState::new(db.clone(), config);
     let workers = state.app.workers().clone();
-    let worker_tasks = workers
-        .start(args.simulation_workers.unwrap_or_else(app::cores))
-        .await?;
+    let worker_count = args.simulation_workers.unwrap_or_else(app::cores);
+    let worker_tasks = workers.start(worker_count).await?;
+    if worker_count > 0 {
+        workers.listen_for_jobs(&args.database.db);
+    }
     let app = http::router(state);
     let listener = TcpListener::bind(args.addr).await?;
-    tracing::info!(addr = %listener.local_addr()?, db = %args.db.display(), "listening");
+    tracing::info!(addr = %listener.local_addr()?, db = %args.database.db, "listening");
     let limits = ConnectionLimits {
         header_timeout: std::time::Duration::from_secs(args.header_timeout_seconds),
         max_connections: args.max_connections,
@@ -257,6 +293,30 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
     // Running simulations stop at their next check and go back to the queue.
     workers.shut_down();
     for task in worker_tasks {
+        let _ = task.await;
+    }
+    db.close().await;
+    tracing::info!("stopped");
+    Ok(())
+}
+
+/// Runs simulation jobs until SIGINT or SIGTERM, then interrupts the running ones, which go
+/// back to the queue at once (another worker resumes them after their last stored iteration).
+pub async fn work(args: WorkerArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let db = args.database.open().await?;
+    let workers = crate::worker::Workers::new(
+        db.clone(),
+        profeasm_sim::Settings::default(),
+        args.database.lease(),
+    );
+    let tasks = workers
+        .start(args.concurrency.unwrap_or_else(app::cores))
+        .await?;
+    workers.listen_for_jobs(&args.database.db);
+    tracing::info!(db = %args.database.db, "working");
+    shutdown_signal().await;
+    workers.shut_down();
+    for task in tasks {
         let _ = task.await;
     }
     db.close().await;
@@ -348,7 +408,7 @@ async fn shutdown_signal() {
         _ = interrupt => {}
         _ = terminate => {}
     }
-    tracing::info!("shutting down: finishing in-flight requests");
+    tracing::info!("shutting down: finishing in-flight requests and re-queueing running jobs");
 }
 
 /// A plain HTTP/1.1 GET of an `http://host:port/path` URL; Ok when it answers 200.

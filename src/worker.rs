@@ -1,9 +1,10 @@
-//! The simulation worker pool: claims queued jobs from SQLite, runs each iteration's
+//! The simulation worker pool: claims queued jobs from the database, runs each iteration's
 //! simulation on the blocking pool, and stores every finished iteration in a short
 //! transaction together with the job's progress, so a crash or restart loses no finished
 //! work and repeats none.
 //!
-//! Several processes may serve one database file. Each pool has an instance id, and a job it
+//! Several processes may serve one database (a SQLite file, or a fleet's PostgreSQL). Each pool
+//! has an instance id, and a job it
 //! claims is leased to it ([`Lease`]): a heartbeat task per running job extends the lease,
 //! and a job whose lease expired (its process died or hung) goes back to the queue for any
 //! process to resume. A store counts its iteration only while the job is still this pool's, in
@@ -16,7 +17,6 @@ use crate::storage::robots::Robot;
 use crate::storage::{self, trials};
 use profeasm_core::domain::{JobKind, JobStatus, Keyframe, Name, RecordingKey, Source};
 use profeasm_sim::{Execution, RobotSetup, Settings, SimError, Trace, iteration_seed};
-use sqlx::SqlitePool;
 use std::collections::HashMap;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
@@ -25,9 +25,22 @@ use std::time::{Duration, Instant};
 use tokio::sync::{Notify, oneshot};
 use tracing::Instrument;
 
-/// How long an idle worker sleeps before looking at the queue again without being woken
-/// (covers jobs queued by another process on the same database).
+/// How long an idle worker first sleeps before looking at the queue again unaided; each empty
+/// look doubles it, up to [`IDLE_POLL`] (or [`IDLE_POLL_LISTENING`]). A wake-up (a job queued
+/// through this process, or a notification from the database) ends the sleep at once.
+const IDLE_POLL_FIRST: Duration = Duration::from_millis(250);
+
+/// The longest idle sleep without notifications: jobs queued by another process on the same
+/// SQLite file, a job whose retry time came, or a lease that expired are found within it.
 const IDLE_POLL: Duration = Duration::from_secs(2);
+
+/// The longest idle sleep while the database's notifications arrive (PostgreSQL's LISTEN):
+/// they announce every queued job, so polling only finds retries and expired leases.
+const IDLE_POLL_LISTENING: Duration = Duration::from_secs(10);
+
+/// The PostgreSQL channel a trigger notifies whenever a job becomes claimable
+/// (`migrations/postgres`).
+const JOBS_CHANNEL: &str = "profeasm_jobs";
 
 /// How long a claimed job stays this process's without being renewed, and how often the
 /// heartbeat of each running job renews it.
@@ -80,12 +93,14 @@ pub struct Workers {
 }
 
 struct Inner {
-    db: SqlitePool,
+    db: storage::Pool,
     settings: Settings,
     /// The instance id this pool's jobs are owned by.
     owner: String,
     lease: Lease,
     wake: Notify,
+    /// Whether the database's job notifications reach this pool now.
+    listening: AtomicBool,
     shutting_down: AtomicBool,
     /// Cancellation flags of the jobs running in this process.
     running: Mutex<HashMap<i64, Arc<AtomicBool>>>,
@@ -101,16 +116,22 @@ pub enum Ran {
     QueueEmpty,
 }
 
-/// A new instance id: `<pid>-<start time in unix ms, hex>-<n>`, where n counts the pools
-/// of the process (0 in `serve`, which has one): unique among the processes on one machine,
-/// which SQLite's file locking needs anyway.
+/// A new instance id: `<host>-<pid>-<start time in unix ms, hex>-<n>`, where n counts the
+/// pools of the process (0 in `serve` and `worker`, which have one): unique across the
+/// machines of a fleet (containers on many hosts may all be pid 1).
 fn instance_id() -> String {
     static POOLS: AtomicU64 = AtomicU64::new(0);
     let started = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_millis());
+    let host = std::fs::read_to_string("/proc/sys/kernel/hostname")
+        .ok()
+        .or_else(|| std::env::var("HOSTNAME").ok())
+        .map(|h| h.trim().to_string())
+        .filter(|h| !h.is_empty())
+        .unwrap_or_else(|| "host".to_string());
     format!(
-        "{}-{started:x}-{}",
+        "{host}-{}-{started:x}-{}",
         std::process::id(),
         POOLS.fetch_add(1, Ordering::Relaxed)
     )
@@ -119,7 +140,7 @@ fn instance_id() -> String {
 impl Workers {
     /// A pool over the database that leases the jobs it claims for `lease`; its workers are not
     /// started (see [`Workers::start`]), but [`Workers::run_next`] runs one job.
-    pub fn new(db: SqlitePool, settings: Settings, lease: Lease) -> Self {
+    pub fn new(db: storage::Pool, settings: Settings, lease: Lease) -> Self {
         Workers {
             inner: Arc::new(Inner {
                 db,
@@ -127,6 +148,7 @@ impl Workers {
                 owner: instance_id(),
                 lease,
                 wake: Notify::new(),
+                listening: AtomicBool::new(false),
                 shutting_down: AtomicBool::new(false),
                 running: Mutex::new(HashMap::new()),
                 started: AtomicUsize::new(0),
@@ -210,15 +232,53 @@ impl Workers {
         self.inner.wake.notify_waiters();
     }
 
+    /// On PostgreSQL, keeps a connection that LISTENs for queued jobs and wakes idle workers
+    /// at each notification, reconnecting (with backoff) when it drops; idle workers poll
+    /// meanwhile. Nothing on SQLite, which has no notifications.
+    pub fn listen_for_jobs(&self, location: &storage::Location) {
+        let storage::Location::Postgres(url) = location else {
+            return;
+        };
+        let (url, inner) = (url.clone(), self.inner.clone());
+        tokio::spawn(async move {
+            let mut backoff = IDLE_POLL_FIRST;
+            while !inner.shutting_down.load(Ordering::Relaxed) {
+                match listen(&inner, &url).await {
+                    Ok(()) => return,
+                    Err(error) => {
+                        tracing::warn!(%error, retry_in_ms = backoff.as_millis() as u64, "lost the job notifications; polling until they are back");
+                    }
+                }
+                inner.listening.store(false, Ordering::Relaxed);
+                tokio::time::sleep(backoff).await;
+                backoff = (backoff * 2).min(IDLE_POLL_LISTENING);
+            }
+        });
+    }
+
     async fn work(&self) {
+        let mut idle = IDLE_POLL_FIRST;
         while !self.inner.shutting_down.load(Ordering::Relaxed) {
             let woken = self.inner.wake.notified();
             match self.run_next().await {
-                Ok(Ran::Job(_)) => continue,
+                Ok(Ran::Job(_)) => {
+                    idle = IDLE_POLL_FIRST;
+                    continue;
+                }
                 Ok(Ran::QueueEmpty) => {}
                 Err(error) => tracing::error!(%error, "the job queue failed; retrying"),
             }
-            let _ = tokio::time::timeout(IDLE_POLL, woken).await;
+            let longest = if self.inner.listening.load(Ordering::Relaxed) {
+                IDLE_POLL_LISTENING
+            } else {
+                IDLE_POLL
+            };
+            idle = idle.min(longest);
+            if tokio::time::timeout(idle, woken).await.is_ok() {
+                idle = IDLE_POLL_FIRST;
+            } else {
+                idle = (idle * 2).min(longest);
+            }
         }
     }
 
@@ -418,7 +478,7 @@ impl Workers {
         seed: u64,
         trace: &Trace,
     ) -> Result<(), Stop> {
-        let mut tx = storage::begin_write(&self.inner.db).await?;
+        let mut tx = storage::begin_store(&self.inner.db).await?;
         let seed = Some(seed as i64);
         match job.kind.recording_kind() {
             Some(kind) => {
@@ -460,6 +520,30 @@ impl Workers {
         }
         tx.commit().await?;
         Ok(())
+    }
+}
+
+/// Listens on [`JOBS_CHANNEL`] and wakes the pool's idle workers at each notification until
+/// the pool shuts down (Ok) or the connection fails (Err).
+async fn listen(inner: &Inner, url: &str) -> Result<(), sqlx::Error> {
+    let mut listener = sqlx::postgres::PgListener::connect(url).await?;
+    listener.listen(JOBS_CHANNEL).await?;
+    inner.listening.store(true, Ordering::Relaxed);
+    tracing::info!(channel = JOBS_CHANNEL, "listening for queued jobs");
+    // Jobs queued while not listening: look now.
+    inner.wake.notify_waiters();
+    loop {
+        let notification = tokio::select! {
+            notification = listener.recv() => notification?,
+            () = tokio::time::sleep(IDLE_POLL) => {
+                if inner.shutting_down.load(Ordering::Relaxed) {
+                    return Ok(());
+                }
+                continue;
+            }
+        };
+        tracing::debug!(job = notification.payload(), "a job was queued");
+        inner.wake.notify_waiters();
     }
 }
 

@@ -7,11 +7,11 @@ use super::error::{Error, FieldError, Result};
 use super::predictions::{MAX_INERTIAL_MULTIPLIER, ParamsInput};
 use super::sequences::{load_complete, resolve_sequences};
 use super::{App, find_robot, present};
+use crate::storage::Connection;
 use crate::storage::{self, Page};
 use profeasm_core::domain::{Axis, Name, Source};
 use profeasm_core::scoring::{PAPER_MULTIPLIERS, Point, Scores, majority_fell, recommend, sweep};
 use serde::{Deserialize, Serialize};
-use sqlx::SqliteConnection;
 use std::collections::BTreeMap;
 
 /// The most multipliers one evaluation may sweep.
@@ -246,7 +246,7 @@ pub async fn evaluate(
 
 /// The evaluation a robot and an id address, or [`Error::NotFound`].
 pub(super) async fn find_evaluation(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot: &str,
     id: i64,
 ) -> Result<EvaluationView> {

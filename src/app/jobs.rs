@@ -2,7 +2,7 @@
 
 use super::error::{Error, Result};
 use super::{App, find_robot};
-use crate::storage::{self, Page, jobs::Job};
+use crate::storage::{self, Connection, Page, jobs::Job};
 use profeasm_core::domain::{JobKind, JobStatus, Name};
 use serde::Serialize;
 
@@ -53,14 +53,14 @@ impl JobView {
     }
 }
 
-async fn view(conn: &mut sqlx::SqliteConnection, job: Job) -> Result<JobView> {
+async fn view(conn: &mut Connection, job: Job) -> Result<JobView> {
     let robot = storage::robots::get(conn, job.robot_id)
         .await?
         .ok_or_else(|| Error::internal(format!("job {} has no robot", job.id)))?;
     Ok(JobView::new(job, &robot.name))
 }
 
-async fn find_job(conn: &mut sqlx::SqliteConnection, id: i64) -> Result<Job> {
+async fn find_job(conn: &mut Connection, id: i64) -> Result<Job> {
     storage::jobs::get(conn, id)
         .await?
         .ok_or_else(|| Error::NotFound(format!("there is no job {id}")))

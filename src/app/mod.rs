@@ -21,13 +21,15 @@ pub mod trials;
 
 use crate::storage::{self, robots::Robot};
 
+use crate::storage::Connection;
 /// A page of a list, oldest first, as every list use case answers it.
 pub use crate::storage::Page;
+/// The database pool every use case runs against (either backend).
+pub use crate::storage::Pool;
 use crate::worker::Workers;
 use error::{Error, Result};
 use profeasm_core::domain::RecordingKey;
 use serde::Deserialize;
-use sqlx::{SqliteConnection, SqlitePool};
 use std::sync::Arc;
 use tokio::sync::Semaphore;
 
@@ -77,7 +79,7 @@ pub fn cores() -> usize {
 /// slots for CPU-heavy work. Cheap to clone.
 #[derive(Clone)]
 pub struct App {
-    db: SqlitePool,
+    db: Pool,
     workers: Workers,
     cpu: Arc<Semaphore>,
     max_iterations_per_key: i64,
@@ -87,7 +89,7 @@ pub struct App {
 impl App {
     /// The application over an open database; its simulation workers are not started (see
     /// [`Workers::start`]).
-    pub fn new(db: SqlitePool, config: Config) -> Self {
+    pub fn new(db: Pool, config: Config) -> Self {
         App {
             cpu: Arc::new(Semaphore::new(config.cpu_workers.max(1))),
             workers: Workers::new(db.clone(), config.simulation, config.job_lease),
@@ -203,7 +205,7 @@ impl CpuSlot {
 }
 
 /// The robot a name names, or [`Error::NotFound`].
-pub(crate) async fn find_robot(conn: &mut SqliteConnection, name: &str) -> Result<Robot> {
+pub(crate) async fn find_robot(conn: &mut Connection, name: &str) -> Result<Robot> {
     storage::robots::find(conn, name)
         .await?
         .ok_or_else(|| Error::NotFound(format!("there is no robot named {name:?}")))

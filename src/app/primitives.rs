@@ -3,13 +3,13 @@
 
 use super::error::{Error, FieldError, Result};
 use super::{App, file_text, find_robot};
+use crate::storage::Connection;
 use crate::storage::{self, Page, primitives::Primitive};
 use profeasm_core::domain::{Keyframe, Model, Name};
 use profeasm_core::nao;
 use profeasm_formats::fit::{Clamp, fit};
 use profeasm_formats::{FormatError, Pose, choregraphe, webots, xar};
 use serde::{Deserialize, Serialize};
-use sqlx::SqliteConnection;
 use std::collections::BTreeMap;
 
 /// Recordings grow with the square of the library (|P|(|P|+1) per iteration), so a library
@@ -333,7 +333,7 @@ pub async fn list(app: &App, robot: &str, after: i64, limit: u32) -> Result<Page
 }
 
 /// The primitive a robot and a name address, or [`Error::NotFound`].
-async fn find_primitive(conn: &mut SqliteConnection, robot: &str, name: &str) -> Result<Primitive> {
+async fn find_primitive(conn: &mut Connection, robot: &str, name: &str) -> Result<Primitive> {
     let robot = find_robot(conn, robot).await?;
     storage::primitives::find(conn, robot.id, name)
         .await?

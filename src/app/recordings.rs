@@ -5,13 +5,13 @@
 use super::error::{Error, FieldError, Result};
 use super::primitives::invalid_file;
 use super::{App, file_text, find_robot, present};
+use crate::storage::Connection;
 use crate::storage::recordings::{NewRecording, Recording, Summary};
 use crate::storage::robots::Robot;
 use crate::storage::{self, Page};
 use profeasm_core::domain::{Name, RecordingKey, RecordingKind, Source};
 use profeasm_formats::imu_csv;
 use serde::{Deserialize, Serialize};
-use sqlx::SqliteConnection;
 use std::collections::{BTreeMap, HashMap};
 
 /// The most samples one recording may hold (over two hours at 100 Hz).
@@ -170,7 +170,7 @@ fn check_rate(robot: &Robot, given: Option<f64>) -> Result<()> {
 
 /// Maps a key's primitive names to row ids; unknown names are reported together.
 async fn resolve_key(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot: &Robot,
     key: &RecordingKey,
 ) -> Result<RecordingKey<i64>> {

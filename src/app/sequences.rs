@@ -2,10 +2,10 @@
 //! primitive names against a robot's library, and loading the recordings a batch needs.
 
 use super::error::{Error, FieldError, Result};
+use crate::storage::Connection;
 use crate::storage::{self, primitives::Primitive};
 use profeasm_core::batch::{Iterations, needed_keys};
 use profeasm_core::domain::{Axis, Name, RecordingKey};
-use sqlx::SqliteConnection;
 use std::collections::{BTreeSet, HashMap};
 
 /// The most sequences one batch may hold.
@@ -93,7 +93,7 @@ pub fn missing_recordings(missing: &[RecordingKey<usize>], primitives: &[Primiti
 /// `primitives`), on the axes `axis` watches (the other axis is left empty), and the needed
 /// keys that have none.
 pub async fn load_iterations(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     primitives: &[Primitive],
     sequences: &[Vec<usize>],
@@ -130,7 +130,7 @@ pub async fn load_iterations(
 /// [`load_iterations`] for callers that cannot use a batch with missing recordings:
 /// [`Error::MissingRecordings`] listing all of them.
 pub async fn load_complete(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     primitives: &[Primitive],
     sequences: &[Vec<usize>],

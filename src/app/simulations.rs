@@ -6,12 +6,12 @@ use super::jobs::JobView;
 use super::sequences::check_sequence;
 use super::{App, find_robot, present};
 use crate::storage;
+use crate::storage::Connection;
 use crate::storage::jobs::NewJob;
 use crate::storage::primitives::Primitive;
 use crate::storage::robots::Robot;
 use profeasm_core::domain::{JobKind, Name, RecordingKey};
 use serde::{Deserialize, Serialize};
-use sqlx::SqliteConnection;
 use std::collections::{BTreeSet, HashMap};
 
 /// The most iterations one request may ask for.
@@ -188,7 +188,7 @@ fn check_fill_target(app: &App, iterations: i64) -> Result<()> {
 
 /// Iterations of one key that are recorded or that queued or running jobs will record.
 async fn recorded_or_queued(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot: &Robot,
     primitives: &[Primitive],
     key: &RecordingKey,
@@ -206,7 +206,7 @@ async fn recorded_or_queued(
 
 /// Iterations that queued or running jobs will still record, per key.
 async fn pending_iterations(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot: &Robot,
     primitives: &[Primitive],
 ) -> Result<HashMap<RecordingKey<i64>, i64>> {
@@ -230,7 +230,7 @@ async fn pending_iterations(
 
 /// Queues one job per key of the plan, in the caller's transaction.
 pub(super) async fn queue_fill(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot: &Robot,
     primitives: &[Primitive],
     iterations: i64,

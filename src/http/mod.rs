@@ -5,7 +5,7 @@
 pub mod handlers;
 pub mod helpers;
 
-use crate::app::{self, App};
+use crate::app::{self, App, Pool};
 use axum::Router;
 use axum::extract::{DefaultBodyLimit, FromRef};
 use axum::handler::Handler;
@@ -17,7 +17,6 @@ use handlers::{
 };
 use helpers::telemetry::Metrics;
 use helpers::{auth, limits, telemetry};
-use sqlx::SqlitePool;
 use std::sync::Arc;
 use tower_http::catch_panic::CatchPanicLayer;
 
@@ -69,7 +68,7 @@ pub struct AppState {
 impl AppState {
     /// The state of a service whose simulation workers the caller starts
     /// ([`crate::worker::Workers::start`] through [`App::workers`]).
-    pub fn new(db: SqlitePool, config: ServiceConfig) -> Self {
+    pub fn new(db: Pool, config: ServiceConfig) -> Self {
         AppState {
             app: App::new(db, config.app.clone()),
             large_uploads: Arc::new(tokio::sync::Semaphore::new(config.max_large_uploads.max(1))),

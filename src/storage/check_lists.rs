@@ -3,7 +3,8 @@
 //! which applied migrations can no longer change: these tests hold the two equal.
 //!
 //! They read the schema the embedded migrations leave (SQLite's own `sqlite_schema`, so a
-//! column added by `ALTER TABLE` or a table rebuilt by a later migration counts as it ends up)
+//! column added by `ALTER TABLE` or a table rebuilt by a later migration counts as it ends up;
+//! for PostgreSQL, the `CREATE TABLE` statements of its migrations)
 //! and find in each table's SQL:
 //! - every `CHECK (<column> IN ('a', 'b', ...))`, the whole domain of an enum column, which
 //!   must list exactly the spellings of the enum [`enum_columns`] maps the column to, and must
@@ -11,11 +12,10 @@
 //! - every other string literal an enum column is compared with (`=`, `<>`, `!=`, a nested
 //!   `IN` list) or defaults to, which must be one of its enum's spellings.
 
-use super::MIGRATIONS;
+use super::POSTGRES_MIGRATIONS;
 use profeasm_core::domain::{
     InterpolationProfile, JobKind, JobStatus, Model, RecordingKind, Source,
 };
-use sqlx::{Connection, SqliteConnection};
 use std::collections::{BTreeMap, BTreeSet};
 use std::iter::Peekable;
 use std::str::Chars;
@@ -275,23 +275,12 @@ fn problems(
     problems
 }
 
-#[tokio::test]
-async fn check_lists_equal_the_rust_enums() {
-    let mut conn = SqliteConnection::connect("sqlite::memory:").await.unwrap();
-    MIGRATIONS.run(&mut conn).await.unwrap();
-    let tables: Vec<(String, String)> =
-        sqlx::query_as("SELECT name, sql FROM sqlite_schema WHERE type = ? ORDER BY name")
-            .bind("table")
-            .fetch_all(&mut conn)
-            .await
-            .unwrap();
+/// What is wrong with a schema, given as each table's `CREATE TABLE` statement.
+fn schema_problems(tables: &[(String, String)]) -> Vec<String> {
     let enums = enum_columns();
     let mut domains_seen = BTreeSet::new();
     let mut all_problems = Vec::new();
-    for (table, sql) in &tables {
-        if table.starts_with("sqlite_") || table.starts_with("_sqlx") {
-            continue; // SQLite's and sqlx's bookkeeping
-        }
+    for (table, sql) in tables {
         all_problems.extend(problems(table, &uses(sql), &enums, &mut domains_seen));
     }
     for (table, column) in enums.keys() {
@@ -301,7 +290,46 @@ async fn check_lists_equal_the_rust_enums() {
             ));
         }
     }
-    assert!(all_problems.is_empty(), "{}", all_problems.join("\n"));
+    all_problems
+}
+
+#[tokio::test]
+async fn sqlite_check_lists_equal_the_rust_enums() {
+    let mut conn = super::in_memory().await;
+    let tables: Vec<(String, String)> = sqlx::query_as(
+        "SELECT name, sql FROM sqlite_schema WHERE type = $1
+           AND name NOT LIKE 'sqlite_%' AND name NOT LIKE '_sqlx%' ORDER BY name",
+    )
+    .bind("table")
+    .fetch_all(&mut conn)
+    .await
+    .unwrap();
+    let problems = schema_problems(&tables);
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+/// The PostgreSQL schema is checked from its migrations' text, which create each table
+/// whole (a later migration that alters a table must keep to the same lists).
+#[test]
+fn postgres_check_lists_equal_the_rust_enums() {
+    let mut tables = Vec::new();
+    for migration in POSTGRES_MIGRATIONS.iter() {
+        let sql = migration.sql.as_str();
+        for (start, _) in sql.match_indices("CREATE TABLE ") {
+            let rest = &sql[start..];
+            let name = rest["CREATE TABLE ".len()..]
+                .split_whitespace()
+                .next()
+                .expect("a table name");
+            let end = rest
+                .find("\n);")
+                .expect("a table ends with ');' on its own line");
+            tables.push((name.to_string(), rest[..end + 2].to_string()));
+        }
+    }
+    assert_eq!(tables.len(), 7, "found the tables: {tables:?}");
+    let problems = schema_problems(&tables);
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
 
 #[test]

@@ -1,9 +1,7 @@
 //! Evaluation reports: the `evaluations` table, each report stored whole as the JSON the API
 //! answered with.
 
-use super::Page;
-use sqlx::SqliteConnection;
-use sqlx::types::Json;
+use super::{Connection, JsonText, Page, json_text};
 
 /// A stored evaluation report.
 #[derive(Debug, Clone, sqlx::FromRow)]
@@ -11,7 +9,7 @@ pub struct Evaluation {
     /// The row id, which addresses the report.
     pub id: i64,
     /// The report as the API answered with it.
-    #[sqlx(json)]
+    #[sqlx(try_from = "JsonText")]
     pub report: serde_json::Value,
     /// When the report was stored (RFC 3339, UTC).
     pub created_at: String,
@@ -26,30 +24,30 @@ macro_rules! columns {
 
 /// Stores a report of the robot.
 pub async fn insert(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     report: &serde_json::Value,
 ) -> Result<Evaluation, sqlx::Error> {
     sqlx::query_as(concat!(
-        "INSERT INTO evaluations (robot_id, report) VALUES (?, ?) RETURNING ",
+        "INSERT INTO evaluations (robot_id, report) VALUES ($1, $2) RETURNING ",
         columns!()
     ))
     .bind(robot_id)
-    .bind(Json(report))
+    .bind(json_text(report))
     .fetch_one(conn)
     .await
 }
 
 /// The robot's report with this id.
 pub async fn find(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     id: i64,
 ) -> Result<Option<Evaluation>, sqlx::Error> {
     sqlx::query_as(concat!(
         "SELECT ",
         columns!(),
-        " FROM evaluations WHERE robot_id = ? AND id = ?"
+        " FROM evaluations WHERE robot_id = $1 AND id = $2"
     ))
     .bind(robot_id)
     .bind(id)
@@ -59,7 +57,7 @@ pub async fn find(
 
 /// A page of the robot's reports in creation (id) order.
 pub async fn list(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     after: i64,
     limit: u32,
@@ -69,7 +67,7 @@ pub async fn list(
         concat!(
             "SELECT ",
             columns!(),
-            " FROM evaluations WHERE robot_id = ? AND id > ? ORDER BY id LIMIT ?"
+            " FROM evaluations WHERE robot_id = $1 AND id > $2 ORDER BY id LIMIT $3"
         ),
         robot_id,
         after,

@@ -1,7 +1,7 @@
 //! The `idempotency_keys` table: the first answer to a POST that carried an
 //! `Idempotency-Key`, pending (`status` NULL) while its request is handled.
 
-use sqlx::SqliteConnection;
+use super::Connection;
 
 /// A stored key.
 #[derive(Debug, Clone, sqlx::FromRow)]
@@ -19,9 +19,9 @@ pub struct IdempotencyRow {
 }
 
 /// Deletes the keys created before `cutoff_ms` (unix milliseconds).
-pub async fn purge_before(conn: &mut SqliteConnection, cutoff_ms: i64) -> Result<u64, sqlx::Error> {
+pub async fn purge_before(conn: &mut Connection, cutoff_ms: i64) -> Result<u64, sqlx::Error> {
     Ok(
-        sqlx::query("DELETE FROM idempotency_keys WHERE created_at < ?")
+        sqlx::query("DELETE FROM idempotency_keys WHERE created_at < $1")
             .bind(cutoff_ms)
             .execute(conn)
             .await?
@@ -31,11 +31,11 @@ pub async fn purge_before(conn: &mut SqliteConnection, cutoff_ms: i64) -> Result
 
 /// Forgets pending keys claimed before `cutoff_ms`: their process stopped without answering.
 pub async fn purge_pending_before(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     cutoff_ms: i64,
 ) -> Result<u64, sqlx::Error> {
     Ok(
-        sqlx::query("DELETE FROM idempotency_keys WHERE status IS NULL AND created_at < ?")
+        sqlx::query("DELETE FROM idempotency_keys WHERE status IS NULL AND created_at < $1")
             .bind(cutoff_ms)
             .execute(conn)
             .await?
@@ -44,12 +44,9 @@ pub async fn purge_pending_before(
 }
 
 /// The key's row, if it is stored.
-pub async fn find(
-    conn: &mut SqliteConnection,
-    key: &str,
-) -> Result<Option<IdempotencyRow>, sqlx::Error> {
+pub async fn find(conn: &mut Connection, key: &str) -> Result<Option<IdempotencyRow>, sqlx::Error> {
     sqlx::query_as(
-        "SELECT request_hash, status, content_type, location, body FROM idempotency_keys WHERE key = ?",
+        "SELECT request_hash, status, content_type, location, body FROM idempotency_keys WHERE key = $1",
     )
     .bind(key)
     .fetch_optional(conn)
@@ -58,12 +55,12 @@ pub async fn find(
 
 /// Stores the key as pending for the request with this hash.
 pub async fn insert_pending(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     key: &str,
     request_hash: &[u8],
     created_ms: i64,
 ) -> Result<(), sqlx::Error> {
-    sqlx::query("INSERT INTO idempotency_keys (key, request_hash, created_at) VALUES (?, ?, ?)")
+    sqlx::query("INSERT INTO idempotency_keys (key, request_hash, created_at) VALUES ($1, $2, $3)")
         .bind(key)
         .bind(request_hash)
         .bind(created_ms)
@@ -74,7 +71,7 @@ pub async fn insert_pending(
 
 /// Stores the answer of a pending key.
 pub async fn complete(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     key: &str,
     status: i64,
     content_type: Option<&str>,
@@ -82,7 +79,7 @@ pub async fn complete(
     body: &[u8],
 ) -> Result<(), sqlx::Error> {
     sqlx::query(
-        "UPDATE idempotency_keys SET status = ?, content_type = ?, location = ?, body = ? WHERE key = ? AND status IS NULL",
+        "UPDATE idempotency_keys SET status = $1, content_type = $2, location = $3, body = $4 WHERE key = $5 AND status IS NULL",
     )
     .bind(status)
     .bind(content_type)
@@ -95,8 +92,8 @@ pub async fn complete(
 }
 
 /// Forgets a pending key, so a retry runs the request again.
-pub async fn delete_pending(conn: &mut SqliteConnection, key: &str) -> Result<(), sqlx::Error> {
-    sqlx::query("DELETE FROM idempotency_keys WHERE key = ? AND status IS NULL")
+pub async fn delete_pending(conn: &mut Connection, key: &str) -> Result<(), sqlx::Error> {
+    sqlx::query("DELETE FROM idempotency_keys WHERE key = $1 AND status IS NULL")
         .bind(key)
         .execute(conn)
         .await

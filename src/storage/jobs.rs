@@ -4,19 +4,19 @@
 //!
 //! Several processes may serve one database file, so a claimed job is leased: it records its
 //! owner (the claiming process's instance id) and when the lease expires (unix milliseconds,
-//! SQLite's clock), which the owner's heartbeat keeps extending ([`renew`]). Only a job whose
+//! the database's clock), which the owner's heartbeat keeps extending ([`renew`]). Only a job whose
 //! lease has expired goes back to the queue ([`requeue_expired`]), and every write a worker
 //! makes for a running job (counting an iteration, finishing, re-queueing) applies only while
-//! the row still names it as owner. Claims and stores take SQLite's write lock, so a job
-//! re-queued after its lease expired resumes exactly after the last iteration its old owner
-//! stored, and the old owner can store no more.
+//! the row still names it as owner. Claims and stores are ordered by SQLite's write lock, or
+//! on PostgreSQL by the job row's lock (each of those writes is one UPDATE of the row, and a
+//! claim passes over rows being claimed with `FOR UPDATE SKIP LOCKED`), so a job re-queued
+//! after its lease expired resumes exactly after the last iteration its old owner stored, and
+//! the old owner can store no more.
 //!
 //! Statuses are bound from [`JobStatus`], never quoted in the SQL.
 
-use super::Page;
+use super::{Connection, JsonText, Page, json_text};
 use profeasm_core::domain::{JobKind, JobStatus, Name};
-use sqlx::SqliteConnection;
-use sqlx::types::Json;
 use std::time::Duration;
 
 /// A stored job.
@@ -30,7 +30,7 @@ pub struct Job {
     #[sqlx(try_from = "String")]
     pub kind: JobKind,
     /// `[P]` for single/start_single, `[from, to]` for interpolation, the sequence for sequence.
-    #[sqlx(json)]
+    #[sqlx(try_from = "JsonText")]
     pub primitives: Vec<Name>,
     /// How many iterations the job records.
     pub iterations: i64,
@@ -77,43 +77,28 @@ macro_rules! columns {
     };
 }
 
-/// The current time as the schema's timestamps spell it.
-macro_rules! now {
-    () => {
-        "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')"
-    };
-}
-
-/// The current time in unix milliseconds, as leases are kept (SQLite's clock, so every process
-/// on the database file compares with the same one).
-macro_rules! now_ms {
-    () => {
-        "CAST((julianday('now') - 2440587.5) * 86400000 AS INTEGER)"
-    };
-}
-
-/// A lease's length as the SQL adds it to [`now_ms!`].
+/// A lease's length as the SQL adds it to the database's clock (`NOW_MS` of [`sql!`]).
 fn millis(lease: Duration) -> i64 {
     i64::try_from(lease.as_millis()).unwrap_or(i64::MAX)
 }
 
-/// The statuses of a job that has not ended, bound to `status IN (?, ?)`.
+/// The statuses of a job that has not ended, bound to `status IN ($a, $b)`.
 const UNFINISHED: [JobStatus; 2] = [JobStatus::Queued, JobStatus::Running];
 
 /// Queues a new job for the robot.
 pub async fn insert(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     job: &NewJob,
 ) -> Result<Job, sqlx::Error> {
     sqlx::query_as(concat!(
         "INSERT INTO jobs (robot_id, kind, primitives, iterations, seed, status)
-         VALUES (?, ?, ?, ?, ?, ?) RETURNING ",
+         VALUES ($1, $2, $3, $4, $5, $6) RETURNING ",
         columns!()
     ))
     .bind(robot_id)
     .bind(job.kind.as_str())
-    .bind(Json(&job.primitives))
+    .bind(json_text(&job.primitives))
     .bind(job.iterations)
     .bind(job.seed)
     .bind(JobStatus::Queued.as_str())
@@ -122,8 +107,8 @@ pub async fn insert(
 }
 
 /// The job with this id, of any robot.
-pub async fn get(conn: &mut SqliteConnection, id: i64) -> Result<Option<Job>, sqlx::Error> {
-    sqlx::query_as(concat!("SELECT ", columns!(), " FROM jobs WHERE id = ?"))
+pub async fn get(conn: &mut Connection, id: i64) -> Result<Option<Job>, sqlx::Error> {
+    sqlx::query_as(concat!("SELECT ", columns!(), " FROM jobs WHERE id = $1"))
         .bind(id)
         .fetch_optional(conn)
         .await
@@ -131,7 +116,7 @@ pub async fn get(conn: &mut SqliteConnection, id: i64) -> Result<Option<Job>, sq
 
 /// A page of the robot's jobs in creation (id) order.
 pub async fn list(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     after: i64,
     limit: u32,
@@ -141,7 +126,7 @@ pub async fn list(
         concat!(
             "SELECT ",
             columns!(),
-            " FROM jobs WHERE robot_id = ? AND id > ? ORDER BY id LIMIT ?"
+            " FROM jobs WHERE robot_id = $1 AND id > $2 ORDER BY id LIMIT $3"
         ),
         robot_id,
         after,
@@ -152,11 +137,11 @@ pub async fn list(
 }
 
 /// The jobs of a robot that are still to run or running: what a fill must not queue again.
-pub async fn pending(conn: &mut SqliteConnection, robot_id: i64) -> Result<Vec<Job>, sqlx::Error> {
+pub async fn pending(conn: &mut Connection, robot_id: i64) -> Result<Vec<Job>, sqlx::Error> {
     sqlx::query_as(concat!(
         "SELECT ",
         columns!(),
-        " FROM jobs WHERE robot_id = ? AND status IN (?, ?) ORDER BY id"
+        " FROM jobs WHERE robot_id = $1 AND status IN ($2, $3) ORDER BY id"
     ))
     .bind(robot_id)
     .bind(UNFINISHED[0].as_str())
@@ -166,9 +151,7 @@ pub async fn pending(conn: &mut SqliteConnection, robot_id: i64) -> Result<Vec<J
 }
 
 /// How many jobs there are in each status that has any, by the status's spelling.
-pub async fn count_by_status(
-    conn: &mut SqliteConnection,
-) -> Result<Vec<(String, i64)>, sqlx::Error> {
+pub async fn count_by_status(conn: &mut Connection) -> Result<Vec<(String, i64)>, sqlx::Error> {
     sqlx::query_as("SELECT status, COUNT(*) FROM jobs GROUP BY status ORDER BY status")
         .fetch_all(conn)
         .await
@@ -177,7 +160,7 @@ pub async fn count_by_status(
 /// Takes the oldest queued job and marks it running, owned by `owner` for `lease` from now,
 /// atomically.
 pub async fn claim(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     owner: &str,
     lease: Duration,
 ) -> Result<Option<Job>, sqlx::Error> {
@@ -188,59 +171,55 @@ pub async fn claim(
 /// from before job leases did: nothing can be stored for such a job, and the next start-up
 /// re-queues it ([`requeue_interrupted`]). Workers claim with [`claim`]; this is for tools
 /// and tests that leave a job as such a process would.
-pub async fn claim_next(conn: &mut SqliteConnection) -> Result<Option<Job>, sqlx::Error> {
+pub async fn claim_next(conn: &mut Connection) -> Result<Option<Job>, sqlx::Error> {
     claim_as(conn, None, None).await
 }
 
 async fn claim_as(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     owner: Option<&str>,
     lease_ms: Option<i64>,
 ) -> Result<Option<Job>, sqlx::Error> {
-    sqlx::query_as(concat!(
-        "UPDATE jobs SET status = ?1, owner = ?3, lease_expires_at = ",
-        now_ms!(),
-        " + ?4, started_at = coalesce(started_at, ",
-        now!(),
-        ")
-         WHERE id = (SELECT id FROM jobs WHERE status = ?2 AND (retry_at IS NULL OR retry_at <= ",
-        now_ms!(),
-        ") ORDER BY id LIMIT 1)
-         RETURNING ",
-        columns!()
-    ))
-    .bind(JobStatus::Running.as_str())
-    .bind(JobStatus::Queued.as_str())
-    .bind(owner)
-    .bind(lease_ms)
-    .fetch_optional(conn)
-    .await
+    let sql = sql!(
+        "UPDATE jobs SET status = $1, owner = $3, lease_expires_at = " NOW_MS " + $4,
+                started_at = coalesce(started_at, " NOW ")
+         WHERE id = (SELECT id FROM jobs WHERE status = $2 AND (retry_at IS NULL OR retry_at <= "
+        NOW_MS ") ORDER BY id LIMIT 1" SKIP_LOCKED ")
+         RETURNING " [columns!()]
+    );
+    sqlx::query_as(sql.of(conn))
+        .bind(JobStatus::Running.as_str())
+        .bind(JobStatus::Queued.as_str())
+        .bind(owner)
+        .bind(lease_ms)
+        .fetch_optional(conn)
+        .await
 }
 
 /// Puts a job `owner` runs back in the queue, not to be claimed before `delay` from now, counting
 /// a failed store attempt and saying why in its error; false when the job is no longer running
 /// or no longer `owner`'s.
 pub async fn retry_later(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     id: i64,
     owner: &str,
     error: &str,
     delay: Duration,
 ) -> Result<bool, sqlx::Error> {
-    let done = sqlx::query(concat!(
-        "UPDATE jobs SET status = ?1, owner = NULL, lease_expires_at = NULL,
-                attempts = attempts + 1, error = ?2, retry_at = ",
-        now_ms!(),
-        " + ?3 WHERE id = ?4 AND owner = ?5 AND status = ?6"
-    ))
-    .bind(JobStatus::Queued.as_str())
-    .bind(error)
-    .bind(millis(delay))
-    .bind(id)
-    .bind(owner)
-    .bind(JobStatus::Running.as_str())
-    .execute(conn)
-    .await?;
+    let sql = sql!(
+        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL,
+                attempts = attempts + 1, error = $2, retry_at = " NOW_MS " + $3
+         WHERE id = $4 AND owner = $5 AND status = $6"
+    );
+    let done = sqlx::query(sql.of(conn))
+        .bind(JobStatus::Queued.as_str())
+        .bind(error)
+        .bind(millis(delay))
+        .bind(id)
+        .bind(owner)
+        .bind(JobStatus::Running.as_str())
+        .execute(conn)
+        .await?;
     Ok(done.rows_affected() == 1)
 }
 
@@ -248,22 +227,22 @@ pub async fn retry_later(
 /// longer running or no longer `owner`'s (cancelled, or re-queued after its lease expired),
 /// in which case the owner must stop it.
 pub async fn renew(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     id: i64,
     owner: &str,
     lease: Duration,
 ) -> Result<bool, sqlx::Error> {
-    let done = sqlx::query(concat!(
-        "UPDATE jobs SET lease_expires_at = ",
-        now_ms!(),
-        " + ? WHERE id = ? AND owner = ? AND status = ?"
-    ))
-    .bind(millis(lease))
-    .bind(id)
-    .bind(owner)
-    .bind(JobStatus::Running.as_str())
-    .execute(conn)
-    .await?;
+    let sql = sql!(
+        "UPDATE jobs SET lease_expires_at = " NOW_MS " + $1
+         WHERE id = $2 AND owner = $3 AND status = $4"
+    );
+    let done = sqlx::query(sql.of(conn))
+        .bind(millis(lease))
+        .bind(id)
+        .bind(owner)
+        .bind(JobStatus::Running.as_str())
+        .execute(conn)
+        .await?;
     Ok(done.rows_affected() == 1)
 }
 
@@ -272,15 +251,15 @@ pub async fn renew(
 /// which case the caller rolls back what it stored in the same transaction.
 ///
 /// An expired lease that nobody has taken over still counts as held: claims and stores are
-/// ordered by SQLite's write lock, and re-queueing clears the owner, so whoever claims the job
+/// ordered by SQLite's write lock or the job row's lock, and re-queueing clears the owner, so whoever claims the job
 /// next resumes after the iterations counted here.
 pub async fn count_iteration(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     id: i64,
     owner: &str,
 ) -> Result<bool, sqlx::Error> {
     let done = sqlx::query(
-        "UPDATE jobs SET completed = completed + 1 WHERE id = ? AND owner = ? AND status = ?",
+        "UPDATE jobs SET completed = completed + 1 WHERE id = $1 AND owner = $2 AND status = $3",
     )
     .bind(id)
     .bind(owner)
@@ -294,86 +273,84 @@ pub async fn count_iteration(
 /// changes) when the job is no longer running or no longer `owner`'s (a cancelled job stays
 /// cancelled, a job another process took over stays its).
 pub async fn finish(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     id: i64,
     owner: &str,
     status: JobStatus,
     error: Option<&str>,
 ) -> Result<bool, sqlx::Error> {
-    let done = sqlx::query(concat!(
-        "UPDATE jobs SET status = ?, error = ?, owner = NULL, lease_expires_at = NULL, finished_at = ",
-        now!(),
-        " WHERE id = ? AND owner = ? AND status = ?"
-    ))
-    .bind(status.as_str())
-    .bind(error)
-    .bind(id)
-    .bind(owner)
-    .bind(JobStatus::Running.as_str())
-    .execute(conn)
-    .await?;
+    let sql = sql!(
+        "UPDATE jobs SET status = $1, error = $2, owner = NULL, lease_expires_at = NULL,
+                finished_at = " NOW " WHERE id = $3 AND owner = $4 AND status = $5"
+    );
+    let done = sqlx::query(sql.of(conn))
+        .bind(status.as_str())
+        .bind(error)
+        .bind(id)
+        .bind(owner)
+        .bind(JobStatus::Running.as_str())
+        .execute(conn)
+        .await?;
     Ok(done.rows_affected() == 1)
 }
 
 /// Cancels a job that has not ended and returns it as it is afterwards; None when the job is
 /// unknown or had ended already.
-pub async fn cancel(conn: &mut SqliteConnection, id: i64) -> Result<Option<Job>, sqlx::Error> {
-    sqlx::query_as(concat!(
-        "UPDATE jobs SET status = ?, owner = NULL, lease_expires_at = NULL, finished_at = ",
-        now!(),
-        " WHERE id = ? AND status IN (?, ?) RETURNING ",
-        columns!()
-    ))
-    .bind(JobStatus::Cancelled.as_str())
-    .bind(id)
-    .bind(UNFINISHED[0].as_str())
-    .bind(UNFINISHED[1].as_str())
-    .fetch_optional(conn)
-    .await
+pub async fn cancel(conn: &mut Connection, id: i64) -> Result<Option<Job>, sqlx::Error> {
+    let sql = sql!(
+        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL, finished_at = " NOW
+        " WHERE id = $2 AND status IN ($3, $4) RETURNING " [columns!()]
+    );
+    sqlx::query_as(sql.of(conn))
+        .bind(JobStatus::Cancelled.as_str())
+        .bind(id)
+        .bind(UNFINISHED[0].as_str())
+        .bind(UNFINISHED[1].as_str())
+        .fetch_optional(conn)
+        .await
 }
 
 /// At start-up, puts back in the queue the running jobs whose lease has expired (their process
 /// stopped or crashed) and those with no owner (left running by a process from before job
 /// leases); jobs whose lease still holds are another live process's and stay its. Finished
 /// iterations are kept, so the jobs resume where they were. Returns their ids.
-pub async fn requeue_interrupted(conn: &mut SqliteConnection) -> Result<Vec<i64>, sqlx::Error> {
-    sqlx::query_scalar(concat!(
-        "UPDATE jobs SET status = ?, owner = NULL, lease_expires_at = NULL
-         WHERE status = ? AND (owner IS NULL OR lease_expires_at IS NULL OR lease_expires_at <= ",
-        now_ms!(),
-        ") RETURNING id"
-    ))
-    .bind(JobStatus::Queued.as_str())
-    .bind(JobStatus::Running.as_str())
-    .fetch_all(conn)
-    .await
+pub async fn requeue_interrupted(conn: &mut Connection) -> Result<Vec<i64>, sqlx::Error> {
+    let sql = sql!(
+        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL
+         WHERE status = $2 AND (owner IS NULL OR lease_expires_at IS NULL OR lease_expires_at <= "
+        NOW_MS ") RETURNING id"
+    );
+    sqlx::query_scalar(sql.of(conn))
+        .bind(JobStatus::Queued.as_str())
+        .bind(JobStatus::Running.as_str())
+        .fetch_all(conn)
+        .await
 }
 
 /// Puts back in the queue the running jobs whose lease has expired: their owner stopped
 /// renewing it (it crashed, was killed, or cannot reach the database). Returns their ids.
-pub async fn requeue_expired(conn: &mut SqliteConnection) -> Result<Vec<i64>, sqlx::Error> {
-    sqlx::query_scalar(concat!(
-        "UPDATE jobs SET status = ?, owner = NULL, lease_expires_at = NULL
-         WHERE status = ? AND lease_expires_at <= ",
-        now_ms!(),
-        " RETURNING id"
-    ))
-    .bind(JobStatus::Queued.as_str())
-    .bind(JobStatus::Running.as_str())
-    .fetch_all(conn)
-    .await
+pub async fn requeue_expired(conn: &mut Connection) -> Result<Vec<i64>, sqlx::Error> {
+    let sql = sql!(
+        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL
+         WHERE status = $2 AND lease_expires_at <= " NOW_MS " RETURNING id"
+    );
+    sqlx::query_scalar(sql.of(conn))
+        .bind(JobStatus::Queued.as_str())
+        .bind(JobStatus::Running.as_str())
+        .fetch_all(conn)
+        .await
 }
 
 /// Puts a job `owner` runs back in the queue at once and releases its lease (this process is
 /// shutting down); nothing changes when the job is no longer `owner`'s.
 pub async fn requeue_interrupted_job(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     id: i64,
     owner: &str,
 ) -> Result<(), sqlx::Error> {
     sqlx::query(
-        "UPDATE jobs SET status = ?, owner = NULL, lease_expires_at = NULL
-         WHERE id = ? AND owner = ? AND status = ?",
+        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL
+         WHERE id = $2 AND owner = $3 AND status = $4",
     )
     .bind(JobStatus::Queued.as_str())
     .bind(id)
@@ -387,15 +364,12 @@ pub async fn requeue_interrupted_job(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::storage::MIGRATIONS;
     use crate::storage::robots::{self, NewRobot};
     use profeasm_core::domain::{InterpolationProfile, Model};
-    use sqlx::Connection;
 
     /// A migrated in-memory database with one robot and `count` queued single jobs.
-    async fn queue(count: usize) -> SqliteConnection {
-        let mut conn = SqliteConnection::connect("sqlite::memory:").await.unwrap();
-        MIGRATIONS.run(&mut conn).await.unwrap();
+    async fn queue(count: usize) -> Connection {
+        let mut conn = crate::storage::in_memory().await;
         let name = Name::try_from("nao".to_string()).unwrap();
         let robot = robots::insert(
             &mut conn,

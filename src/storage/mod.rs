@@ -1,22 +1,62 @@
-//! SQLite storage through sqlx: connection setup, embedded migrations, and one module of
-//! named queries per table. Use cases (`crate::app`) own transaction boundaries; query functions take a
-//! connection (or transaction) so several of them can share one.
+//! Storage through sqlx on either backend, chosen at start-up by [`Location`]: an embedded
+//! SQLite file (the default) or a PostgreSQL database that several processes share (API
+//! replicas and `profeasm worker`s). Both run the same queries through sqlx's `Any` driver,
+//! written once with `$N` parameters, which both engines accept; where their SQL differs (the
+//! clock, JSON functions, `FOR UPDATE SKIP LOCKED`) a query is written with [`sql!`] and picks
+//! its dialect at run time. Each backend has its own embedded migrations
+//! (`migrations/sqlite`, `migrations/postgres`) that leave the same tables and rules.
+//!
+//! This module owns connection setup, migrations and transaction kinds; one module of named
+//! queries per table follows. Use cases (`crate::app`) own transaction boundaries; query
+//! functions take a connection (or transaction) so several of them can share one.
 //!
 //! Rows decode through `#[derive(sqlx::FromRow)]`: enum and name columns through their
-//! `TryFrom<String>`, JSON TEXT columns with `#[sqlx(json)]`. Where a public type does not map
+//! `TryFrom<String>`, JSON TEXT columns through [`JsonText`]. Where a public type does not map
 //! field for field (a recording's key, sample blobs), a private row struct derives `FromRow`
 //! and one conversion builds the public type.
 //!
 //! Each enum is spelled once in Rust (`profeasm_core::domain`): queries bind the values they
 //! compare with or set (`.bind(JobStatus::Running.as_str())`) rather than quoting them, and a
-//! test holds every `CHECK (<column> IN (...))` list of the migrated schema equal to the Rust
-//! enum the column stores.
+//! test holds every `CHECK (<column> IN (...))` list of both schemas equal to the Rust enum
+//! the column stores.
 //!
 //! Each table's SQL lives in its own module, which queries no other table except where a join
 //! is the point: [`recordings`] joins `primitives` to show and filter keys by primitive name.
 
 #![warn(missing_docs)]
 
+/// SQL written once for both backends: string literals, `[macro!()]` groups that expand to
+/// literals, `{macro!()}` groups whose macro takes the dialect (`sqlite` or `postgres`) as its
+/// first argument, and these dialect words, which become each backend's spelling:
+/// - `NOW`: the current time as the schema's timestamps spell it (RFC 3339, UTC, ms);
+/// - `NOW_MS`: the current time in unix milliseconds (the database's clock, which every
+///   process sharing the database compares with);
+/// - `SKIP_LOCKED`: on PostgreSQL, `FOR UPDATE SKIP LOCKED` (a claim passes over rows
+///   another transaction is claiming); nothing on SQLite, whose writers are serialized;
+/// - `JSON_ARRAY`: the function that builds a JSON array of its arguments.
+///
+/// Gives a [`Dialects`].
+macro_rules! sql {
+    (@sqlite NOW) => { "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')" };
+    (@postgres NOW) => { "profeasm_now()" };
+    (@sqlite NOW_MS) => { "CAST((julianday('now') - 2440587.5) * 86400000 AS INTEGER)" };
+    (@postgres NOW_MS) => { "profeasm_now_ms()" };
+    (@sqlite SKIP_LOCKED) => { "" };
+    (@postgres SKIP_LOCKED) => { " FOR UPDATE SKIP LOCKED" };
+    (@sqlite JSON_ARRAY) => { "json_array" };
+    (@postgres JSON_ARRAY) => { "json_build_array" };
+    (@$dialect:ident [$($expansion:tt)*]) => { $($expansion)* };
+    (@$dialect:ident {$name:ident!($($args:tt)*)}) => { $name!($dialect $($args)*) };
+    (@$dialect:ident $literal:literal) => { $literal };
+    ($($part:tt)*) => {
+        $crate::storage::Dialects {
+            sqlite: concat!($(sql!(@sqlite $part)),*),
+            postgres: concat!($(sql!(@postgres $part)),*),
+        }
+    };
+}
+
+mod columns;
 pub mod evaluations;
 pub mod idempotency;
 pub mod jobs;
@@ -25,20 +65,148 @@ pub mod recordings;
 pub mod robots;
 pub mod trials;
 
+pub(crate) use columns::{Flag, JsonText, json_text};
+use sqlx::any::{AnyArguments, AnyPoolOptions, AnyRow};
+use sqlx::migrate::Migrator;
 use sqlx::query::QueryAs;
-use sqlx::sqlite::{
-    SqliteArguments, SqliteConnectOptions, SqliteJournalMode, SqlitePoolOptions, SqliteRow,
-    SqliteSynchronous,
-};
-use sqlx::{FromRow, Sqlite, SqliteConnection, SqlitePool, Transaction};
-use std::path::Path;
+use sqlx::{Any, FromRow, Transaction};
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::str::FromStr;
 use std::time::Duration;
 
-/// The schema migrations in `migrations/`, embedded at build time. Databases in the field have
-/// applied them, so an applied file never changes (sqlx checks their checksums).
-pub static MIGRATIONS: sqlx::migrate::Migrator = sqlx::migrate!();
+/// A pool of connections to either backend.
+pub type Pool = sqlx::AnyPool;
+/// One connection (or, through `&mut *tx`, a transaction) to either backend.
+pub type Connection = sqlx::AnyConnection;
+/// A transaction on either backend.
+pub type Tx = Transaction<'static, Any>;
 
-/// Why a database file was not opened.
+/// The SQLite schema migrations in `migrations/sqlite/`, embedded at build time. Databases in
+/// the field have applied them, so an applied file never changes (sqlx checks their checksums).
+pub static SQLITE_MIGRATIONS: Migrator = sqlx::migrate!("migrations/sqlite");
+
+/// The PostgreSQL schema migrations in `migrations/postgres/`, embedded at build time; they
+/// leave the same tables, columns and rules as [`SQLITE_MIGRATIONS`].
+pub static POSTGRES_MIGRATIONS: Migrator = sqlx::migrate!("migrations/postgres");
+
+/// Which engine a database runs on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Backend {
+    /// An embedded SQLite file.
+    Sqlite,
+    /// A PostgreSQL server.
+    Postgres,
+}
+
+impl Backend {
+    /// The engine behind a connection.
+    pub fn of(conn: &Connection) -> Self {
+        Self::named(conn.backend_name())
+    }
+
+    /// The engine behind a pool.
+    pub fn of_pool(pool: &Pool) -> Self {
+        match pool.connect_options().database_url.scheme() {
+            "postgres" | "postgresql" => Backend::Postgres,
+            _ => Backend::Sqlite,
+        }
+    }
+
+    fn named(name: &str) -> Self {
+        if name == <sqlx::Postgres as sqlx::Database>::NAME {
+            Backend::Postgres
+        } else {
+            Backend::Sqlite
+        }
+    }
+
+    /// This backend's migrations.
+    pub fn migrations(self) -> &'static Migrator {
+        match self {
+            Backend::Sqlite => &SQLITE_MIGRATIONS,
+            Backend::Postgres => &POSTGRES_MIGRATIONS,
+        }
+    }
+}
+
+/// A query's SQL in each backend's dialect (see [`sql!`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Dialects {
+    /// For SQLite.
+    pub sqlite: &'static str,
+    /// For PostgreSQL.
+    pub postgres: &'static str,
+}
+
+impl Dialects {
+    /// The SQL for the connection's backend.
+    pub fn of(&self, conn: &Connection) -> &'static str {
+        match Backend::of(conn) {
+            Backend::Sqlite => self.sqlite,
+            Backend::Postgres => self.postgres,
+        }
+    }
+}
+
+/// Where the data lives, as `--db` / `PROFEASM_DB` give it: a SQLite file (a path, or a
+/// `sqlite://` / `sqlite:` URL) or a PostgreSQL database (`postgres://` or `postgresql://`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Location {
+    /// A SQLite file, created if missing.
+    Sqlite(PathBuf),
+    /// A PostgreSQL connection URL; the database must exist.
+    Postgres(String),
+}
+
+impl FromStr for Location {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, String> {
+        if text.starts_with("postgres://") || text.starts_with("postgresql://") {
+            return Ok(Location::Postgres(text.to_string()));
+        }
+        let path = text
+            .strip_prefix("sqlite://")
+            .or_else(|| text.strip_prefix("sqlite:"))
+            .unwrap_or(text);
+        if path.is_empty() {
+            return Err(format!(
+                "{text:?} names no database: give a file path or a postgres:// URL"
+            ));
+        }
+        if path.contains("://") {
+            return Err(format!(
+                "{text:?} is not a database this service runs on: give a SQLite file path (or sqlite:// URL) or a postgres:// URL"
+            ));
+        }
+        Ok(Location::Sqlite(PathBuf::from(path)))
+    }
+}
+
+impl From<&Path> for Location {
+    fn from(path: &Path) -> Self {
+        Location::Sqlite(path.to_path_buf())
+    }
+}
+
+impl fmt::Display for Location {
+    /// The file, or the URL with its password hidden (it goes into logs and errors).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Location::Sqlite(path) => write!(f, "{}", path.display()),
+            Location::Postgres(url) => match url::Url::parse(url) {
+                Ok(mut parsed) if parsed.password().is_some() => {
+                    let _ = parsed.set_password(Some("***"));
+                    write!(f, "{parsed}")
+                }
+                _ => f.write_str(url),
+            },
+        }
+    }
+}
+
+/// Why a database was not opened.
 #[derive(Debug, thiserror::Error)]
 pub enum OpenError {
     /// SQLite's integrity check found damage.
@@ -51,17 +219,17 @@ pub enum OpenError {
         /// What `PRAGMA quick_check` reported, first lines.
         findings: String,
     },
-    /// The file holds tables but none of our migration history: another program's database.
+    /// The database holds tables but none of our migration history: another program's.
     #[error(
-        "{path} is a SQLite database of another program (tables {tables}, no profeasm migrations); give a new or a profeasm database"
+        "{path} is a database of another program (tables {tables}, no profeasm migrations); give a new or a profeasm database"
     )]
     Foreign {
-        /// The file.
+        /// The file or URL.
         path: String,
         /// Some of its tables.
         tables: String,
     },
-    /// The file could not be opened, read or migrated.
+    /// The database could not be reached, read or migrated.
     #[error(transparent)]
     Database(#[from] sqlx::Error),
     /// Its migrations could not be applied (for example one we do not know was applied).
@@ -69,20 +237,57 @@ pub enum OpenError {
     Migrate(#[from] sqlx::migrate::MigrateError),
 }
 
-/// How [`open`] treats an existing file.
+/// How [`open_checked`] treats an existing database.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct OpenChecks {
-    /// Skip `PRAGMA quick_check`, which reads the whole file (slow on huge ones).
+    /// Skip SQLite's `PRAGMA quick_check`, which reads the whole file (slow on huge ones).
     pub skip_integrity_check: bool,
 }
 
-/// Opens (creating if needed), checks and migrates the database file. An existing file must
-/// pass SQLite's quick integrity check (unless skipped) and be ours: a file with tables but no
-/// migration table is refused, never migrated. Every pooled connection gets the same settings:
-/// WAL so readers never block the writer, FULL sync so an acknowledged write survives a crash,
-/// a busy timeout so concurrent writers queue instead of failing, and enforced foreign keys so
-/// deletes cascade.
-pub async fn open_checked(path: &Path, checks: OpenChecks) -> Result<SqlitePool, OpenError> {
+/// Opens (a SQLite file is created if needed), checks and migrates the database. An existing
+/// SQLite file must pass the quick integrity check (unless skipped); either backend must be
+/// ours: a database with tables but no migration table is refused, never migrated.
+///
+/// SQLite connections all get the same settings: WAL so readers never block the writer, FULL
+/// sync so an acknowledged write survives a crash, a busy timeout so concurrent writers queue
+/// instead of failing, and enforced foreign keys so deletes cascade. Several processes may
+/// start on one PostgreSQL database at once: sqlx's migrator holds an advisory lock while it
+/// migrates.
+pub async fn open_checked(location: &Location, checks: OpenChecks) -> Result<Pool, OpenError> {
+    sqlx::any::install_default_drivers();
+    let pool = match location {
+        Location::Sqlite(path) => open_sqlite(path, checks).await?,
+        Location::Postgres(url) => connect_postgres(url).await?,
+    };
+    let backend = Backend::of_pool(&pool);
+    let tables: Vec<String> = sqlx::query_scalar(match backend {
+        Backend::Sqlite => {
+            "SELECT name FROM sqlite_schema WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name"
+        }
+        Backend::Postgres => {
+            "SELECT CAST(table_name AS TEXT) FROM information_schema.tables
+             WHERE table_schema = current_schema() AND table_type = 'BASE TABLE' ORDER BY 1"
+        }
+    })
+    .fetch_all(&pool)
+    .await?;
+    if !tables.is_empty() && !tables.iter().any(|t| t == MIGRATION_TABLE) {
+        return Err(OpenError::Foreign {
+            path: location.to_string(),
+            tables: tables
+                .iter()
+                .take(5)
+                .cloned()
+                .collect::<Vec<_>>()
+                .join(", "),
+        });
+    }
+    backend.migrations().run(&pool).await?;
+    Ok(pool)
+}
+
+/// A pool over the SQLite file, checked for damage unless `checks` skip it.
+async fn open_sqlite(path: &Path, checks: OpenChecks) -> Result<Pool, OpenError> {
     let corrupt = |findings: String| OpenError::Corrupt {
         path: path.display().to_string(),
         findings,
@@ -90,7 +295,7 @@ pub async fn open_checked(path: &Path, checks: OpenChecks) -> Result<SqlitePool,
     // SQLITE_CORRUPT, SQLITE_NOTADB: damage that stops SQLite before the check can report it.
     let is_damage =
         |error: &sqlx::Error| sqlite_code(error).is_some_and(|c| c == "11" || c == "26");
-    let pool = match connect(path).await {
+    let pool = match connect_sqlite(path).await {
         Ok(pool) => pool,
         Err(error) if is_damage(&error) => return Err(corrupt(error.to_string())),
         Err(error) => return Err(error.into()),
@@ -108,36 +313,29 @@ pub async fn open_checked(path: &Path, checks: OpenChecks) -> Result<SqlitePool,
             return Err(corrupt(findings.join("; ")));
         }
     }
-    let tables: Vec<String> = sqlx::query_scalar(
-        "SELECT name FROM sqlite_schema WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name",
-    )
-    .fetch_all(&pool)
-    .await?;
-    if !tables.is_empty() && !tables.iter().any(|t| t == MIGRATION_TABLE) {
-        return Err(OpenError::Foreign {
-            path: path.display().to_string(),
-            tables: tables
-                .iter()
-                .take(5)
-                .cloned()
-                .collect::<Vec<_>>()
-                .join(", "),
-        });
-    }
-    MIGRATIONS.run(&pool).await?;
     Ok(pool)
 }
 
-/// Whether SQLite failed because the disk (or the file-size limit) is full: SQLITE_FULL, its
-/// extended codes, or an I/O error writing past the end of the space.
+/// Whether the database failed because its disk is full: SQLite's SQLITE_FULL (and its
+/// extended codes), or PostgreSQL's `disk_full` (SQLSTATE 53100).
 pub fn is_disk_full(error: &sqlx::Error) -> bool {
+    let Some(database_error) = error.as_database_error() else {
+        return false;
+    };
+    if database_error
+        .try_downcast_ref::<sqlx::postgres::PgDatabaseError>()
+        .is_some()
+    {
+        return database_error.code().as_deref() == Some("53100");
+    }
     sqlite_code(error).is_some_and(|code| code.parse::<i64>().is_ok_and(|c| c & 0xff == 13))
 }
 
-/// SQLite's primary result code of a database error.
+/// SQLite's result code of a database error; None for other errors and other backends.
 fn sqlite_code(error: &sqlx::Error) -> Option<String> {
     error
         .as_database_error()
+        .filter(|e| e.try_downcast_ref::<sqlx::sqlite::SqliteError>().is_some())
         .and_then(|e| e.code())
         .map(|code| code.into_owned())
 }
@@ -146,23 +344,36 @@ fn sqlite_code(error: &sqlx::Error) -> Option<String> {
 const MIGRATION_TABLE: &str = "_sqlx_migrations";
 
 /// [`open_checked`] with every check.
-pub async fn open(path: &Path) -> Result<SqlitePool, OpenError> {
-    open_checked(path, OpenChecks::default()).await
+pub async fn open(location: &Location) -> Result<Pool, OpenError> {
+    open_checked(location, OpenChecks::default()).await
 }
 
-/// Whether the database takes writes (it takes SQLite's write lock and lets it go) and has
-/// every migration of this build applied, none failed.
-pub async fn readiness(pool: &SqlitePool) -> Result<Readiness, sqlx::Error> {
-    let writable = match pool.begin_with("BEGIN IMMEDIATE").await {
-        Ok(tx) => tx.rollback().await.is_ok(),
-        Err(_) => false,
+/// Whether the database takes writes and has every migration of this build applied, none
+/// failed. SQLite takes its write lock and lets it go; PostgreSQL must be a primary that is
+/// not read-only.
+pub async fn readiness(pool: &Pool) -> Result<Readiness, sqlx::Error> {
+    let backend = Backend::of_pool(pool);
+    let writable = match backend {
+        Backend::Sqlite => match pool.begin_with("BEGIN IMMEDIATE").await {
+            Ok(tx) => tx.rollback().await.is_ok(),
+            Err(_) => false,
+        },
+        Backend::Postgres => sqlx::query_scalar(
+            "SELECT NOT pg_is_in_recovery() AND current_setting('transaction_read_only') = 'off'",
+        )
+        .fetch_one(pool)
+        .await
+        .unwrap_or(false),
     };
-    let applied: Vec<(i64, bool)> = sqlx::query_as("SELECT version, success FROM _sqlx_migrations")
-        .fetch_all(pool)
-        .await?;
-    let migrations_current = MIGRATIONS
+    // sqlx declares `success` BOOLEAN, which SQLite keeps as an integer.
+    let applied: Vec<(i64, i64)> =
+        sqlx::query_as("SELECT version, CAST(success AS INTEGER) FROM _sqlx_migrations")
+            .fetch_all(pool)
+            .await?;
+    let migrations_current = backend
+        .migrations()
         .iter()
-        .all(|m| applied.iter().any(|&(v, ok)| v == m.version && ok));
+        .all(|m| applied.iter().any(|&(v, ok)| v == m.version && ok != 0));
     Ok(Readiness {
         writable,
         migrations_current,
@@ -172,36 +383,98 @@ pub async fn readiness(pool: &SqlitePool) -> Result<Readiness, sqlx::Error> {
 /// What [`readiness`] found.
 #[derive(Debug, Clone, Copy)]
 pub struct Readiness {
-    /// The write lock could be taken.
+    /// The database takes writes.
     pub writable: bool,
     /// Every migration of this build is applied.
     pub migrations_current: bool,
 }
 
-/// A pool over the file with the settings every connection needs.
-async fn connect(path: &Path) -> Result<SqlitePool, sqlx::Error> {
-    let options = SqliteConnectOptions::new()
-        .filename(path)
-        .create_if_missing(true)
-        .journal_mode(SqliteJournalMode::Wal)
-        .synchronous(SqliteSynchronous::Full)
-        .busy_timeout(Duration::from_secs(10))
-        .foreign_keys(true);
-    SqlitePoolOptions::new()
+/// A pool over the SQLite file with the settings every connection needs. The `Any` driver
+/// takes a URL, so the settings the URL cannot carry are applied as each connection opens.
+async fn connect_sqlite(path: &Path) -> Result<Pool, sqlx::Error> {
+    AnyPoolOptions::new()
         .max_connections(8)
-        .connect_with(options)
+        .after_connect(|conn, _| {
+            Box::pin(async move {
+                sqlx::raw_sql(
+                    "PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL;
+                     PRAGMA busy_timeout = 10000; PRAGMA foreign_keys = ON;",
+                )
+                .execute(conn)
+                .await
+                .map(drop)
+            })
+        })
+        .connect(&sqlite_url(path))
+        .await
+}
+
+/// The `sqlite://` URL of a file, created if missing; characters that a URL would read as
+/// its own (`%`, `?`, `#`) are escaped.
+fn sqlite_url(path: &Path) -> String {
+    let mut url = String::from("sqlite://");
+    for c in path.to_string_lossy().chars() {
+        match c {
+            '%' => url.push_str("%25"),
+            '?' => url.push_str("%3F"),
+            '#' => url.push_str("%23"),
+            c => url.push(c),
+        }
+    }
+    url.push_str("?mode=rwc");
+    url
+}
+
+/// A pool over the PostgreSQL database. Every process of a fleet holds one, so it stays
+/// small: use cases hold a connection for one short transaction, workers for a claim or a
+/// store.
+async fn connect_postgres(url: &str) -> Result<Pool, sqlx::Error> {
+    AnyPoolOptions::new()
+        .max_connections(10)
+        .acquire_timeout(Duration::from_secs(10))
+        .connect(url)
         .await
 }
 
 /// Whether the database answers a trivial query.
-pub async fn ping(pool: &SqlitePool) -> Result<(), sqlx::Error> {
+pub async fn ping(pool: &Pool) -> Result<(), sqlx::Error> {
     sqlx::query("SELECT 1").execute(pool).await.map(drop)
 }
 
-/// Starts a write transaction that takes SQLite's write lock at once, so two writers never
-/// deadlock upgrading read locks (the busy timeout then orders them).
-pub async fn begin_write(pool: &SqlitePool) -> Result<Transaction<'static, Sqlite>, sqlx::Error> {
-    pool.begin_with("BEGIN IMMEDIATE").await
+/// The advisory lock (two-key form) every [`begin_write`] takes on PostgreSQL.
+const WRITE_LOCK: (i32, i32) = (0x5052_4f46, 1); // "PROF", 1
+
+/// Starts a write transaction of a use case, which is serialized with every other one: SQLite
+/// takes its write lock at once (so two writers never deadlock upgrading read locks, and the
+/// busy timeout orders them); PostgreSQL takes one transaction-scoped advisory lock, so a
+/// use case that reads and then writes (a fill that queues what is not yet queued, a name
+/// that must be free) sees no other use case's write in between, as on SQLite. Workers' stores
+/// do not take it ([`begin_store`]).
+pub async fn begin_write(pool: &Pool) -> Result<Tx, sqlx::Error> {
+    match Backend::of_pool(pool) {
+        Backend::Sqlite => pool.begin_with("BEGIN IMMEDIATE").await,
+        Backend::Postgres => {
+            let mut tx = pool.begin().await?;
+            sqlx::query("SELECT pg_advisory_xact_lock($1, $2)")
+                .bind(WRITE_LOCK.0)
+                .bind(WRITE_LOCK.1)
+                .execute(&mut *tx)
+                .await?;
+            Ok(tx)
+        }
+    }
+}
+
+/// Starts the transaction in which a worker stores one iteration and counts it. On SQLite it
+/// takes the write lock as [`begin_write`] does; on PostgreSQL it takes no database-wide lock,
+/// so workers store in parallel: the job row's lock orders a store against a re-queue or a
+/// cancel, and a recording key's lock orders its iteration numbers
+/// ([`recordings::insert`]).
+pub async fn begin_store(pool: &Pool) -> Result<Tx, sqlx::Error> {
+    match Backend::of_pool(pool) {
+        Backend::Sqlite => pool.begin_with("BEGIN IMMEDIATE").await,
+        Backend::Postgres => pool.begin().await,
+    }
 }
 
 /// Whether the error is a UNIQUE constraint failing: a name that is taken.
@@ -248,17 +521,17 @@ impl<T> Page<T> {
     }
 }
 
-/// Fetches one page: `query` selects rows in id order and ends in `LIMIT ?`, its last
+/// Fetches one page: `query` selects rows in id order and ends in `LIMIT $N`, its last
 /// parameter, which this binds to one row more than `limit` (the extra row tells whether more
 /// follow).
 async fn fetch_page<T>(
-    conn: &mut SqliteConnection,
-    query: QueryAs<'_, Sqlite, T, SqliteArguments>,
+    conn: &mut Connection,
+    query: QueryAs<'_, Any, T, AnyArguments>,
     limit: u32,
     id: fn(&T) -> i64,
 ) -> Result<Page<T>, sqlx::Error>
 where
-    T: for<'r> FromRow<'r, SqliteRow> + Send + Unpin,
+    T: for<'r> FromRow<'r, AnyRow> + Send + Unpin,
 {
     let rows = query.bind(i64::from(limit) + 1).fetch_all(conn).await?;
     Ok(Page::from_rows(rows, limit, id))
@@ -267,7 +540,7 @@ where
 /// One page of a robot's rows: `sql` selects them ordered by id, with the parameters
 /// (robot id, after id, limit).
 async fn robot_page<T>(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     sql: &'static str,
     robot_id: i64,
     after: i64,
@@ -275,7 +548,7 @@ async fn robot_page<T>(
     id: fn(&T) -> i64,
 ) -> Result<Page<T>, sqlx::Error>
 where
-    T: for<'r> FromRow<'r, SqliteRow> + Send + Unpin,
+    T: for<'r> FromRow<'r, AnyRow> + Send + Unpin,
 {
     let query = sqlx::query_as(sql).bind(robot_id).bind(after);
     fetch_page(conn, query, limit, id).await
@@ -315,6 +588,16 @@ impl AngleBlobs {
             decode_samples("angle_y", &self.angle_y)?,
         ))
     }
+}
+
+/// A migrated in-memory SQLite database, for the storage modules' tests.
+#[cfg(test)]
+pub(crate) async fn in_memory() -> Connection {
+    use sqlx::Connection as _;
+    sqlx::any::install_default_drivers();
+    let mut conn = Connection::connect("sqlite::memory:").await.unwrap();
+    SQLITE_MIGRATIONS.run(&mut conn).await.unwrap();
+    conn
 }
 
 #[cfg(test)]

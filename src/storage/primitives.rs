@@ -2,10 +2,8 @@
 //! keyframes, unless the primitive is only ever recorded). Deleting one cascades to the
 //! recordings that involve it.
 
-use super::Page;
+use super::{Connection, JsonText, Page, json_text};
 use profeasm_core::domain::{Keyframe, Name};
-use sqlx::SqliteConnection;
-use sqlx::types::Json;
 
 /// A stored primitive.
 #[derive(Debug, Clone, sqlx::FromRow)]
@@ -16,10 +14,10 @@ pub struct Primitive {
     #[sqlx(try_from = "String")]
     pub name: Name,
     /// Free-form labels sequence generation picks primitives by.
-    #[sqlx(json)]
+    #[sqlx(try_from = "JsonText")]
     pub labels: Vec<String>,
     /// The poses to execute; None for a primitive that is only recorded, never simulated.
-    #[sqlx(json(nullable))]
+    #[sqlx(try_from = "JsonText")]
     pub keyframes: Option<Vec<Keyframe>>,
     /// When the row was stored (RFC 3339, UTC).
     pub created_at: String,
@@ -34,34 +32,34 @@ macro_rules! columns {
 
 /// Stores a new primitive of the robot; fails with a unique violation when the name is taken.
 pub async fn insert(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     name: &Name,
     labels: &[String],
     keyframes: Option<&[Keyframe]>,
 ) -> Result<Primitive, sqlx::Error> {
     sqlx::query_as(concat!(
-        "INSERT INTO primitives (robot_id, name, labels, keyframes) VALUES (?, ?, ?, ?) RETURNING ",
+        "INSERT INTO primitives (robot_id, name, labels, keyframes) VALUES ($1, $2, $3, $4) RETURNING ",
         columns!()
     ))
     .bind(robot_id)
     .bind(name.as_str())
-    .bind(Json(labels))
-    .bind(keyframes.map(Json))
+    .bind(json_text(&labels))
+    .bind(keyframes.map(|k| json_text(&k)))
     .fetch_one(conn)
     .await
 }
 
 /// The robot's primitive with this name.
 pub async fn find(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     name: &str,
 ) -> Result<Option<Primitive>, sqlx::Error> {
     sqlx::query_as(concat!(
         "SELECT ",
         columns!(),
-        " FROM primitives WHERE robot_id = ? AND name = ?"
+        " FROM primitives WHERE robot_id = $1 AND name = $2"
     ))
     .bind(robot_id)
     .bind(name)
@@ -71,7 +69,7 @@ pub async fn find(
 
 /// A page of the robot's primitives in creation (id) order.
 pub async fn list(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     after: i64,
     limit: u32,
@@ -81,7 +79,7 @@ pub async fn list(
         concat!(
             "SELECT ",
             columns!(),
-            " FROM primitives WHERE robot_id = ? AND id > ? ORDER BY id LIMIT ?"
+            " FROM primitives WHERE robot_id = $1 AND id > $2 ORDER BY id LIMIT $3"
         ),
         robot_id,
         after,
@@ -93,24 +91,21 @@ pub async fn list(
 
 /// Every primitive of the robot, in creation order: the library predictions and coverage
 /// work over.
-pub async fn all(
-    conn: &mut SqliteConnection,
-    robot_id: i64,
-) -> Result<Vec<Primitive>, sqlx::Error> {
+pub async fn all(conn: &mut Connection, robot_id: i64) -> Result<Vec<Primitive>, sqlx::Error> {
     Ok(list(conn, robot_id, 0, u32::MAX - 1).await?.items)
 }
 
 /// How many primitives the robot has.
-pub async fn count(conn: &mut SqliteConnection, robot_id: i64) -> Result<i64, sqlx::Error> {
-    sqlx::query_scalar("SELECT count(*) FROM primitives WHERE robot_id = ?")
+pub async fn count(conn: &mut Connection, robot_id: i64) -> Result<i64, sqlx::Error> {
+    sqlx::query_scalar("SELECT count(*) FROM primitives WHERE robot_id = $1")
         .bind(robot_id)
         .fetch_one(conn)
         .await
 }
 
 /// Deletes the primitive and, by cascade, every recording that involves it.
-pub async fn delete(conn: &mut SqliteConnection, id: i64) -> Result<(), sqlx::Error> {
-    sqlx::query("DELETE FROM primitives WHERE id = ?")
+pub async fn delete(conn: &mut Connection, id: i64) -> Result<(), sqlx::Error> {
+    sqlx::query("DELETE FROM primitives WHERE id = $1")
         .bind(id)
         .execute(conn)
         .await?;

@@ -5,10 +5,9 @@
 //! `to_id`). Summaries join `primitives`, the one other table read here, because showing and
 //! filtering keys by primitive name is the point of those queries.
 
-use super::{AngleBlobs, Page, encode_samples};
-use profeasm_core::domain::{Axis, Name, RecordingKey, RecordingKind, Source};
-use sqlx::SqliteConnection;
-use sqlx::types::Json;
+use super::{AngleBlobs, Backend, Connection, Dialects, Page, encode_samples, json_text};
+use profeasm_core::domain::{Axis, RecordingKey, RecordingKind, Source};
+use serde::de::DeserializeOwned;
 use std::collections::HashMap;
 
 /// A recording without its samples, as lists show it.
@@ -17,7 +16,7 @@ pub struct Summary {
     /// The row id, which addresses the recording.
     pub id: i64,
     /// What it is a recording of, by primitive name.
-    #[sqlx(flatten, try_from = "KeyColumns<Name>")]
+    #[sqlx(flatten, try_from = "KeyColumns")]
     pub key: RecordingKey,
     /// Its number among the recordings of its key, from 1.
     pub iteration: i64,
@@ -86,56 +85,61 @@ pub struct NewRecording<'a> {
 }
 
 /// A recording's key as `key_columns!` selects it: the kind, and the primitives as one
-/// JSON array in the order [`RecordingKey::of`] takes them (`[P]` or `[from, to]`). `P` is a
-/// primitive's row id or, through the join, its name.
+/// JSON array in the order [`RecordingKey::of`] takes them (`[P]` or `[from, to]`), where `P`
+/// is a primitive's row id or, through the join, its name.
 #[derive(sqlx::FromRow)]
-struct KeyColumns<P> {
+struct KeyColumns {
     #[sqlx(try_from = "String")]
     kind: RecordingKind,
-    #[sqlx(json)]
-    primitives: Vec<P>,
+    primitives: String,
 }
 
-impl<P: Clone> TryFrom<KeyColumns<P>> for RecordingKey<P> {
+impl<P: Clone + DeserializeOwned> TryFrom<KeyColumns> for RecordingKey<P> {
     type Error = String;
 
-    fn try_from(columns: KeyColumns<P>) -> Result<Self, String> {
+    fn try_from(columns: KeyColumns) -> Result<Self, String> {
         let KeyColumns { kind, primitives } = columns;
+        let primitives: Vec<P> = serde_json::from_str(&primitives)
+            .map_err(|e| format!("a recording key's primitives: {e}"))?;
         RecordingKey::of(kind, &primitives)
             .ok_or_else(|| format!("a {kind} recording of {} primitives", primitives.len()))
     }
 }
 
-/// Selects the key of the recording `r` as [`KeyColumns`] reads it, its primitives given by
-/// the three SQL expressions for `primitive_id`, `from_id` and `to_id` (the schema's CHECKs
-/// make `primitive_id` NULL exactly for interpolations).
+/// Selects the key of the recording `r` as [`KeyColumns`] reads it, in the dialect, its
+/// primitives given by the three SQL expressions for `primitive_id`, `from_id` and `to_id`
+/// (the schema's CHECKs make `primitive_id` NULL exactly for interpolations).
 macro_rules! key_columns {
-    ($primitive:literal, $from:literal, $to:literal) => {
+    ($dialect:ident, $primitive:literal, $from:literal, $to:literal) => {
         concat!(
-            "r.kind, CASE WHEN r.primitive_id IS NULL THEN json_array(",
+            "r.kind, CAST(CASE WHEN r.primitive_id IS NULL THEN ",
+            sql!(@$dialect JSON_ARRAY),
+            "(",
             $from,
             ", ",
             $to,
-            ") ELSE json_array(",
+            ") ELSE ",
+            sql!(@$dialect JSON_ARRAY),
+            "(",
             $primitive,
-            ") END AS primitives"
+            ") END AS TEXT) AS primitives"
         )
     };
 }
 
 /// `key_columns!` by primitive row id.
 macro_rules! key_by_id {
-    () => {
-        key_columns!("r.primitive_id", "r.from_id", "r.to_id")
+    ($dialect:ident) => {
+        key_columns!($dialect, "r.primitive_id", "r.from_id", "r.to_id")
     };
 }
 
 /// The columns a [`Summary`] is read from, with `with_primitive_names!`.
 macro_rules! summary_columns {
-    () => {
+    ($dialect:ident) => {
         concat!(
             "SELECT r.id, ",
-            key_columns!("p.name", "f.name", "t.name"),
+            key_columns!($dialect, "p.name", "f.name", "t.name"),
             ", r.iteration, r.sample_rate_hz, r.samples, r.source, r.seed, r.created_at "
         )
     };
@@ -189,7 +193,7 @@ impl TryFrom<RecordingRow> for Recording {
 struct KeyedRef {
     id: i64,
     samples: i64,
-    #[sqlx(flatten, try_from = "KeyColumns<i64>")]
+    #[sqlx(flatten, try_from = "KeyColumns")]
     key: RecordingKey<i64>,
 }
 
@@ -204,15 +208,17 @@ struct BlobRow {
 /// How many recordings a key has.
 #[derive(sqlx::FromRow)]
 struct KeyCount {
-    #[sqlx(flatten, try_from = "KeyColumns<i64>")]
+    #[sqlx(flatten, try_from = "KeyColumns")]
     key: RecordingKey<i64>,
     n: i64,
 }
 
-/// Stores a recording as the next iteration of its key and returns (id, iteration). The
-/// caller's transaction must hold the write lock so the numbering cannot race.
+/// Stores a recording as the next iteration of its key and returns (id, iteration). On SQLite
+/// the caller's transaction holds the write lock, so the numbering cannot race; on PostgreSQL
+/// the insert first takes the key's transaction-scoped advisory lock, so two transactions
+/// storing iterations of one key number them one after the other.
 pub async fn insert(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     recording: &NewRecording<'_>,
 ) -> Result<(i64, i64), sqlx::Error> {
@@ -226,12 +232,25 @@ pub async fn insert(
     } = *recording;
     debug_assert_eq!(angle_x.len(), angle_y.len());
     let (primitive, from, to) = id_columns(&key);
+    if Backend::of(conn) == Backend::Postgres {
+        sqlx::query("SELECT pg_advisory_xact_lock(hashtextextended($1, 0))")
+            .bind(json_text(&(
+                robot_id,
+                key.kind().as_str(),
+                primitive,
+                from,
+                to,
+            )))
+            .execute(&mut *conn)
+            .await?;
+    }
     sqlx::query_as(
         "INSERT INTO recordings
              (robot_id, kind, primitive_id, from_id, to_id, iteration, sample_rate_hz, samples, angle_x, angle_y, source, seed)
-         SELECT ?1, ?2, ?3, ?4, ?5, coalesce(max(iteration), 0) + 1, ?6, ?7, ?8, ?9, ?10, ?11
+         SELECT $1, $2, $3, $4, $5, coalesce(max(iteration), 0) + 1, $6, $7, $8, $9, $10, $11
          FROM recordings
-         WHERE robot_id = ?1 AND kind = ?2 AND primitive_id IS ?3 AND from_id IS ?4 AND to_id IS ?5
+         WHERE robot_id = $1 AND kind = $2 AND coalesce(primitive_id, 0) = coalesce($3, 0)
+           AND coalesce(from_id, 0) = coalesce($4, 0) AND coalesce(to_id, 0) = coalesce($5, 0)
          RETURNING id, iteration",
     )
     .bind(robot_id)
@@ -251,56 +270,51 @@ pub async fn insert(
 
 /// The robot's recording with this id, with its samples.
 pub async fn find(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     id: i64,
 ) -> Result<Option<Recording>, sqlx::Error> {
-    sqlx::query_as::<_, RecordingRow>(concat!(
-        summary_columns!(),
-        ", r.angle_x, r.angle_y",
-        with_primitive_names!(),
-        "WHERE r.robot_id = ? AND r.id = ?"
-    ))
-    .bind(robot_id)
-    .bind(id)
-    .fetch_optional(conn)
-    .await?
-    .map(Recording::try_from)
-    .transpose()
+    let sql = sql!(
+        {summary_columns!()} ", r.angle_x, r.angle_y" [with_primitive_names!()]
+        "WHERE r.robot_id = $1 AND r.id = $2"
+    );
+    sqlx::query_as::<_, RecordingRow>(sql.of(conn))
+        .bind(robot_id)
+        .bind(id)
+        .fetch_optional(conn)
+        .await?
+        .map(Recording::try_from)
+        .transpose()
 }
 
 /// A page of the robot's recordings that match the filter, in creation (id) order.
 pub async fn list(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     filter: &Filter<'_>,
     after: i64,
     limit: u32,
 ) -> Result<Page<Summary>, sqlx::Error> {
-    let query = sqlx::query_as(concat!(
-        summary_columns!(),
-        with_primitive_names!(),
-        "WHERE r.robot_id = ?1 AND r.id > ?2
-           AND (?3 IS NULL OR r.kind = ?3) AND (?4 IS NULL OR p.name = ?4)
-           AND (?5 IS NULL OR f.name = ?5) AND (?6 IS NULL OR t.name = ?6)
-         ORDER BY r.id LIMIT ?7"
-    ))
-    .bind(robot_id)
-    .bind(after)
-    .bind(filter.kind.map(RecordingKind::as_str))
-    .bind(filter.primitive)
-    .bind(filter.from)
-    .bind(filter.to);
+    let sql = sql!(
+        {summary_columns!()} [with_primitive_names!()]
+        "WHERE r.robot_id = $1 AND r.id > $2
+           AND ($3 IS NULL OR r.kind = $3) AND ($4 IS NULL OR p.name = $4)
+           AND ($5 IS NULL OR f.name = $5) AND ($6 IS NULL OR t.name = $6)
+         ORDER BY r.id LIMIT $7"
+    );
+    let query = sqlx::query_as(sql.of(conn))
+        .bind(robot_id)
+        .bind(after)
+        .bind(filter.kind.map(RecordingKind::as_str))
+        .bind(filter.primitive)
+        .bind(filter.from)
+        .bind(filter.to);
     super::fetch_page(conn, query, limit, |s: &Summary| s.id).await
 }
 
 /// Deletes one recording; false when the robot has no recording with that id.
-pub async fn delete(
-    conn: &mut SqliteConnection,
-    robot_id: i64,
-    id: i64,
-) -> Result<bool, sqlx::Error> {
-    let done = sqlx::query("DELETE FROM recordings WHERE robot_id = ? AND id = ?")
+pub async fn delete(conn: &mut Connection, robot_id: i64, id: i64) -> Result<bool, sqlx::Error> {
+    let done = sqlx::query("DELETE FROM recordings WHERE robot_id = $1 AND id = $2")
         .bind(robot_id)
         .bind(id)
         .execute(conn)
@@ -310,18 +324,17 @@ pub async fn delete(
 
 /// How many iterations each recorded key has.
 pub async fn counts(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
 ) -> Result<Vec<(RecordingKey<i64>, i64)>, sqlx::Error> {
-    let counts: Vec<KeyCount> = sqlx::query_as(concat!(
-        "SELECT ",
-        key_by_id!(),
-        ", count(*) AS n FROM recordings r
-         WHERE r.robot_id = ? GROUP BY r.kind, r.primitive_id, r.from_id, r.to_id"
-    ))
-    .bind(robot_id)
-    .fetch_all(conn)
-    .await?;
+    let sql = sql!(
+        "SELECT " {key_by_id!()} ", count(*) AS n FROM recordings r
+         WHERE r.robot_id = $1 GROUP BY r.kind, r.primitive_id, r.from_id, r.to_id"
+    );
+    let counts: Vec<KeyCount> = sqlx::query_as(sql.of(conn))
+        .bind(robot_id)
+        .fetch_all(conn)
+        .await?;
     Ok(counts.into_iter().map(|c| (c.key, c.n)).collect())
 }
 
@@ -333,7 +346,7 @@ pub async fn counts(
 /// chunks of at most 2,000,000 samples, so a large batch holds its decoded
 /// samples and one chunk of raw blobs, not every raw blob as well.
 pub async fn samples_of(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     keys: &[RecordingKey<i64>],
     axes: Axes,
@@ -351,43 +364,74 @@ pub async fn samples_of(
             )
         })
         .collect();
-    // One read transaction: the blobs come from the same snapshot as the list of them.
-    let mut snapshot = sqlx::Connection::begin(&mut *conn).await?;
-    let found: Vec<KeyedRef> = sqlx::query_as(concat!(
-        "SELECT r.id, r.samples, ",
-        key_by_id!(),
-        " FROM json_each(?2) k
-         JOIN recordings r
-           ON r.robot_id = ?1
-          AND r.kind = json_extract(k.value, '$[0]')
-          AND coalesce(r.primitive_id, 0) = json_extract(k.value, '$[1]')
-          AND coalesce(r.from_id, 0) = json_extract(k.value, '$[2]')
-          AND coalesce(r.to_id, 0) = json_extract(k.value, '$[3]')
-         ORDER BY r.iteration, r.id"
-    ))
-    .bind(robot_id)
-    .bind(Json(wanted))
-    .fetch_all(&mut *snapshot)
+    // One read transaction: the blobs come from the same snapshot as the list of them
+    // (PostgreSQL takes a new snapshot per statement unless asked for repeatable reads).
+    let backend = Backend::of(conn);
+    let mut snapshot = sqlx::Connection::begin_with(
+        &mut *conn,
+        match backend {
+            Backend::Sqlite => "BEGIN",
+            Backend::Postgres => "BEGIN ISOLATION LEVEL REPEATABLE READ READ ONLY",
+        },
+    )
     .await?;
+    let keys_sql = Dialects {
+        sqlite: concat!(
+            "SELECT r.id, r.samples, ",
+            key_by_id!(sqlite),
+            " FROM json_each($2) k
+             JOIN recordings r
+               ON r.robot_id = $1
+              AND r.kind = json_extract(k.value, '$[0]')
+              AND coalesce(r.primitive_id, 0) = json_extract(k.value, '$[1]')
+              AND coalesce(r.from_id, 0) = json_extract(k.value, '$[2]')
+              AND coalesce(r.to_id, 0) = json_extract(k.value, '$[3]')
+             ORDER BY r.iteration, r.id"
+        ),
+        postgres: concat!(
+            "SELECT r.id, r.samples, ",
+            key_by_id!(postgres),
+            " FROM json_array_elements(CAST($2 AS JSON)) AS k (value)
+             JOIN recordings r
+               ON r.robot_id = $1
+              AND r.kind = k.value ->> 0
+              AND coalesce(r.primitive_id, 0) = CAST(k.value ->> 1 AS BIGINT)
+              AND coalesce(r.from_id, 0) = CAST(k.value ->> 2 AS BIGINT)
+              AND coalesce(r.to_id, 0) = CAST(k.value ->> 3 AS BIGINT)
+             ORDER BY r.iteration, r.id"
+        ),
+    };
+    let found: Vec<KeyedRef> = sqlx::query_as(keys_sql.of(&snapshot))
+        .bind(robot_id)
+        .bind(json_text(&wanted))
+        .fetch_all(&mut *snapshot)
+        .await?;
     // The blobs in chunks of bounded size: the driver buffers a query's rows, so one query for
     // everything would hold every raw blob beside its decoded samples.
+    let blobs_sql = Dialects {
+        sqlite: "SELECT r.id,
+                    CASE WHEN $2 THEN r.angle_x ELSE X'' END AS angle_x,
+                    CASE WHEN $3 THEN r.angle_y ELSE X'' END AS angle_y
+             FROM json_each($1) j JOIN recordings r ON r.id = j.value",
+        postgres: "SELECT r.id,
+                    CASE WHEN $2 THEN r.angle_x ELSE CAST('' AS BYTEA) END AS angle_x,
+                    CASE WHEN $3 THEN r.angle_y ELSE CAST('' AS BYTEA) END AS angle_y
+             FROM json_array_elements_text(CAST($1 AS JSON)) AS j (value)
+             JOIN recordings r ON r.id = CAST(j.value AS BIGINT)",
+    }
+    .of(&snapshot);
     let mut samples = Vec::with_capacity(found.len());
     for chunk in chunks_of_samples(&found, MAX_SAMPLES_PER_READ) {
         let ids: Vec<i64> = chunk.iter().map(|r| r.id).collect();
-        let mut blobs: HashMap<i64, AngleBlobs> = sqlx::query_as::<_, BlobRow>(
-            "SELECT r.id,
-                    CASE WHEN ?2 THEN r.angle_x ELSE X'' END AS angle_x,
-                    CASE WHEN ?3 THEN r.angle_y ELSE X'' END AS angle_y
-             FROM json_each(?1) j JOIN recordings r ON r.id = j.value",
-        )
-        .bind(Json(&ids))
-        .bind(axes.x)
-        .bind(axes.y)
-        .fetch_all(&mut *snapshot)
-        .await?
-        .into_iter()
-        .map(|row| (row.id, row.angles))
-        .collect();
+        let mut blobs: HashMap<i64, AngleBlobs> = sqlx::query_as::<_, BlobRow>(blobs_sql)
+            .bind(json_text(&ids))
+            .bind(axes.x)
+            .bind(axes.y)
+            .fetch_all(&mut *snapshot)
+            .await?
+            .into_iter()
+            .map(|row| (row.id, row.angles))
+            .collect();
         for recording in chunk {
             let angles = blobs
                 .remove(&recording.id)

@@ -1,10 +1,8 @@
 //! Robots: the `robots` table, one row per robot with what the simulator needs to execute
 //! its primitives. Deleting a robot cascades to everything it owns.
 
-use super::Page;
+use super::{Connection, JsonText, Page, json_text};
 use profeasm_core::domain::{InterpolationProfile, Model, Name};
-use sqlx::SqliteConnection;
-use sqlx::types::Json;
 use std::collections::BTreeMap;
 
 /// A stored robot.
@@ -21,7 +19,7 @@ pub struct Robot {
     /// The rate of the robot's body-angle recordings.
     pub sample_rate_hz: f64,
     /// Joint angles the robot starts every execution from; None: StandInit.
-    #[sqlx(json(nullable))]
+    #[sqlx(try_from = "JsonText")]
     pub initial_pose: Option<BTreeMap<String, f64>>,
     /// The share of each joint's maximum velocity keyframe timing may use (paper, Section 4.1).
     pub velocity_fraction: f64,
@@ -56,16 +54,16 @@ macro_rules! columns {
 }
 
 /// Stores a new robot; fails with a unique violation when the name is taken.
-pub async fn insert(conn: &mut SqliteConnection, new: &NewRobot<'_>) -> Result<Robot, sqlx::Error> {
+pub async fn insert(conn: &mut Connection, new: &NewRobot<'_>) -> Result<Robot, sqlx::Error> {
     sqlx::query_as(concat!(
         "INSERT INTO robots (name, model, sample_rate_hz, initial_pose, velocity_fraction, interpolation)
-         VALUES (?, ?, ?, ?, ?, ?) RETURNING ",
+         VALUES ($1, $2, $3, $4, $5, $6) RETURNING ",
         columns!()
     ))
     .bind(new.name.as_str())
     .bind(new.model.as_str())
     .bind(new.sample_rate_hz)
-    .bind(new.initial_pose.map(Json))
+    .bind(new.initial_pose.map(json_text))
     .bind(new.velocity_fraction)
     .bind(new.interpolation.as_str())
     .fetch_one(conn)
@@ -73,19 +71,19 @@ pub async fn insert(conn: &mut SqliteConnection, new: &NewRobot<'_>) -> Result<R
 }
 
 /// The robot with this row id (jobs carry ids).
-pub async fn get(conn: &mut SqliteConnection, id: i64) -> Result<Option<Robot>, sqlx::Error> {
-    sqlx::query_as(concat!("SELECT ", columns!(), " FROM robots WHERE id = ?"))
+pub async fn get(conn: &mut Connection, id: i64) -> Result<Option<Robot>, sqlx::Error> {
+    sqlx::query_as(concat!("SELECT ", columns!(), " FROM robots WHERE id = $1"))
         .bind(id)
         .fetch_optional(conn)
         .await
 }
 
 /// The robot with this name.
-pub async fn find(conn: &mut SqliteConnection, name: &str) -> Result<Option<Robot>, sqlx::Error> {
+pub async fn find(conn: &mut Connection, name: &str) -> Result<Option<Robot>, sqlx::Error> {
     sqlx::query_as(concat!(
         "SELECT ",
         columns!(),
-        " FROM robots WHERE name = ?"
+        " FROM robots WHERE name = $1"
     ))
     .bind(name)
     .fetch_optional(conn)
@@ -94,22 +92,22 @@ pub async fn find(conn: &mut SqliteConnection, name: &str) -> Result<Option<Robo
 
 /// A page of robots in creation (id) order.
 pub async fn list(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     after: i64,
     limit: u32,
 ) -> Result<Page<Robot>, sqlx::Error> {
     let query = sqlx::query_as(concat!(
         "SELECT ",
         columns!(),
-        " FROM robots WHERE id > ? ORDER BY id LIMIT ?"
+        " FROM robots WHERE id > $1 ORDER BY id LIMIT $2"
     ))
     .bind(after);
     super::fetch_page(conn, query, limit, |r: &Robot| r.id).await
 }
 
 /// Deletes the robot with its primitives and recordings (foreign-key cascades).
-pub async fn delete(conn: &mut SqliteConnection, id: i64) -> Result<(), sqlx::Error> {
-    sqlx::query("DELETE FROM robots WHERE id = ?")
+pub async fn delete(conn: &mut Connection, id: i64) -> Result<(), sqlx::Error> {
+    sqlx::query("DELETE FROM robots WHERE id = $1")
         .bind(id)
         .execute(conn)
         .await?;

@@ -1,10 +1,8 @@
 //! Trials: the `trials` table, the true outcome of executing a whole sequence, simulated or
 //! recorded on a robot, with its body angles when it has them.
 
-use super::{AngleBlobs, Page, encode_samples};
+use super::{AngleBlobs, Connection, Flag, JsonText, Page, encode_samples, json_text};
 use profeasm_core::domain::{Name, Source};
-use sqlx::SqliteConnection;
-use sqlx::types::Json;
 
 /// A stored trial, without its body angles.
 #[derive(Debug, Clone, sqlx::FromRow)]
@@ -12,9 +10,10 @@ pub struct Trial {
     /// The row id, which addresses the trial.
     pub id: i64,
     /// The primitives executed, in order.
-    #[sqlx(json)]
+    #[sqlx(try_from = "JsonText")]
     pub sequence: Vec<Name>,
     /// Whether the robot fell.
+    #[sqlx(try_from = "Flag")]
     pub fell: bool,
     /// When it fell, seconds into the sequence, if known.
     pub fall_time_s: Option<f64>,
@@ -110,19 +109,19 @@ impl TryFrom<TrialRow> for (Trial, Option<Angles>) {
 
 /// Stores a trial of the robot.
 pub async fn insert(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     trial: &NewTrial<'_>,
 ) -> Result<Trial, sqlx::Error> {
     let angles = trial.angles;
     sqlx::query_as(concat!(
         "INSERT INTO trials (robot_id, sequence, fell, fall_time_s, source, seed, job_id, sample_rate_hz, samples, angle_x, angle_y)
-         VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING ",
+         VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11) RETURNING ",
         columns!()
     ))
     .bind(robot_id)
-    .bind(Json(trial.sequence))
-    .bind(trial.fell)
+    .bind(json_text(&trial.sequence))
+    .bind(i64::from(trial.fell))
     .bind(trial.fall_time_s)
     .bind(trial.source.as_str())
     .bind(trial.seed)
@@ -137,14 +136,14 @@ pub async fn insert(
 
 /// The robot's trial with this id, with its body angles when it has them.
 pub async fn find(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     id: i64,
 ) -> Result<Option<(Trial, Option<Angles>)>, sqlx::Error> {
     sqlx::query_as::<_, TrialRow>(concat!(
         "SELECT ",
         columns!(),
-        ", angle_x, angle_y FROM trials WHERE robot_id = ? AND id = ?"
+        ", angle_x, angle_y FROM trials WHERE robot_id = $1 AND id = $2"
     ))
     .bind(robot_id)
     .bind(id)
@@ -156,7 +155,7 @@ pub async fn find(
 
 /// A page of the robot's trials (without body angles) in creation (id) order.
 pub async fn list(
-    conn: &mut SqliteConnection,
+    conn: &mut Connection,
     robot_id: i64,
     after: i64,
     limit: u32,
@@ -166,7 +165,7 @@ pub async fn list(
         concat!(
             "SELECT ",
             columns!(),
-            " FROM trials WHERE robot_id = ? AND id > ? ORDER BY id LIMIT ?"
+            " FROM trials WHERE robot_id = $1 AND id > $2 ORDER BY id LIMIT $3"
         ),
         robot_id,
         after,
@@ -177,6 +176,6 @@ pub async fn list(
 }
 
 /// Every trial of the robot (without body angles), in creation order.
-pub async fn all(conn: &mut SqliteConnection, robot_id: i64) -> Result<Vec<Trial>, sqlx::Error> {
+pub async fn all(conn: &mut Connection, robot_id: i64) -> Result<Vec<Trial>, sqlx::Error> {
     Ok(list(conn, robot_id, 0, u32::MAX - 1).await?.items)
 }

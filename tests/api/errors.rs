@@ -237,8 +237,7 @@ async fn oversized_request_heads_are_414_and_431_as_problems() {
 
 #[tokio::test]
 async fn a_request_past_its_time_is_503_as_a_problem() {
-    let db = crate::helpers::temp_db_path("timeout");
-    let setup = TestApp::open(&db, ServiceConfig::default()).await;
+    let setup = TestApp::new().await;
     setup.create_robot("nao").await;
     for name in ["A", "B"] {
         setup.create_primitive("nao", name, &[]).await;
@@ -251,10 +250,10 @@ async fn a_request_past_its_time_is_503_as_a_problem() {
     ] {
         setup.record("nao", key, &long, &long).await;
     }
-    let path = setup.keep_database();
+    let db = setup.keep_database();
     // The same database behind a 1 ms limit: loading 300,000 samples alone takes longer.
     let impatient = TestApp::open(
-        &path,
+        &db.location,
         ServiceConfig {
             request_timeout: std::time::Duration::from_millis(1),
             ..ServiceConfig::default()
@@ -274,5 +273,4 @@ async fn a_request_past_its_time_is_503_as_a_problem() {
             .contains("--request-timeout-seconds"),
         "{problem}"
     );
-    crate::helpers::remove_db(&path);
 }

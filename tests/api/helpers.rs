@@ -5,9 +5,12 @@ use axum::Router;
 use axum::body::Body;
 use axum::http::{Method, Request, StatusCode, header};
 use profeasm::http::{AppState, ServiceConfig, router};
+use profeasm::storage::Location;
 use profeasm::worker::{Ran, Workers};
 use serde_json::{Value, json};
-use std::path::PathBuf;
+use sqlx::Connection;
+use sqlx::postgres::PgConnection;
+use std::path::{Path, PathBuf};
 use std::sync::LazyLock;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use tower::ServiceExt;
@@ -209,6 +212,152 @@ impl TestResponse {
 
 static NEXT_DB: AtomicUsize = AtomicUsize::new(0);
 
+/// The environment variable with the URL of a PostgreSQL server the tests may create
+/// databases on (a superuser's, e.g. `postgres://postgres@127.0.0.1:5433/postgres`);
+/// `.ci/run` starts a throwaway cluster and sets it.
+pub const POSTGRES_ENV: &str = "PROFEASM_TEST_POSTGRES";
+
+/// The environment variable that runs the suite on PostgreSQL (`postgres`) rather than on
+/// SQLite (unset or `sqlite`).
+pub const BACKEND_ENV: &str = "PROFEASM_TEST_BACKEND";
+
+/// The PostgreSQL server URL of [`POSTGRES_ENV`]; None (after saying why on stderr, for the
+/// test to skip) when it is unset, unless `PROFEASM_REQUIRE_POSTGRES=1`, as in CI, which turns
+/// its absence into a failure.
+pub fn postgres_server(test: &str) -> Option<String> {
+    match std::env::var(POSTGRES_ENV) {
+        Ok(url) if !url.is_empty() => Some(url),
+        _ if std::env::var("PROFEASM_REQUIRE_POSTGRES").as_deref() == Ok("1") => {
+            panic!(
+                "{test} needs PostgreSQL: set {POSTGRES_ENV} to a server URL (.ci/run starts one)"
+            )
+        }
+        _ => {
+            eprintln!(
+                "SKIPPED {test}: it needs PostgreSQL and {POSTGRES_ENV} is not set (.ci/run starts a cluster and sets it)"
+            );
+            None
+        }
+    }
+}
+
+/// Whether this run tests the PostgreSQL backend ([`BACKEND_ENV`]).
+pub fn on_postgres() -> bool {
+    match std::env::var(BACKEND_ENV).as_deref() {
+        Ok("postgres") => true,
+        Ok("sqlite") | Err(_) => false,
+        Ok(other) => panic!("{BACKEND_ENV}={other}: give sqlite or postgres"),
+    }
+}
+
+/// Skips (returns true, after saying so) a test of what only a SQLite file has (its file
+/// name, damage, the disk under it) when the run tests PostgreSQL.
+pub fn sqlite_only(test: &str) -> bool {
+    if on_postgres() {
+        eprintln!("SKIPPED {test} on PostgreSQL: it tests a SQLite file");
+    }
+    on_postgres()
+}
+
+/// A database of one test, removed when dropped: a file in the temporary folder, or a new
+/// database on the server of [`POSTGRES_ENV`].
+pub struct TestDb {
+    pub location: Location,
+}
+
+impl TestDb {
+    /// A new database on the backend this run tests.
+    pub async fn new(tag: &str) -> Self {
+        if on_postgres() {
+            let server = postgres_server(tag).expect("a PostgreSQL run needs a server");
+            Self::postgres(&server, tag).await
+        } else {
+            Self::sqlite(tag)
+        }
+    }
+
+    /// [`TestDb::new`] for a test that is not async (it starts processes and waits on them).
+    pub fn blocking(tag: &str) -> Self {
+        let tag = tag.to_string();
+        std::thread::spawn(move || runtime().block_on(TestDb::new(&tag)))
+            .join()
+            .expect("the database is made")
+    }
+
+    /// A new SQLite file, whatever the run tests.
+    pub fn sqlite(tag: &str) -> Self {
+        TestDb {
+            location: Location::Sqlite(temp_db_path(tag)),
+        }
+    }
+
+    /// A new, empty database on the PostgreSQL server at `server`.
+    pub async fn postgres(server: &str, tag: &str) -> Self {
+        let name = format!(
+            "t_{}_{}_{}",
+            tag.replace(|c: char| !c.is_ascii_alphanumeric(), "_"),
+            std::process::id(),
+            NEXT_DB.fetch_add(1, Ordering::Relaxed)
+        );
+        let mut admin = PgConnection::connect(server)
+            .await
+            .expect("the PostgreSQL server answers");
+        sqlx::raw_sql(sqlx::AssertSqlSafe(format!("CREATE DATABASE {name}")))
+            .execute(&mut admin)
+            .await
+            .expect("a test database is created");
+        let mut url = url::Url::parse(server).expect("a URL");
+        url.set_path(&name);
+        TestDb {
+            location: Location::Postgres(url.to_string()),
+        }
+    }
+}
+
+impl Drop for TestDb {
+    fn drop(&mut self) {
+        match &self.location {
+            Location::Sqlite(path) => remove_db(path),
+            Location::Postgres(url) => {
+                // Drop runs outside async: a thread of its own runs the statement.
+                let url = url::Url::parse(url).expect("a URL");
+                let name = url.path().trim_start_matches('/').to_string();
+                let mut server = url.clone();
+                server.set_path("postgres");
+                let _ = std::thread::spawn(move || {
+                    runtime().block_on(async {
+                        if let Ok(mut admin) = PgConnection::connect(server.as_str()).await {
+                            let drop = format!("DROP DATABASE IF EXISTS {name} WITH (FORCE)");
+                            let _ = sqlx::raw_sql(sqlx::AssertSqlSafe(drop))
+                                .execute(&mut admin)
+                                .await;
+                        }
+                    })
+                })
+                .join();
+            }
+        }
+    }
+}
+
+/// A runtime for a thread that must run async work outside the test's own.
+fn runtime() -> tokio::runtime::Runtime {
+    tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .expect("a runtime")
+}
+
+impl AsRef<std::ffi::OsStr> for TestDb {
+    /// The database as `--db` takes it.
+    fn as_ref(&self) -> &std::ffi::OsStr {
+        match &self.location {
+            Location::Sqlite(path) => path.as_os_str(),
+            Location::Postgres(url) => url.as_ref(),
+        }
+    }
+}
+
 pub fn temp_db_path(tag: &str) -> PathBuf {
     let n = NEXT_DB.fetch_add(1, Ordering::Relaxed);
     let dir = std::env::temp_dir().join("profeasm-tests");
@@ -218,7 +367,7 @@ pub fn temp_db_path(tag: &str) -> PathBuf {
     path
 }
 
-pub fn remove_db(path: &std::path::Path) {
+pub fn remove_db(path: &Path) {
     for suffix in ["", "-wal", "-shm"] {
         let _ = std::fs::remove_file(format!("{}{suffix}", path.display()));
     }
@@ -227,17 +376,10 @@ pub fn remove_db(path: &std::path::Path) {
 pub struct TestApp {
     router: Router,
     pub workers: Workers,
-    pub db_path: PathBuf,
-    /// Whether dropping the app deletes its database (not when a test reopens it).
-    keep_db: bool,
-}
-
-impl Drop for TestApp {
-    fn drop(&mut self) {
-        if !self.keep_db {
-            remove_db(&self.db_path);
-        }
-    }
+    /// Where the app's data is.
+    pub location: Location,
+    /// The database the app made for itself, removed with it unless a test keeps it.
+    own_db: Option<TestDb>,
 }
 
 impl TestApp {
@@ -248,12 +390,15 @@ impl TestApp {
     /// An app with no background simulation workers: tests run queued jobs with
     /// [`TestApp::drain_jobs`], so what runs when is up to them.
     pub async fn with_config(config: ServiceConfig) -> Self {
-        Self::open(&temp_db_path("app"), config).await
+        let db = TestDb::new("app").await;
+        let mut app = Self::open(&db.location, config).await;
+        app.own_db = Some(db);
+        app
     }
 
-    /// An app on an existing database file, which it leaves in place when dropped.
-    pub async fn open(db_path: &std::path::Path, config: ServiceConfig) -> Self {
-        let db = profeasm::storage::open(db_path)
+    /// An app on an existing database, which it leaves in place when dropped.
+    pub async fn open(location: &Location, config: ServiceConfig) -> Self {
+        let db = profeasm::storage::open(location)
             .await
             .expect("database opens");
         // No workers are started: tests drain the job queue themselves.
@@ -261,15 +406,21 @@ impl TestApp {
         TestApp {
             workers: state.app.workers().clone(),
             router: router(state),
-            db_path: db_path.to_path_buf(),
-            keep_db: false,
+            location: location.clone(),
+            own_db: None,
         }
     }
 
-    /// Keeps the database file when this app is dropped, for a test that reopens it.
-    pub fn keep_database(mut self) -> PathBuf {
-        self.keep_db = true;
-        self.db_path.clone()
+    /// The app's own database, no longer removed with the app, for a test that reopens it.
+    pub fn keep_database(mut self) -> TestDb {
+        self.own_db.take().expect("the app made its database")
+    }
+
+    /// A pool on the app's database, for a test that looks under the API.
+    pub async fn pool(&self) -> profeasm::storage::Pool {
+        profeasm::storage::open(&self.location)
+            .await
+            .expect("database opens")
     }
 
     /// Runs queued jobs until none is left; returns how many ran.

@@ -35,7 +35,7 @@ async fn recordings(app: &TestApp) -> usize {
 }
 
 async fn stored_keys(app: &TestApp) -> i64 {
-    let pool = profeasm::storage::open(&app.db_path).await.unwrap();
+    let pool = app.pool().await;
     let count = sqlx::query_scalar("SELECT COUNT(*) FROM idempotency_keys")
         .fetch_one(&pool)
         .await
@@ -207,13 +207,13 @@ async fn a_key_left_pending_by_a_crashed_process_is_taken_over_later() {
     library(&app).await;
     let body = recording(&[0.1, 0.2]);
     // As a process that crashed mid-request leaves it: pending, claimed 11 minutes ago.
-    let pool = profeasm::storage::open(&app.db_path).await.unwrap();
+    let pool = app.pool().await;
     let eleven_minutes_ago = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .unwrap()
         .as_millis() as i64
         - 11 * 60 * 1000;
-    sqlx::query("INSERT INTO idempotency_keys (key, request_hash, created_at) VALUES (?, ?, ?)")
+    sqlx::query("INSERT INTO idempotency_keys (key, request_hash, created_at) VALUES ($1, $2, $3)")
         .bind("crashed")
         .bind(vec![0u8; 32])
         .bind(eleven_minutes_ago)

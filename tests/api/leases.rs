@@ -2,13 +2,12 @@
 //! queue, no job runs twice, no iteration is stored twice, and the jobs of a process killed
 //! mid-job resume in another once their lease expires.
 
-use crate::helpers::{remove_db, temp_db_path};
+use crate::helpers::TestDb;
 use crate::process::Server;
 use axum::http::Method;
 use serde_json::{Value, json};
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::{BufRead, BufReader};
-use std::path::Path;
 use std::process::{Command, Stdio};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
@@ -23,7 +22,7 @@ const PATIENCE: Duration = Duration::from_secs(45);
 /// Starts `profeasm serve` with one simulation worker, a short lease and JSON logs, keeping
 /// every log line: unlike [`Server::start`], also those written before it listens (its workers
 /// start, re-queue and claim jobs before that).
-fn start(db: &Path) -> Server {
+fn start(db: &TestDb) -> Server {
     let lease = LEASE_SECONDS.to_string();
     let mut child = Command::new(env!("CARGO_BIN_EXE_profeasm"))
         .args(["serve", "--addr", "127.0.0.1:0", "--db"])
@@ -230,7 +229,7 @@ fn assert_all_stored_once(server: &Server, queued: &[Queued], jobs: &[Value]) {
 #[test]
 fn two_processes_on_one_database_run_every_job_once() {
     let started = Instant::now();
-    let db = temp_db_path("leases-two");
+    let db = TestDb::blocking("leases-two");
     let first = start(&db);
     // About 4 s a job here, twice the lease.
     let queued = queue_jobs(&first, 10);
@@ -292,7 +291,6 @@ fn two_processes_on_one_database_run_every_job_once() {
         assert_eq!(logged(&servers, message), [], "{message}");
     }
     drop((first, second));
-    remove_db(&db);
     eprintln!(
         "two processes: {:?}, longest job {longest:?}",
         started.elapsed()
@@ -302,7 +300,7 @@ fn two_processes_on_one_database_run_every_job_once() {
 #[test]
 fn the_jobs_of_a_killed_process_resume_elsewhere_after_its_lease_expires() {
     let started = Instant::now();
-    let db = temp_db_path("leases-kill");
+    let db = TestDb::blocking("leases-kill");
     let mut servers = vec![start(&db), start(&db)];
     let queued = queue_jobs(&servers[0], 5);
     let midway = wait_for(&servers[0], "a job midway", |jobs| {
@@ -374,6 +372,5 @@ fn the_jobs_of_a_killed_process_resume_elsewhere_after_its_lease_expires() {
         );
     }
     drop(servers);
-    remove_db(&db);
     eprintln!("one killed: {:?}", started.elapsed());
 }

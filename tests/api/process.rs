@@ -1,11 +1,11 @@
 //! The real binary: over TCP on port 0, with graceful shutdown, and durability across SIGKILL.
 
-use crate::helpers::{SPEC, TestResponse, remove_db, temp_db_path};
+use crate::helpers::{SPEC, TestDb, TestResponse, remove_db, sqlite_only, temp_db_path};
 use axum::http::{HeaderMap, HeaderValue, Method, StatusCode};
 use serde_json::{Value, json};
+use std::ffi::OsStr;
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpStream};
-use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
@@ -19,16 +19,16 @@ pub(crate) struct Server {
 
 impl Server {
     /// Starts `profeasm serve` on a free port and reads the bound address from its log.
-    fn start(db: &Path) -> Server {
+    fn start(db: impl AsRef<OsStr>) -> Server {
         Self::start_with(db, &[])
     }
 
-    fn start_with(db: &Path, args: &[&str]) -> Server {
+    fn start_with(db: impl AsRef<OsStr>, args: &[&str]) -> Server {
         Self::start_in(db, args, "text")
     }
 
     /// Starts the server with its logs in `log_format` (`text` or `json`).
-    fn start_in(db: &Path, args: &[&str], log_format: &str) -> Server {
+    fn start_in(db: impl AsRef<OsStr>, args: &[&str], log_format: &str) -> Server {
         let mut child = Command::new(env!("CARGO_BIN_EXE_profeasm"))
             .args(["serve", "--addr", "127.0.0.1:0", "--db"])
             .arg(db)
@@ -201,7 +201,7 @@ fn dechunk(mut body: &[u8]) -> Vec<u8> {
 
 #[test]
 fn json_logs_carry_the_request_id_the_response_has() {
-    let db = temp_db_path("json-logs");
+    let db = TestDb::blocking("json-logs");
     let server = Server::start_in(&db, &[], "json");
     let ours = server.call_with(
         Method::GET,
@@ -282,12 +282,11 @@ fn json_logs_carry_the_request_id_the_response_has() {
         "every log line is one JSON object"
     );
     drop(server);
-    remove_db(&db);
 }
 
 #[test]
 fn serves_over_tcp_and_finishes_in_flight_requests_on_sigterm() {
-    let db = temp_db_path("tcp");
+    let db = TestDb::blocking("tcp");
     let mut server = Server::start(&db);
     assert_eq!(
         server.call(Method::GET, "/healthz", None).expect(200),
@@ -327,12 +326,11 @@ fn serves_over_tcp_and_finishes_in_flight_requests_on_sigterm() {
     let server = Server::start(&db);
     server.call(Method::GET, "/v1/robots/nao", None).expect(200);
     drop(server);
-    remove_db(&db);
 }
 
 #[test]
 fn a_request_that_never_completes_does_not_hold_the_shutdown_forever() {
-    let db = temp_db_path("drain");
+    let db = TestDb::blocking("drain");
     let mut server = Server::start_with(&db, &["--drain-seconds", "1"]);
     let mut stream = TcpStream::connect(server.addr).unwrap();
     write!(stream, "POST /v1/robots HTTP/1.1\r\nHost: test\r\nContent-Type: application/json\r\nContent-Length: 100\r\n\r\n{{").unwrap();
@@ -347,12 +345,11 @@ fn a_request_that_never_completes_does_not_hold_the_shutdown_forever() {
         "stopped after the drain time, not never"
     );
     drop(stream);
-    remove_db(&db);
 }
 
 #[test]
 fn acknowledged_writes_survive_sigkill() {
-    let db = temp_db_path("kill");
+    let db = TestDb::blocking("kill");
     let server = Server::start(&db);
     server
         .call(
@@ -402,13 +399,12 @@ fn acknowledged_writes_survive_sigkill() {
         assert_eq!(recording["angle_y"], json!([0.25, sample]));
     }
     drop(server);
-    remove_db(&db);
 }
 
 #[test]
 fn an_empty_token_is_a_start_up_error_not_an_open_door() {
-    let db = temp_db_path("empty-token");
-    let empty_file = db.with_extension("token");
+    let db = TestDb::blocking("empty-token");
+    let empty_file = temp_db_path("empty-token").with_extension("token");
     std::fs::write(&empty_file, "\n").unwrap();
     for (what, args) in [
         ("--token \"\"", vec!["--token".to_string(), String::new()]),
@@ -423,13 +419,12 @@ fn an_empty_token_is_a_start_up_error_not_an_open_door() {
         assert!(stderr.contains("is empty"), "{what}: {stderr}");
     }
     std::fs::remove_file(&empty_file).unwrap();
-    remove_db(&db);
 }
 
 #[test]
 fn a_token_file_guards_v1() {
-    let db = temp_db_path("token-file");
-    let token_file = db.with_extension("token");
+    let db = TestDb::blocking("token-file");
+    let token_file = temp_db_path("token-file").with_extension("token");
     std::fs::write(&token_file, "s3cret-from-a-file\n").unwrap();
     let server = Server::start_with(&db, &["--token-file", token_file.to_str().unwrap()]);
     server.call(Method::GET, "/v1/robots", None).problem(401);
@@ -447,11 +442,10 @@ fn a_token_file_guards_v1() {
     assert_eq!(ready["workers_alive"], ready["workers_started"], "{ready}");
     drop(server);
     std::fs::remove_file(&token_file).unwrap();
-    remove_db(&db);
 }
 
 /// Runs `profeasm serve` on `db` until it exits by itself (it should refuse to start).
-fn refused_start(db: &Path, args: &[&str]) -> (Option<i32>, String) {
+fn refused_start(db: impl AsRef<OsStr>, args: &[&str]) -> (Option<i32>, String) {
     let output = Command::new(env!("CARGO_BIN_EXE_profeasm"))
         .args(["serve", "--addr", "127.0.0.1:0", "--db"])
         .arg(db)
@@ -469,6 +463,9 @@ fn refused_start(db: &Path, args: &[&str]) -> (Option<i32>, String) {
 
 #[tokio::test]
 async fn a_foreign_sqlite_file_is_refused_not_migrated() {
+    if sqlite_only("a_foreign_sqlite_file_is_refused_not_migrated") {
+        return;
+    }
     let db = temp_db_path("foreign");
     let options = sqlx::sqlite::SqliteConnectOptions::new()
         .filename(&db)
@@ -503,8 +500,13 @@ async fn a_foreign_sqlite_file_is_refused_not_migrated() {
 
 #[tokio::test]
 async fn a_corrupt_database_is_refused_unless_the_check_is_skipped() {
+    if sqlite_only("a_corrupt_database_is_refused_unless_the_check_is_skipped") {
+        return;
+    }
     let db = temp_db_path("corrupt");
-    let pool = profeasm::storage::open(&db).await.unwrap();
+    let pool = profeasm::storage::open(&profeasm::storage::Location::Sqlite(db.clone()))
+        .await
+        .unwrap();
     let app = profeasm::app::App::new(pool.clone(), profeasm::app::Config::default());
     let robot =
         serde_json::from_value(json!({"name": "nao", "model": "nao-h25", "sample_rate_hz": 100}))
@@ -576,6 +578,9 @@ impl Drop for Tmpfs {
 
 #[test]
 fn a_full_disk_is_507_stores_nothing_and_recovers_once_space_is_freed() {
+    if sqlite_only("a_full_disk_is_507_stores_nothing_and_recovers_once_space_is_freed") {
+        return;
+    }
     let Some(disk) = Tmpfs::mount("8m") else {
         eprintln!("skipped: cannot mount a tmpfs here (it needs root on Linux)");
         return;
@@ -619,7 +624,7 @@ fn a_full_disk_is_507_stores_nothing_and_recovers_once_space_is_freed() {
 
 #[test]
 fn silent_sockets_cannot_lock_clients_out() {
-    let db = temp_db_path("silent");
+    let db = TestDb::blocking("silent");
     let server = Server::start_with(
         &db,
         &["--max-connections", "4", "--header-timeout-seconds", "1"],
@@ -643,12 +648,11 @@ fn silent_sockets_cannot_lock_clients_out() {
     );
     drop(silent);
     drop(server);
-    remove_db(&db);
 }
 
 #[test]
 fn sigterm_is_not_held_by_idle_connections() {
-    let db = temp_db_path("idle");
+    let db = TestDb::blocking("idle");
     let mut server = Server::start(&db);
     server.call(Method::GET, "/healthz", None).expect(200);
     // An idle connection that never sends a request, well inside the 10 s header timeout.
@@ -669,12 +673,11 @@ fn sigterm_is_not_held_by_idle_connections() {
     };
     assert!(status.success(), "{status}");
     drop(server);
-    remove_db(&db);
 }
 
 #[test]
 fn large_uploads_wait_for_a_slot_small_requests_do_not() {
-    let db = temp_db_path("uploads");
+    let db = TestDb::blocking("uploads");
     let server = Server::start_with(
         &db,
         &["--max-large-uploads", "1", "--simulation-workers", "0"],
@@ -709,5 +712,4 @@ fn large_uploads_wait_for_a_slot_small_requests_do_not() {
         assert_eq!(finished.recv_timeout(Duration::from_secs(20)).unwrap(), 201);
     });
     drop(server);
-    remove_db(&db);
 }

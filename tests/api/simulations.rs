@@ -340,16 +340,16 @@ async fn queued_and_interrupted_jobs_survive_a_restart() {
     )
     .await;
     // A job a crash left running: claimed, never finished.
-    let db = profeasm::storage::open(&app.db_path).await.unwrap();
+    let db = app.pool().await;
     let claimed = profeasm::storage::jobs::claim_next(&mut db.acquire().await.unwrap())
         .await
         .unwrap()
         .unwrap();
     assert_eq!(serde_json::json!(claimed.id), jobs_of(&queued)[0]["id"]);
     db.close().await;
-    let path = app.keep_database();
+    let kept = app.keep_database();
 
-    let app = TestApp::open(&path, ServiceConfig::default()).await;
+    let app = TestApp::open(&kept.location, ServiceConfig::default()).await;
     assert_eq!(
         job(&app, &jobs_of(&queued)[0]["id"]).await["status"],
         "running"
@@ -457,15 +457,17 @@ async fn a_job_whose_store_fails_is_retried_later_from_where_it_stopped() {
     .await;
     let id = jobs_of(&queued)[0]["id"].clone();
     // Another connection makes every recording insert fail, as a full disk would.
-    let options = sqlx::sqlite::SqliteConnectOptions::new().filename(&app.db_path);
-    let db = sqlx::SqlitePool::connect_with(options).await.unwrap();
-    sqlx::query(
+    let db = app.pool().await;
+    let refuse = if crate::helpers::on_postgres() {
+        "CREATE FUNCTION refuse() RETURNS TRIGGER LANGUAGE plpgsql AS
+             $$ BEGIN RAISE EXCEPTION 'no room'; END $$;
+         CREATE TRIGGER refuse_recordings BEFORE INSERT ON recordings
+             FOR EACH ROW EXECUTE FUNCTION refuse();"
+    } else {
         "CREATE TRIGGER refuse_recordings BEFORE INSERT ON recordings
-         BEGIN SELECT RAISE(ABORT, 'no room'); END",
-    )
-    .execute(&db)
-    .await
-    .unwrap();
+         BEGIN SELECT RAISE(ABORT, 'no room'); END"
+    };
+    sqlx::raw_sql(refuse).execute(&db).await.unwrap();
     assert_eq!(app.drain_jobs().await, 1);
     let retried = job(&app, &id).await;
     assert_eq!(retried["status"], "queued", "{retried}");
@@ -481,10 +483,12 @@ async fn a_job_whose_store_fails_is_retried_later_from_where_it_stopped() {
     // Not claimed again before its retry time.
     assert_eq!(app.drain_jobs().await, 0);
 
-    sqlx::query("DROP TRIGGER refuse_recordings")
-        .execute(&db)
-        .await
-        .unwrap();
+    let allow = if crate::helpers::on_postgres() {
+        "DROP TRIGGER refuse_recordings ON recordings"
+    } else {
+        "DROP TRIGGER refuse_recordings"
+    };
+    sqlx::query(allow).execute(&db).await.unwrap();
     db.close().await;
     tokio::time::sleep(std::time::Duration::from_millis(1100)).await;
     assert_eq!(app.drain_jobs().await, 1);
