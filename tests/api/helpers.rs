@@ -284,6 +284,14 @@ impl TestDb {
             .expect("the database is made")
     }
 
+    /// [`TestDb::postgres`] for a test that is not async.
+    pub fn postgres_blocking(server: &str, tag: &str) -> Self {
+        let (server, tag) = (server.to_string(), tag.to_string());
+        std::thread::spawn(move || runtime().block_on(TestDb::postgres(&server, &tag)))
+            .join()
+            .expect("the database is made")
+    }
+
     /// A new SQLite file, whatever the run tests.
     pub fn sqlite(tag: &str) -> Self {
         TestDb {

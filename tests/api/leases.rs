@@ -7,27 +7,27 @@ use crate::process::Server;
 use axum::http::Method;
 use serde_json::{Value, json};
 use std::collections::{BTreeMap, BTreeSet};
+use std::ffi::OsStr;
 use std::io::{BufRead, BufReader};
-use std::process::{Command, Stdio};
+use std::process::{Child, Command, Stdio};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 /// Short enough for a test; the jobs of the first test outlive it (so only the heartbeat
 /// keeps a job its process's).
-const LEASE_SECONDS: u64 = 2;
+pub(crate) const LEASE_SECONDS: u64 = 2;
 const JOBS: usize = 4;
 /// How long the test waits for every job to end.
 const PATIENCE: Duration = Duration::from_secs(45);
 
-/// Starts `profeasm serve` with one simulation worker, a short lease and JSON logs, keeping
-/// every log line: unlike [`Server::start`], also those written before it listens (its workers
-/// start, re-queue and claim jobs before that).
-fn start(db: &TestDb) -> Server {
-    let lease = LEASE_SECONDS.to_string();
+/// The log lines a process has written so far.
+pub(crate) type Log = Arc<Mutex<Vec<String>>>;
+
+/// Starts the binary with `args` and JSON logs, keeping every log line (also those written
+/// before it is ready), and returns once it logs `ready`, with that line.
+pub(crate) fn spawn(args: &[&OsStr], ready: &str) -> (Child, Log, Value) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_profeasm"))
-        .args(["serve", "--addr", "127.0.0.1:0", "--db"])
-        .arg(db)
-        .args(["--simulation-workers", "1", "--lease-seconds", &lease])
+        .args(args)
         .env("PROFEASM_LOG_FORMAT", "json")
         .env("PROFEASM_LOG", "info")
         .env_remove("PROFEASM_TOKEN")
@@ -37,38 +37,84 @@ fn start(db: &TestDb) -> Server {
         .expect("the binary starts");
     let mut lines = BufReader::new(child.stderr.take().unwrap()).lines();
     let mut kept = Vec::new();
-    let addr = loop {
+    let ready = loop {
         let line = lines
             .next()
-            .expect("the server logs until it listens")
+            .unwrap_or_else(|| panic!("the process exited before it logged {ready:?}: {kept:#?}"))
             .unwrap();
         let entry: Value = serde_json::from_str(&line).expect("a JSON log line");
         kept.push(line);
-        if entry["message"] == "listening" {
-            break entry["addr"].as_str().unwrap().parse().unwrap();
+        if entry["message"] == ready {
+            break entry;
         }
     };
     let log = Arc::new(Mutex::new(kept));
     let keep = log.clone();
-    // Keep draining the log so the server never blocks on a full pipe.
+    // Keep draining the log so the process never blocks on a full pipe.
     std::thread::spawn(move || {
         for line in lines.map_while(Result::ok) {
             keep.lock().unwrap().push(line);
         }
     });
+    (child, log, ready)
+}
+
+/// Starts `profeasm serve` with `workers` simulation workers and a short lease.
+pub(crate) fn start_serving(db: &TestDb, workers: usize) -> Server {
+    let (lease, workers) = (LEASE_SECONDS.to_string(), workers.to_string());
+    let args: [&OsStr; 9] = [
+        "serve".as_ref(),
+        "--addr".as_ref(),
+        "127.0.0.1:0".as_ref(),
+        "--db".as_ref(),
+        db.as_ref(),
+        "--simulation-workers".as_ref(),
+        workers.as_ref(),
+        "--lease-seconds".as_ref(),
+        lease.as_ref(),
+    ];
+    let (child, log, ready) = spawn(&args, "listening");
+    let addr = ready["addr"].as_str().unwrap().parse().unwrap();
     Server { child, addr, log }
 }
 
-/// A queued job: its id, its series seed, its iterations and the primitive it records.
-struct Queued {
-    id: i64,
-    seed: i64,
-    iterations: i64,
-    primitive: String,
+/// Starts `profeasm serve` with one simulation worker and a short lease.
+fn start(db: &TestDb) -> Server {
+    start_serving(db, 1)
 }
 
-/// A robot with `JOBS` arm motions of 8 s, and one single job of `iterations` per motion.
-fn queue_jobs(server: &Server, iterations: i64) -> Vec<Queued> {
+/// A queued job: its id, its series seed, its iterations and the recording key it fills (as
+/// the query of a recording list).
+pub(crate) struct Queued {
+    pub(crate) id: i64,
+    pub(crate) seed: i64,
+    pub(crate) iterations: i64,
+    pub(crate) key: String,
+}
+
+impl Queued {
+    /// A job as the API shows it.
+    pub(crate) fn of(job: &Value) -> Self {
+        let primitives = &job["primitives"];
+        let key = match job["kind"].as_str().unwrap() {
+            "interpolation" => format!(
+                "kind=interpolation&from={}&to={}",
+                primitives[0].as_str().unwrap(),
+                primitives[1].as_str().unwrap()
+            ),
+            kind => format!("kind={kind}&primitive={}", primitives[0].as_str().unwrap()),
+        };
+        Queued {
+            id: job["id"].as_i64().unwrap(),
+            seed: job["seed"].as_i64().unwrap(),
+            iterations: job["iterations"].as_i64().unwrap(),
+            key,
+        }
+    }
+}
+
+/// Registers the robot `nao` with `count` arm motions of 8 s, `Raise0`, `Raise1`, ….
+pub(crate) fn arm_library(server: &Server, count: usize) {
     server
         .call(
             Method::POST,
@@ -76,22 +122,30 @@ fn queue_jobs(server: &Server, iterations: i64) -> Vec<Queued> {
             Some(json!({"name": "nao", "model": "nao-h25", "sample_rate_hz": 100})),
         )
         .expect(201);
+    for i in 0..count {
+        let primitive = format!("Raise{i}");
+        let pitch = 0.5 + 0.1 * i as f64;
+        server
+            .call(
+                Method::POST,
+                "/v1/robots/nao/primitives",
+                Some(json!({"name": primitive, "labels": [], "keyframes": [
+                    {"duration_s": 2.0, "joints": {"LShoulderPitch": pitch, "LShoulderRoll": 0.3}},
+                    {"duration_s": 2.0, "joints": {"LShoulderPitch": 1.4, "LShoulderRoll": 0.1}},
+                    {"duration_s": 2.0, "joints": {"LShoulderPitch": pitch, "LShoulderRoll": 0.3}},
+                    {"duration_s": 2.0, "joints": {"LShoulderPitch": 1.4, "LShoulderRoll": 0.1}}
+                ]})),
+            )
+            .expect(201);
+    }
+}
+
+/// The arm library of `JOBS` motions, and one single job of `iterations` per motion.
+fn queue_jobs(server: &Server, iterations: i64) -> Vec<Queued> {
+    arm_library(server, JOBS);
     (0..JOBS)
         .map(|i| {
             let primitive = format!("Raise{i}");
-            let pitch = 0.5 + 0.1 * i as f64;
-            server
-                .call(
-                    Method::POST,
-                    "/v1/robots/nao/primitives",
-                    Some(json!({"name": primitive, "labels": [], "keyframes": [
-                        {"duration_s": 2.0, "joints": {"LShoulderPitch": pitch, "LShoulderRoll": 0.3}},
-                        {"duration_s": 2.0, "joints": {"LShoulderPitch": 1.4, "LShoulderRoll": 0.1}},
-                        {"duration_s": 2.0, "joints": {"LShoulderPitch": pitch, "LShoulderRoll": 0.3}},
-                        {"duration_s": 2.0, "joints": {"LShoulderPitch": 1.4, "LShoulderRoll": 0.1}}
-                    ]})),
-                )
-                .expect(201);
             let queued = server
                 .call(
                     Method::POST,
@@ -99,18 +153,12 @@ fn queue_jobs(server: &Server, iterations: i64) -> Vec<Queued> {
                     Some(json!({"kind": "single", "primitive": primitive, "iterations": iterations, "seed": 100 + i})),
                 )
                 .expect(202);
-            let job = &queued["jobs"][0];
-            Queued {
-                id: job["id"].as_i64().unwrap(),
-                seed: job["seed"].as_i64().unwrap(),
-                iterations,
-                primitive,
-            }
+            Queued::of(&queued["jobs"][0])
         })
         .collect()
 }
 
-fn jobs(server: &Server) -> Vec<Value> {
+pub(crate) fn jobs(server: &Server) -> Vec<Value> {
     server
         .call(Method::GET, "/v1/robots/nao/jobs?limit=100", None)
         .expect(200)["items"]
@@ -120,7 +168,11 @@ fn jobs(server: &Server) -> Vec<Value> {
 }
 
 /// Polls the jobs until `done` says so; panics after `PATIENCE`.
-fn wait_for(server: &Server, what: &str, mut done: impl FnMut(&[Value]) -> bool) -> Vec<Value> {
+pub(crate) fn wait_for(
+    server: &Server,
+    what: &str,
+    mut done: impl FnMut(&[Value]) -> bool,
+) -> Vec<Value> {
     let deadline = Instant::now() + PATIENCE;
     loop {
         let now = jobs(server);
@@ -135,14 +187,14 @@ fn wait_for(server: &Server, what: &str, mut done: impl FnMut(&[Value]) -> bool)
     }
 }
 
-fn ended(jobs: &[Value]) -> bool {
+pub(crate) fn ended(jobs: &[Value]) -> bool {
     jobs.iter()
         .all(|j| !matches!(j["status"].as_str(), Some("queued" | "running")))
 }
 
 /// A job that runs, has stored at least one iteration and has two or more to go (so it is
 /// still running a moment later).
-fn running_midway(jobs: &[Value]) -> Option<i64> {
+pub(crate) fn running_midway(jobs: &[Value]) -> Option<i64> {
     jobs.iter()
         .find(|j| {
             j["status"] == "running"
@@ -152,13 +204,12 @@ fn running_midway(jobs: &[Value]) -> Option<i64> {
         .map(|j| j["id"].as_i64().unwrap())
 }
 
-/// The JSON log lines of the servers with this message, as (server index, line).
-fn logged(servers: &[&Server], message: &str) -> Vec<(usize, Value)> {
-    servers
-        .iter()
+/// The JSON log lines of the processes with this message, as (process index, line).
+pub(crate) fn logged(logs: &[&Log], message: &str) -> Vec<(usize, Value)> {
+    logs.iter()
         .enumerate()
-        .flat_map(|(index, server)| {
-            let log = server.log.lock().unwrap();
+        .flat_map(|(index, log)| {
+            let log = log.lock().unwrap();
             log.iter()
                 .filter_map(|line| serde_json::from_str::<Value>(line).ok())
                 .filter(|entry| entry["message"] == message)
@@ -168,10 +219,10 @@ fn logged(servers: &[&Server], message: &str) -> Vec<(usize, Value)> {
         .collect()
 }
 
-/// Every claim of a job: job id → [(server index, iterations completed when claimed)].
-fn claims(servers: &[&Server]) -> BTreeMap<i64, Vec<(usize, i64)>> {
+/// Every claim of a job: job id → [(process index, iterations completed when claimed)].
+pub(crate) fn claims(logs: &[&Log]) -> BTreeMap<i64, Vec<(usize, i64)>> {
     let mut claims: BTreeMap<i64, Vec<(usize, i64)>> = BTreeMap::new();
-    for (server, entry) in logged(servers, "claimed the job") {
+    for (server, entry) in logged(logs, "claimed the job") {
         let job = entry["span"]["job"]
             .as_i64()
             .expect("the job span names the job");
@@ -185,7 +236,7 @@ fn claims(servers: &[&Server]) -> BTreeMap<i64, Vec<(usize, i64)>> {
 
 /// Every job succeeded with all its iterations, and each key holds exactly the job's
 /// iterations: numbered from 1, each of the job's iteration seeds once.
-fn assert_all_stored_once(server: &Server, queued: &[Queued], jobs: &[Value]) {
+pub(crate) fn assert_all_stored_once(server: &Server, queued: &[Queued], jobs: &[Value]) {
     assert_eq!(jobs.len(), queued.len());
     for (job, queued) in jobs.iter().zip(queued) {
         assert_eq!(job["id"], queued.id);
@@ -197,10 +248,7 @@ fn assert_all_stored_once(server: &Server, queued: &[Queued], jobs: &[Value]) {
         let recordings = server
             .call(
                 Method::GET,
-                &format!(
-                    "/v1/robots/nao/recordings?kind=single&primitive={}&limit=100",
-                    job.primitive
-                ),
+                &format!("/v1/robots/nao/recordings?{}&limit=100", job.key),
                 None,
             )
             .expect(200);
@@ -265,7 +313,7 @@ fn two_processes_on_one_database_run_every_job_once() {
         .unwrap_or_default();
     assert_all_stored_once(&second, &queued, &done);
 
-    let servers = [&first, &second];
+    let servers = [&first.log, &second.log];
     let claims = claims(&servers);
     assert_eq!(
         claims.keys().copied().collect::<Vec<_>>(),
@@ -309,7 +357,7 @@ fn the_jobs_of_a_killed_process_resume_elsewhere_after_its_lease_expires() {
     let victim_job = running_midway(&midway).unwrap();
     // Its owner is the process whose log claimed it.
     let owner = loop {
-        let all: Vec<&Server> = servers.iter().collect();
+        let all: Vec<&Log> = servers.iter().map(|s| &s.log).collect();
         if let Some(claimed) = claims(&all).get(&victim_job) {
             break claimed[0].0;
         }
@@ -338,14 +386,14 @@ fn the_jobs_of_a_killed_process_resume_elsewhere_after_its_lease_expires() {
     let done = wait_for(survivor, "every job to end", ended);
     assert_all_stored_once(survivor, &queued, &done);
 
-    let claims = claims(&[survivor]);
+    let claims = claims(&[&survivor.log]);
     assert_eq!(
         claims[&victim_job],
         [(0, stored_before)],
         "the survivor resumed job {victim_job} after its last stored iteration"
     );
     let requeued = logged(
-        &[survivor],
+        &[&survivor.log],
         "re-queued jobs whose lease expired (their process stopped renewing it)",
     );
     let requeued_ids: Vec<i64> = requeued

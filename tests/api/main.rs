@@ -4,6 +4,7 @@
 mod contract;
 mod errors;
 mod evaluations;
+mod fleet;
 mod helpers;
 mod idempotency;
 mod imports;
