@@ -63,6 +63,10 @@ CREATE TABLE recordings (
     CHECK (from_id IS NULL OR from_id <> to_id),
     CHECK (length(angle_x) = 8 * samples AND length(angle_y) = 8 * samples)
 );
+-- Sample bytes barely compress: keep them out of line uncompressed, sparing the CPU that
+-- PostgreSQL would spend trying on every store.
+ALTER TABLE recordings ALTER COLUMN angle_x SET STORAGE EXTERNAL,
+                       ALTER COLUMN angle_y SET STORAGE EXTERNAL;
 -- One iteration number per recording key.
 CREATE UNIQUE INDEX recordings_key_iteration ON recordings (
     robot_id, kind, coalesce(primitive_id, 0), coalesce(from_id, 0), coalesce(to_id, 0), iteration
@@ -126,6 +130,8 @@ CREATE TABLE trials (
     CHECK ((angle_x IS NULL) = (angle_y IS NULL) AND (angle_x IS NULL) = (samples IS NULL)),
     CHECK (angle_x IS NULL OR (length(angle_x) = 8 * samples AND length(angle_y) = 8 * samples))
 );
+ALTER TABLE trials ALTER COLUMN angle_x SET STORAGE EXTERNAL,
+                   ALTER COLUMN angle_y SET STORAGE EXTERNAL;
 CREATE INDEX trials_robot ON trials (robot_id, id);
 CREATE INDEX trials_job ON trials (job_id);
 

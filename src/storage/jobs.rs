@@ -77,7 +77,7 @@ macro_rules! columns {
     };
 }
 
-/// A lease's length as the SQL adds it to the database's clock (`NOW_MS` of [`sql!`]).
+/// A lease's length as the SQL adds it to the database's clock (`NOW_MS` of the `sql!` macro).
 fn millis(lease: Duration) -> i64 {
     i64::try_from(lease.as_millis()).unwrap_or(i64::MAX)
 }

@@ -2,7 +2,7 @@
 //! SQLite file (the default) or a PostgreSQL database that several processes share (API
 //! replicas and `profeasm worker`s). Both run the same queries through sqlx's `Any` driver,
 //! written once with `$N` parameters, which both engines accept; where their SQL differs (the
-//! clock, JSON functions, `FOR UPDATE SKIP LOCKED`) a query is written with [`sql!`] and picks
+//! clock, JSON functions, `FOR UPDATE SKIP LOCKED`) a query is written with the `sql!` macro and picks
 //! its dialect at run time. Each backend has its own embedded migrations
 //! (`migrations/sqlite`, `migrations/postgres`) that leave the same tables and rules.
 //!
@@ -11,7 +11,7 @@
 //! functions take a connection (or transaction) so several of them can share one.
 //!
 //! Rows decode through `#[derive(sqlx::FromRow)]`: enum and name columns through their
-//! `TryFrom<String>`, JSON TEXT columns through [`JsonText`]. Where a public type does not map
+//! `TryFrom<String>`, JSON TEXT columns through `JsonText`. Where a public type does not map
 //! field for field (a recording's key, sample blobs), a private row struct derives `FromRow`
 //! and one conversion builds the public type.
 //!
@@ -130,7 +130,7 @@ impl Backend {
     }
 }
 
-/// A query's SQL in each backend's dialect (see [`sql!`]).
+/// A query's SQL in each backend's dialect (as the `sql!` macro of this module writes it).
 #[derive(Debug, Clone, Copy)]
 pub struct Dialects {
     /// For SQLite.
@@ -606,6 +606,33 @@ mod check_lists;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn locations_are_read_from_paths_and_urls() {
+        let parse = |text: &str| text.parse::<Location>();
+        assert_eq!(parse("./p.db"), Ok(Location::Sqlite("./p.db".into())));
+        assert_eq!(
+            parse("sqlite:///data/p.db"),
+            Ok(Location::Sqlite("/data/p.db".into()))
+        );
+        assert_eq!(parse("sqlite:p.db"), Ok(Location::Sqlite("p.db".into())));
+        let url = "postgres://profeasm:secret@db:5432/profeasm";
+        assert_eq!(parse(url), Ok(Location::Postgres(url.into())));
+        assert!(parse("postgresql://db/profeasm").is_ok());
+        assert!(
+            parse("mysql://db/profeasm")
+                .unwrap_err()
+                .contains("postgres://")
+        );
+        assert!(parse("sqlite://").is_err());
+        // Logs and errors show where the data is, never the password.
+        let shown = parse(url).unwrap().to_string();
+        assert_eq!(shown, "postgres://profeasm:***@db:5432/profeasm");
+        assert_eq!(
+            sqlite_url(Path::new("/tmp/a?b#c%d.db")),
+            "sqlite:///tmp/a%3Fb%23c%25d.db?mode=rwc"
+        );
+    }
 
     #[test]
     fn samples_round_trip_bit_exactly() {

@@ -1,6 +1,8 @@
 //! Integration tests: the whole service in-process through its router, every response checked
 //! against `openapi.yaml`; plus the real binary over TCP.
 
+mod backends;
+mod compose;
 mod contract;
 mod errors;
 mod evaluations;
