@@ -1,10 +1,13 @@
 //! The two backends answer alike: the same uploads give bit-identical samples back and
 //! bit-identical predictions on SQLite and on PostgreSQL (both store samples as the same
-//! little-endian f64 bytes).
+//! little-endian f64 bytes), and either refuses another program's database.
 
 use crate::helpers::{Lcg, TestApp, TestDb, postgres_server};
 use profeasm::http::ServiceConfig;
+use profeasm::storage::{Location, OpenError};
 use serde_json::{Value, json};
+use sqlx::Connection;
+use sqlx::postgres::PgConnection;
 
 /// Registers the same three-primitive library on `app`, every key with two iterations of
 /// seeded noise, and returns the samples uploaded in order.
@@ -111,4 +114,32 @@ async fn sqlite_and_postgres_store_and_predict_bit_identically() {
         String::from_utf8_lossy(&answers[1]),
         "the same uploads predict byte for byte the same on both backends"
     );
+}
+
+#[tokio::test]
+async fn a_postgres_database_of_another_program_is_refused_not_migrated() {
+    let Some(server) = postgres_server("the foreign PostgreSQL database test") else {
+        return;
+    };
+    let db = TestDb::postgres(&server, "foreign-postgres").await;
+    let Location::Postgres(url) = &db.location else {
+        unreachable!("a PostgreSQL database")
+    };
+    let mut conn = PgConnection::connect(url).await.unwrap();
+    sqlx::raw_sql("CREATE TABLE notes (body TEXT)")
+        .execute(&mut conn)
+        .await
+        .unwrap();
+    let refused = profeasm::storage::open(&db.location).await.map(drop);
+    let Err(OpenError::Foreign { tables, .. }) = refused else {
+        panic!("opened another program's database: {refused:?}");
+    };
+    assert_eq!(tables, "notes");
+    let ours: Vec<String> = sqlx::query_scalar(
+        "SELECT CAST(table_name AS TEXT) FROM information_schema.tables WHERE table_schema = 'public'",
+    )
+    .fetch_all(&mut conn)
+    .await
+    .unwrap();
+    assert_eq!(ours, ["notes"], "nothing of ours was added");
 }

@@ -2,7 +2,8 @@
 //! (`serve --simulation-workers 0`) and two `profeasm worker`s share one database. A fill
 //! queued through one replica and watched through the other completes with every iteration
 //! computed and stored once, and the job of a worker killed mid-job is finished by the other
-//! after its lease expires, from its last stored iteration.
+//! after its lease expires, from its last stored iteration. A worker stopped with SIGTERM
+//! puts its job back in the queue itself.
 
 use crate::helpers::{TestDb, postgres_server};
 use crate::leases::{
@@ -152,5 +153,53 @@ fn a_fleet_on_postgres_runs_every_job_once_and_loses_nothing_when_a_worker_is_ki
         "fleet: {} jobs of {ITERATIONS} iterations, one worker killed, {:?}",
         queued.len(),
         started.elapsed()
+    );
+}
+
+#[test]
+fn a_worker_stopped_with_sigterm_requeues_its_job_at_once() {
+    let Some(server) = postgres_server("the worker SIGTERM test") else {
+        return;
+    };
+    let db = TestDb::postgres_blocking(&server, "worker-sigterm");
+    let replica = start_serving(&db, 0);
+    let mut first = Worker::start(&db);
+    arm_library(&replica, 1);
+    let queued = replica
+        .call(
+            Method::POST,
+            "/v1/robots/nao/simulations",
+            Some(json!({"kind": "single", "primitive": "Raise0", "iterations": ITERATIONS, "seed": 5})),
+        )
+        .expect(202);
+    let queued = Queued::of(&queued["jobs"][0]);
+    wait_for(&replica, "the job midway", |jobs| {
+        running_midway(jobs).is_some()
+    });
+    let term = std::process::Command::new("kill")
+        .args(["-TERM", &first.child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(term.success());
+    assert!(
+        first.child.wait().unwrap().success(),
+        "the worker exits cleanly"
+    );
+    let job = replica
+        .call(Method::GET, &format!("/v1/jobs/{}", queued.id), None)
+        .expect(200);
+    // No other worker runs: only the stopping worker itself can have re-queued it.
+    assert_eq!(job["status"], "queued", "back in the queue at once: {job}");
+    let stored = job["completed"].as_i64().unwrap();
+    assert!((1..ITERATIONS).contains(&stored), "{job}");
+
+    let second = Worker::start(&db);
+    let done = wait_for(&replica, "the job to end", ended);
+    assert_all_stored_once(&replica, &[queued], &done);
+    let resumed = claims(&[&second.log]);
+    assert_eq!(
+        resumed.values().next().unwrap(),
+        &[(0, stored)],
+        "resumed after {stored}"
     );
 }
