@@ -426,11 +426,13 @@ fn sqlite_url(path: &Path) -> String {
 }
 
 /// A pool over the PostgreSQL database. Every process of a fleet holds one, so it stays
-/// small: use cases hold a connection for one short transaction, workers for a claim or a
-/// store.
+/// small: use cases hold a connection for one short transaction, a worker's job for a claim,
+/// a store or a lease renewal at a time. Ten, or the cores and four more on a larger machine,
+/// where a worker runs a job per core.
 async fn connect_postgres(url: &str) -> Result<Pool, sqlx::Error> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     AnyPoolOptions::new()
-        .max_connections(10)
+        .max_connections(u32::try_from(cores + 4).unwrap_or(u32::MAX).max(10))
         .acquire_timeout(Duration::from_secs(10))
         .connect(url)
         .await
