@@ -25,8 +25,10 @@ use profeasm::storage::recordings::{self, NewRecording};
 use profeasm::storage::{self, Location, Pool};
 use profeasm_core::domain::{JobKind, JobStatus, Name, RecordingKey, Source};
 use serde_json::json;
-use sqlx::Connection;
 use std::process::{Child, Command, Stdio};
+
+#[path = "../tests/common/postgres.rs"]
+mod postgres;
 use std::time::{Duration, Instant};
 
 /// Concurrent workers of the queue-ceiling runs.
@@ -191,7 +193,6 @@ fn server_cpu(backend: &str) -> Option<Duration> {
 /// A database for one run, removed afterwards.
 struct Scratch {
     location: Location,
-    server: Option<String>,
 }
 
 impl Scratch {
@@ -199,53 +200,25 @@ impl Scratch {
         static RUNS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
         let n = RUNS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let name = format!("scaling_{}_{n}", std::process::id());
-        match (backend, server) {
+        let location = match (backend, server) {
             ("postgres", Some(server)) => {
-                let mut admin = sqlx::postgres::PgConnection::connect(server).await.unwrap();
-                sqlx::raw_sql(sqlx::AssertSqlSafe(format!("CREATE DATABASE {name}")))
-                    .execute(&mut admin)
-                    .await
-                    .unwrap();
-                let mut url = url::Url::parse(server).unwrap();
-                url.set_path(&name);
-                Scratch {
-                    location: Location::Postgres(url.to_string()),
-                    server: Some(server.to_string()),
-                }
+                Location::Postgres(postgres::create_database(server, &name).await)
             }
-            _ => Scratch {
-                location: Location::Sqlite(std::env::temp_dir().join(format!("{name}.db"))),
-                server: None,
-            },
-        }
+            _ => Location::Sqlite(std::env::temp_dir().join(format!("{name}.db"))),
+        };
+        Scratch { location }
     }
 }
 
 impl Drop for Scratch {
     fn drop(&mut self) {
-        match (&self.location, &self.server) {
-            (Location::Sqlite(path), _) => {
+        match &self.location {
+            Location::Sqlite(path) => {
                 for suffix in ["", "-wal", "-shm"] {
                     let _ = std::fs::remove_file(format!("{}{suffix}", path.display()));
                 }
             }
-            (Location::Postgres(url), Some(server)) => {
-                let name = url::Url::parse(url).unwrap().path()[1..].to_string();
-                let server = server.clone();
-                let _ = std::thread::spawn(move || {
-                    tokio::runtime::Runtime::new().unwrap().block_on(async {
-                        let mut admin = sqlx::postgres::PgConnection::connect(&server)
-                            .await
-                            .unwrap();
-                        let drop = format!("DROP DATABASE {name} WITH (FORCE)");
-                        let _ = sqlx::raw_sql(sqlx::AssertSqlSafe(drop))
-                            .execute(&mut admin)
-                            .await;
-                    })
-                })
-                .join();
-            }
-            (Location::Postgres(_), None) => {}
+            Location::Postgres(url) => postgres::drop_database(url),
         }
     }
 }

@@ -277,10 +277,7 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
     let state = AppState::new(db.clone(), config);
     let workers = state.app.workers().clone();
     let worker_count = args.simulation_workers.unwrap_or_else(app::cores);
-    let worker_tasks = workers.start(worker_count).await?;
-    if worker_count > 0 {
-        workers.listen_for_jobs(&args.database.db);
-    }
+    let worker_tasks = start_workers(&workers, worker_count, &args.database.db).await?;
     let app = http::router(state);
     let listener = TcpListener::bind(args.addr).await?;
     tracing::info!(addr = %listener.local_addr()?, db = %args.database.db, "listening");
@@ -290,14 +287,36 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
         drain: std::time::Duration::from_secs(args.drain_seconds),
     };
     serve_connections(listener, app, limits, shutdown_signal()).await;
-    // Running simulations stop at their next check and go back to the queue.
+    stop_workers(&workers, worker_tasks, db).await;
+    Ok(())
+}
+
+/// Starts `count` workers and, with any, the wake-ups of the database's job notifications.
+async fn start_workers(
+    workers: &crate::worker::Workers,
+    count: usize,
+    location: &storage::Location,
+) -> Result<Vec<tokio::task::JoinHandle<()>>, sqlx::Error> {
+    let tasks = workers.start(count).await?;
+    if count > 0 {
+        workers.listen_for_jobs(location);
+    }
+    Ok(tasks)
+}
+
+/// Interrupts the running simulations, which stop at their next check and go back to the
+/// queue, waits for the workers, and closes the database (SQLite checkpoints its WAL).
+async fn stop_workers(
+    workers: &crate::worker::Workers,
+    tasks: Vec<tokio::task::JoinHandle<()>>,
+    db: storage::Pool,
+) {
     workers.shut_down();
-    for task in worker_tasks {
+    for task in tasks {
         let _ = task.await;
     }
     db.close().await;
     tracing::info!("stopped");
-    Ok(())
 }
 
 /// Runs simulation jobs until SIGINT or SIGTERM, then interrupts the running ones, which go
@@ -309,18 +328,11 @@ pub async fn work(args: WorkerArgs) -> Result<(), Box<dyn std::error::Error>> {
         profeasm_sim::Settings::default(),
         args.database.lease(),
     );
-    let tasks = workers
-        .start(args.concurrency.unwrap_or_else(app::cores))
-        .await?;
-    workers.listen_for_jobs(&args.database.db);
+    let count = args.concurrency.unwrap_or_else(app::cores);
+    let tasks = start_workers(&workers, count, &args.database.db).await?;
     tracing::info!(db = %args.database.db, "working");
     shutdown_signal().await;
-    workers.shut_down();
-    for task in tasks {
-        let _ = task.await;
-    }
-    db.close().await;
-    tracing::info!("stopped");
+    stop_workers(&workers, tasks, db).await;
     Ok(())
 }
 

@@ -7,8 +7,8 @@
 
 use crate::helpers::{TestDb, postgres_server};
 use crate::leases::{
-    Log, Queued, arm_library, assert_all_stored_once, claims, ended, logged, running_midway, spawn,
-    start_serving, wait_for,
+    Log, Queued, arm_library, assert_all_stored_once, claims, ended, first_claimant, logged,
+    running_midway, spawn, start_serving, wait_for,
 };
 use axum::http::Method;
 use serde_json::json;
@@ -88,13 +88,10 @@ fn a_fleet_on_postgres_runs_every_job_once_and_loses_nothing_when_a_worker_is_ki
         running_midway(jobs).is_some()
     });
     let victim_job = running_midway(&midway).unwrap();
-    let owner = loop {
-        let logs: Vec<&Log> = workers.iter().map(|w| &w.log).collect();
-        if let Some(claimed) = claims(&logs).get(&victim_job) {
-            break claimed[0].0;
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    };
+    let owner = first_claimant(
+        &workers.iter().map(|w| &w.log).collect::<Vec<_>>(),
+        victim_job,
+    );
     let mut victim = workers.remove(owner);
     victim.child.kill().unwrap();
     victim.child.wait().unwrap();

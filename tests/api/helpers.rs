@@ -6,10 +6,11 @@ use axum::body::Body;
 use axum::http::{Method, Request, StatusCode, header};
 use profeasm::http::{AppState, ServiceConfig, router};
 use profeasm::storage::Location;
+#[path = "../common/postgres.rs"]
+mod postgres;
+use postgres::{create_database, drop_database, on_own_thread};
 use profeasm::worker::{Ran, Workers};
 use serde_json::{Value, json};
-use sqlx::Connection;
-use sqlx::postgres::PgConnection;
 use std::path::{Path, PathBuf};
 use std::sync::LazyLock;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -279,17 +280,13 @@ impl TestDb {
     /// [`TestDb::new`] for a test that is not async (it starts processes and waits on them).
     pub fn blocking(tag: &str) -> Self {
         let tag = tag.to_string();
-        std::thread::spawn(move || runtime().block_on(TestDb::new(&tag)))
-            .join()
-            .expect("the database is made")
+        on_own_thread(async move { TestDb::new(&tag).await })
     }
 
     /// [`TestDb::postgres`] for a test that is not async.
     pub fn postgres_blocking(server: &str, tag: &str) -> Self {
         let (server, tag) = (server.to_string(), tag.to_string());
-        std::thread::spawn(move || runtime().block_on(TestDb::postgres(&server, &tag)))
-            .join()
-            .expect("the database is made")
+        on_own_thread(async move { TestDb::postgres(&server, &tag).await })
     }
 
     /// A new SQLite file, whatever the run tests.
@@ -307,17 +304,8 @@ impl TestDb {
             std::process::id(),
             NEXT_DB.fetch_add(1, Ordering::Relaxed)
         );
-        let mut admin = PgConnection::connect(server)
-            .await
-            .expect("the PostgreSQL server answers");
-        sqlx::raw_sql(sqlx::AssertSqlSafe(format!("CREATE DATABASE {name}")))
-            .execute(&mut admin)
-            .await
-            .expect("a test database is created");
-        let mut url = url::Url::parse(server).expect("a URL");
-        url.set_path(&name);
         TestDb {
-            location: Location::Postgres(url.to_string()),
+            location: Location::Postgres(create_database(server, &name).await),
         }
     }
 }
@@ -326,34 +314,9 @@ impl Drop for TestDb {
     fn drop(&mut self) {
         match &self.location {
             Location::Sqlite(path) => remove_db(path),
-            Location::Postgres(url) => {
-                // Drop runs outside async: a thread of its own runs the statement.
-                let url = url::Url::parse(url).expect("a URL");
-                let name = url.path().trim_start_matches('/').to_string();
-                let mut server = url.clone();
-                server.set_path("postgres");
-                let _ = std::thread::spawn(move || {
-                    runtime().block_on(async {
-                        if let Ok(mut admin) = PgConnection::connect(server.as_str()).await {
-                            let drop = format!("DROP DATABASE IF EXISTS {name} WITH (FORCE)");
-                            let _ = sqlx::raw_sql(sqlx::AssertSqlSafe(drop))
-                                .execute(&mut admin)
-                                .await;
-                        }
-                    })
-                })
-                .join();
-            }
+            Location::Postgres(url) => drop_database(url),
         }
     }
-}
-
-/// A runtime for a thread that must run async work outside the test's own.
-fn runtime() -> tokio::runtime::Runtime {
-    tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .expect("a runtime")
 }
 
 impl AsRef<std::ffi::OsStr> for TestDb {

@@ -234,6 +234,16 @@ pub(crate) fn claims(logs: &[&Log]) -> BTreeMap<i64, Vec<(usize, i64)>> {
     claims
 }
 
+/// The index of the process whose log claimed `job` first, waiting for the line.
+pub(crate) fn first_claimant(logs: &[&Log], job: i64) -> usize {
+    loop {
+        if let Some(claimed) = claims(logs).get(&job) {
+            return claimed[0].0;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+}
+
 /// Every job succeeded with all its iterations, and each key holds exactly the job's
 /// iterations: numbered from 1, each of the job's iteration seeds once.
 pub(crate) fn assert_all_stored_once(server: &Server, queued: &[Queued], jobs: &[Value]) {
@@ -356,13 +366,10 @@ fn the_jobs_of_a_killed_process_resume_elsewhere_after_its_lease_expires() {
     });
     let victim_job = running_midway(&midway).unwrap();
     // Its owner is the process whose log claimed it.
-    let owner = loop {
-        let all: Vec<&Log> = servers.iter().map(|s| &s.log).collect();
-        if let Some(claimed) = claims(&all).get(&victim_job) {
-            break claimed[0].0;
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    };
+    let owner = first_claimant(
+        &servers.iter().map(|s| &s.log).collect::<Vec<_>>(),
+        victim_job,
+    );
     let victim = servers.remove(owner);
     victim.signal("KILL");
     let stored_before: i64 = {
