@@ -3080,6 +3080,16 @@ components:
           maximum: 1
           default: 1
           description: The recall the recommended multiplier must reach.
+        holdout_folds:
+          type: integer
+          minimum: 2
+          description: |
+            Also calibrate on held-out sequences: the sequences are dealt to this many folds
+            (falling ones first, in name order, then standing ones, so every fold gets its
+            share of both); for each fold the multiplier is chosen on the other folds as
+            `recommended_inertial_multiplier` is (the highest recall, then precision, when
+            none reaches `target_recall`) and scored on the fold. At most one fold per
+            sequence (422 beyond). Absent: no held-out calibration.
     EvaluationScores:
       type: object
       additionalProperties: false
@@ -3146,7 +3156,7 @@ components:
       type: object
       additionalProperties: false
       description: What happened to one distinct sequence in the trials of the chosen source.
-      required: [sequence, runs, runs_fell, fell]
+      required: [sequence, runs, runs_fell, fell, fall_fraction, knife_edge]
       properties:
         sequence:
           type: array
@@ -3164,6 +3174,71 @@ components:
         fell:
           type: boolean
           description: More than half of the trials fell (runs_fell > runs / 2).
+        fall_fraction:
+          type: number
+          minimum: 0
+          maximum: 1
+          description: runs_fell / runs.
+        knife_edge:
+          type: boolean
+          description: |
+            The fall fraction is between 0.2 and 0.8, both included: the trials do not
+            settle the outcome, which the model's uncertainty decides.
+    HeldOutFold:
+      type: object
+      additionalProperties: false
+      description: One fold of a held-out calibration, scored with a multiplier chosen without it.
+      required: [sequences, chosen_inertial_multiplier, reached_target_recall, precision, recall, tp, fp, fn, tn]
+      properties:
+        sequences:
+          type: array
+          items:
+            type: array
+            items:
+              $ref: '#/components/schemas/Name'
+        chosen_inertial_multiplier:
+          type: number
+          description: The multiplier the other folds chose.
+        reached_target_recall:
+          type: boolean
+          description: Whether it reached the target recall on the other folds (if none did, the highest recall was taken).
+        precision:
+          type: [number, 'null']
+          minimum: 0
+          maximum: 1
+        recall:
+          type: [number, 'null']
+          minimum: 0
+          maximum: 1
+        tp:
+          type: integer
+          minimum: 0
+        fp:
+          type: integer
+          minimum: 0
+        fn:
+          type: integer
+          minimum: 0
+        tn:
+          type: integer
+          minimum: 0
+    HeldOut:
+      type: object
+      additionalProperties: false
+      description: A held-out calibration (`holdout_folds`).
+      required: [folds, scores, robust_scores]
+      properties:
+        folds:
+          type: array
+          minItems: 2
+          items:
+            $ref: '#/components/schemas/HeldOutFold'
+        scores:
+          $ref: '#/components/schemas/EvaluationScores'
+          description: The folds' counts added up; every sequence predicted once, by a multiplier it did not help choose.
+        robust_scores:
+          $ref: '#/components/schemas/EvaluationScores'
+          description: The same over the sequences that are not knife-edge.
     EffectiveEvaluationParams:
       type: object
       additionalProperties: false
@@ -3187,7 +3262,7 @@ components:
       type: object
       additionalProperties: false
       description: A stored evaluation of the predictions against a robot's trials.
-      required: [id, created_at, robot, source, params, target_recall, sequences, points, recommended_inertial_multiplier, stitch_only]
+      required: [id, created_at, robot, source, params, target_recall, sequences, knife_edge_sequences, points, robust_points, recommended_inertial_multiplier, stitch_only, holdout]
       properties:
         id:
           type: integer
@@ -3210,10 +3285,24 @@ components:
           description: The truth per distinct sequence, the majority of its trials.
           items:
             $ref: '#/components/schemas/SequenceTruth'
+        knife_edge_sequences:
+          type: array
+          description: The knife-edge sequences, in the order of `sequences`.
+          items:
+            type: array
+            items:
+              $ref: '#/components/schemas/Name'
         points:
           type: array
           minItems: 1
           description: One point per requested multiplier, in request order.
+          items:
+            $ref: '#/components/schemas/EvaluationPoint'
+        robust_points:
+          type: array
+          description: |
+            The same points over the sequences that are not knife-edge (empty for
+            evaluations stored before it was reported).
           items:
             $ref: '#/components/schemas/EvaluationPoint'
         recommended_inertial_multiplier:
@@ -3226,6 +3315,11 @@ components:
           description: |
             The baseline: ProFeaSM with the multiplier at 0, i.e. the stitched trajectory
             checked against the threshold. It shows what ProFeaSM adds.
+        holdout:
+          oneOf:
+            - $ref: '#/components/schemas/HeldOut'
+            - type: 'null'
+          description: The held-out calibration when `holdout_folds` asked for one, else null.
     EvaluationPage:
       type: object
       additionalProperties: false

@@ -10,7 +10,10 @@ use super::{App, find_robot, present};
 use crate::storage::Connection;
 use crate::storage::{self, Page};
 use profeasm_core::domain::{Axis, Name, Source};
-use profeasm_core::scoring::{PAPER_MULTIPLIERS, Point, Scores, majority_fell, recommend, sweep};
+use profeasm_core::scoring::{
+    Confusion, PAPER_MULTIPLIERS, Point, Scores, held_out, knife_edge, majority_fell, points,
+    predictions, recommend,
+};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -45,6 +48,11 @@ pub struct EvaluationRequest {
     /// The recall the recommended multiplier must reach (1 when absent).
     #[serde(default, deserialize_with = "present")]
     pub target_recall: Option<f64>,
+    /// Also calibrate on held-out sequences: choose the multiplier on all folds but one and
+    /// score it on that one, for each of this many stratified folds (2 up to the number of
+    /// sequences; absent: no held-out calibration).
+    #[serde(default, deserialize_with = "present")]
+    pub holdout_folds: Option<usize>,
 }
 
 /// What happened to one sequence over its trials.
@@ -58,6 +66,52 @@ pub struct SequenceTruth {
     pub runs_fell: usize,
     /// More than half of the runs fell.
     pub fell: bool,
+    /// runs_fell / runs.
+    #[serde(default)]
+    pub fall_fraction: f64,
+    /// The fall fraction is between 0.2 and 0.8 (both included): the outcome is uncertain.
+    #[serde(default)]
+    pub knife_edge: bool,
+}
+
+impl SequenceTruth {
+    fn new(sequence: Vec<Name>, runs: usize, runs_fell: usize) -> Self {
+        SequenceTruth {
+            sequence,
+            runs,
+            runs_fell,
+            fell: majority_fell(runs, runs_fell),
+            fall_fraction: runs_fell as f64 / runs.max(1) as f64,
+            knife_edge: knife_edge(runs, runs_fell),
+        }
+    }
+}
+
+/// One fold of a held-out calibration.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct HeldOutFold {
+    /// The fold's sequences, scored with a multiplier chosen without them.
+    pub sequences: Vec<Vec<Name>>,
+    /// The multiplier the other folds chose.
+    pub chosen_inertial_multiplier: f64,
+    /// Whether it reached the target recall on them (if none did, the highest recall's).
+    pub reached_target_recall: bool,
+    /// Its predictions on this fold.
+    #[serde(flatten)]
+    pub scores: Scores,
+}
+
+/// Calibration on held-out sequences: every sequence scored by a multiplier chosen on the
+/// other folds.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct HeldOut {
+    /// The folds, in order (sequences dealt to them by outcome, falling ones first).
+    pub folds: Vec<HeldOutFold>,
+    /// The folds' counts added up: every sequence predicted once, by a multiplier it did
+    /// not help choose.
+    pub scores: Scores,
+    /// The same over the sequences that are not knife-edge.
+    pub robust_scores: Scores,
 }
 
 /// The parameters an evaluation held fixed while it swept inertialMultiplier.
@@ -86,12 +140,42 @@ pub struct EvaluationReport {
     pub target_recall: f64,
     /// The truth per distinct sequence, in the order of their names.
     pub sequences: Vec<SequenceTruth>,
+    /// The knife-edge sequences (fall fraction 0.2–0.8), in the same order.
+    #[serde(default)]
+    pub knife_edge_sequences: Vec<Vec<Name>>,
     /// Precision and recall per multiplier, in the order swept.
     pub points: Vec<Point>,
+    /// The same over the sequences that are not knife-edge (absent from evaluations stored
+    /// before it was reported).
+    #[serde(default)]
+    pub robust_points: Vec<Point>,
     /// The multiplier with the best precision at the target recall, if any reaches it.
     pub recommended_inertial_multiplier: Option<f64>,
     /// Multiplier 0: the stitched trajectory alone.
     pub stitch_only: Scores,
+    /// The held-out calibration, when asked for.
+    #[serde(default)]
+    pub holdout: Option<HeldOut>,
+}
+
+impl EvaluationReport {
+    /// Fills what a report stored before these fields existed can derive from its runs.
+    fn with_derived_fields(mut self) -> Self {
+        for truth in &mut self.sequences {
+            *truth = SequenceTruth::new(
+                std::mem::take(&mut truth.sequence),
+                truth.runs,
+                truth.runs_fell,
+            );
+        }
+        self.knife_edge_sequences = self
+            .sequences
+            .iter()
+            .filter(|s| s.knife_edge)
+            .map(|s| s.sequence.clone())
+            .collect();
+        self
+    }
 }
 
 /// A stored evaluation.
@@ -112,7 +196,9 @@ impl TryFrom<storage::evaluations::Evaluation> for EvaluationView {
         Ok(EvaluationView {
             id: e.id,
             created_at: e.created_at,
-            report: serde_json::from_value(e.report).map_err(Error::internal)?,
+            report: serde_json::from_value::<EvaluationReport>(e.report)
+                .map_err(Error::internal)?
+                .with_derived_fields(),
         })
     }
 }
@@ -144,6 +230,12 @@ fn check(request: &EvaluationRequest, multipliers: &[f64], target_recall: f64) -
         errors.push(FieldError {
             pointer: "/target_recall".into(),
             detail: "must be above 0 and at most 1".into(),
+        });
+    }
+    if request.holdout_folds.is_some_and(|k| k < 2) {
+        errors.push(FieldError {
+            pointer: "/holdout_folds".into(),
+            detail: "must be at least 2".into(),
         });
     }
     Error::check(errors)
@@ -190,6 +282,15 @@ pub async fn evaluate(
             ),
         ));
     }
+    if let Some(k) = request.holdout_folds.filter(|&k| k > runs.len()) {
+        return Err(Error::invalid(
+            "/holdout_folds",
+            format!(
+                "{k} folds for {} sequences: give at most one fold per sequence",
+                runs.len()
+            ),
+        ));
+    }
     let named: Vec<Vec<Name>> = runs.keys().cloned().collect();
     let sequences = resolve_sequences(&named, &primitives)?;
     // The slot before the recordings, so waiting requests hold no samples; and no
@@ -200,19 +301,65 @@ pub async fn evaluate(
     let iterations =
         load_complete(&mut conn, robot.id, &primitives, &sequences, params.axis).await?;
     drop(conn);
-    let actual: Vec<bool> = runs
-        .values()
-        .map(|&(n, fell)| majority_fell(n, fell))
+    let truths: Vec<SequenceTruth> = runs
+        .into_iter()
+        .map(|(sequence, (n, fell))| SequenceTruth::new(sequence, n, fell))
+        .collect();
+    let actual: Vec<bool> = truths.iter().map(|t| t.fell).collect();
+    let robust: Vec<usize> = (0..truths.len())
+        .filter(|&s| !truths[s].knife_edge)
         .collect();
 
     let axis = params.axis;
     let base = params.core;
-    let (points, stitch_only) = slot
+    let swept = multipliers.clone();
+    let (predicted, stitch_only) = slot
         .run(move || {
             let processed = iterations.processed(axis);
-            sweep(&processed, &sequences, &actual, &base, &multipliers)
+            (
+                predictions(&processed, &sequences, &base, &swept),
+                predictions(&processed, &sequences, &base, &[0.0]),
+            )
         })
         .await?;
+    let all: Vec<usize> = (0..truths.len()).collect();
+    let swept_points = points(&multipliers, &predicted, &actual, &all);
+    let holdout = request.holdout_folds.map(|k| {
+        let folds = held_out(&multipliers, &predicted, &actual, k, target_recall);
+        let mut pooled = (Confusion::default(), Confusion::default());
+        let folds = folds
+            .into_iter()
+            .map(|fold| {
+                let row = &predicted[multipliers
+                    .iter()
+                    .position(|&m| m == fold.chosen)
+                    .expect("chosen among the multipliers")];
+                let robust_test: Vec<usize> = fold
+                    .test
+                    .iter()
+                    .copied()
+                    .filter(|&s| !truths[s].knife_edge)
+                    .collect();
+                pooled.0 = pooled.0.plus(fold.counts);
+                pooled.1 = pooled.1.plus(Confusion::over(row, &actual, &robust_test));
+                HeldOutFold {
+                    sequences: fold
+                        .test
+                        .iter()
+                        .map(|&s| truths[s].sequence.clone())
+                        .collect(),
+                    chosen_inertial_multiplier: fold.chosen,
+                    reached_target_recall: fold.reached_target,
+                    scores: fold.counts.into(),
+                }
+            })
+            .collect();
+        HeldOut {
+            folds,
+            scores: pooled.0.into(),
+            robust_scores: pooled.1.into(),
+        }
+    });
 
     let report = EvaluationReport {
         robot: robot.name.clone(),
@@ -224,18 +371,20 @@ pub async fn evaluate(
             axis,
         },
         target_recall,
-        sequences: runs
-            .into_iter()
-            .map(|(sequence, (n, fell))| SequenceTruth {
-                sequence,
-                runs: n,
-                runs_fell: fell,
-                fell: majority_fell(n, fell),
-            })
+        knife_edge_sequences: truths
+            .iter()
+            .filter(|t| t.knife_edge)
+            .map(|t| t.sequence.clone())
             .collect(),
-        points: points.iter().map(Point::of).collect(),
-        recommended_inertial_multiplier: recommend(&points, target_recall),
-        stitch_only: Scores::from(stitch_only),
+        points: swept_points.iter().map(Point::of).collect(),
+        robust_points: points(&multipliers, &predicted, &actual, &robust)
+            .iter()
+            .map(Point::of)
+            .collect(),
+        recommended_inertial_multiplier: recommend(&swept_points, target_recall),
+        stitch_only: Confusion::over(&stitch_only[0], &actual, &all).into(),
+        sequences: truths,
+        holdout,
     };
     let stored_report = serde_json::to_value(&report).map_err(Error::internal)?;
     let mut tx = storage::begin_write(&app.db).await?;
@@ -296,11 +445,41 @@ mod tests {
     }"#;
 
     #[test]
-    fn reports_stored_before_typing_read_and_answer_the_same() {
+    fn reports_stored_before_typing_read_and_answer_the_same_plus_what_they_imply() {
         let stored: serde_json::Value = serde_json::from_str(STORED_BEFORE_TYPING).unwrap();
-        let report: EvaluationReport = serde_json::from_value(stored.clone()).unwrap();
+        let report = serde_json::from_value::<EvaluationReport>(stored.clone())
+            .unwrap()
+            .with_derived_fields();
         assert_eq!(report.recommended_inertial_multiplier, Some(90.0));
         assert_eq!(report.points[1].scores.counts.fp, 1);
-        assert_eq!(serde_json::to_value(&report).unwrap(), stored);
+        let mut answered = serde_json::to_value(&report).unwrap();
+        // What the old report's runs imply: A,B fell in 2 of 3 (knife-edge), B,A in 0 of 1.
+        let sequences = &answered["sequences"];
+        assert_eq!(sequences[0]["fall_fraction"], 2.0 / 3.0);
+        assert_eq!(sequences[0]["knife_edge"], true);
+        assert_eq!(
+            (
+                sequences[1]["fall_fraction"].clone(),
+                sequences[1]["knife_edge"].clone()
+            ),
+            (0.0.into(), false.into())
+        );
+        assert_eq!(
+            answered["knife_edge_sequences"],
+            serde_json::json!([["A", "B"]])
+        );
+        // What they cannot imply is empty or null; everything stored answers as it was.
+        assert_eq!(answered["robust_points"], serde_json::json!([]));
+        assert!(answered["holdout"].is_null());
+        let object = answered.as_object_mut().unwrap();
+        for key in ["knife_edge_sequences", "robust_points", "holdout"] {
+            object.remove(key);
+        }
+        for truth in object["sequences"].as_array_mut().unwrap() {
+            let truth = truth.as_object_mut().unwrap();
+            truth.remove("fall_fraction");
+            truth.remove("knife_edge");
+        }
+        assert_eq!(answered, stored);
     }
 }

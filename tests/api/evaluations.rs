@@ -289,3 +289,191 @@ async fn figures_are_svg_holding_their_curves() {
         .await
         .problem(404);
 }
+
+/// `(tp, fp, fn, tn)` of a point or a scores object.
+fn counts(v: &Value) -> [u64; 4] {
+    ["tp", "fp", "fn", "tn"].map(|k| v[k].as_u64().unwrap())
+}
+
+#[tokio::test]
+async fn knife_edge_sequences_are_flagged_scored_apart_and_held_out_folds_choose_without_them() {
+    let app = TestApp::new().await;
+    library(&app).await;
+    // A,B falls 3 of 3; B,C falls 1 of 2 (knife-edge, stands by majority); B,A, C,A and
+    // A,C never fall.
+    for (sequence, runs) in [
+        (["A", "B"], &[true, true, true][..]),
+        (["B", "C"], &[true, false]),
+        (["B", "A"], &[false, false, false]),
+        (["C", "A"], &[false]),
+        (["A", "C"], &[false, false]),
+    ] {
+        for &fell in runs {
+            trial(&app, &sequence, fell).await;
+        }
+    }
+    let multipliers = [10.0, 90.0, 400.0];
+    let evaluation = app
+        .post(
+            &format!("/v1/robots/{ROBOT}/evaluations"),
+            json!({"inertial_multipliers": multipliers, "holdout_folds": 2}),
+        )
+        .await
+        .expect(201);
+    let names: Vec<Value> = evaluation["sequences"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["sequence"].clone())
+        .collect();
+    let truth: Vec<(f64, bool, bool)> = evaluation["sequences"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            (
+                s["fall_fraction"].as_f64().unwrap(),
+                s["knife_edge"].as_bool().unwrap(),
+                s["fell"].as_bool().unwrap(),
+            )
+        })
+        .collect();
+    // In name order: A,B; A,C; B,A; B,C; C,A.
+    assert_eq!(
+        truth,
+        [
+            (1.0, false, true),
+            (0.0, false, false),
+            (0.0, false, false),
+            (0.5, true, false),
+            (0.0, false, false)
+        ]
+    );
+    assert_eq!(evaluation["knife_edge_sequences"], json!([["B", "C"]]));
+
+    // What each multiplier predicts, from the predictions endpoint.
+    let mut predicted = Vec::new();
+    for m in multipliers {
+        let answer = app
+            .post(
+                &format!("/v1/robots/{ROBOT}/predictions"),
+                json!({"sequences": names, "params": {"inertial_multiplier": m}}),
+            )
+            .await
+            .expect(200);
+        let falls: Vec<bool> = answer["results"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| r["falls"].as_bool().unwrap())
+            .collect();
+        predicted.push(falls);
+    }
+    let count_over = |row: &[bool], subset: &[usize]| {
+        let mut c = [0u64; 4];
+        for &s in subset {
+            let index = match (row[s], truth[s].2) {
+                (true, true) => 0,
+                (true, false) => 1,
+                (false, true) => 2,
+                (false, false) => 3,
+            };
+            c[index] += 1;
+        }
+        c
+    };
+    let robust: Vec<usize> = (0..5).filter(|&s| !truth[s].1).collect();
+    for (m, point) in evaluation["robust_points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .enumerate()
+    {
+        assert_eq!(point["inertial_multiplier"], multipliers[m]);
+        assert_eq!(
+            counts(point),
+            count_over(&predicted[m], &robust),
+            "multiplier {}",
+            multipliers[m]
+        );
+    }
+
+    let holdout = &evaluation["holdout"];
+    let folds = holdout["folds"].as_array().unwrap();
+    assert_eq!(folds.len(), 2);
+    let mut pooled = [0u64; 4];
+    let mut pooled_robust = [0u64; 4];
+    let mut seen = Vec::new();
+    for fold in folds {
+        let test: Vec<usize> = fold["sequences"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| names.iter().position(|n| n == s).unwrap())
+            .collect();
+        seen.extend(test.iter().copied());
+        let train: Vec<usize> = (0..5).filter(|s| !test.contains(s)).collect();
+        // The chosen multiplier: best precision at recall 1 on the other fold, else the
+        // highest recall; the smaller on a tie.
+        let score = |m: usize| {
+            let [tp, fp, fn_, _] = count_over(&predicted[m], &train);
+            let recall = if tp + fn_ == 0 {
+                None
+            } else {
+                Some(tp as f64 / (tp + fn_) as f64)
+            };
+            let precision = if tp + fp == 0 {
+                0.0
+            } else {
+                tp as f64 / (tp + fp) as f64
+            };
+            (recall, precision)
+        };
+        let reaching: Vec<usize> = (0..3).filter(|&m| score(m).0 == Some(1.0)).collect();
+        let chosen = if reaching.is_empty() {
+            (0..3).fold(0, |b, m| {
+                if score(m).0.unwrap_or(0.0) > score(b).0.unwrap_or(0.0) {
+                    m
+                } else {
+                    b
+                }
+            })
+        } else {
+            reaching.iter().copied().fold(
+                reaching[0],
+                |b, m| if score(m).1 > score(b).1 { m } else { b },
+            )
+        };
+        assert_eq!(
+            fold["chosen_inertial_multiplier"], multipliers[chosen],
+            "{fold}"
+        );
+        assert_eq!(fold["reached_target_recall"], !reaching.is_empty());
+        let fold_counts = count_over(&predicted[chosen], &test);
+        assert_eq!(counts(fold), fold_counts);
+        let robust_test: Vec<usize> = test.iter().copied().filter(|s| !truth[*s].1).collect();
+        let robust_counts = count_over(&predicted[chosen], &robust_test);
+        for k in 0..4 {
+            pooled[k] += fold_counts[k];
+            pooled_robust[k] += robust_counts[k];
+        }
+    }
+    seen.sort();
+    assert_eq!(seen, [0, 1, 2, 3, 4], "every sequence held out once");
+    assert_eq!(counts(&holdout["scores"]), pooled);
+    assert_eq!(counts(&holdout["robust_scores"]), pooled_robust);
+
+    let uri = format!("/v1/robots/{ROBOT}/evaluations");
+    for (folds, needle) in [(1, "at least 2"), (6, "at most one fold per sequence")] {
+        let problem = app
+            .post(&uri, json!({"holdout_folds": folds}))
+            .await
+            .problem(422);
+        assert!(
+            problem["detail"].as_str().unwrap().contains(needle),
+            "{problem}"
+        );
+    }
+    let without = app.post(&uri, json!({})).await.expect(201);
+    assert!(without["holdout"].is_null());
+}

@@ -51,33 +51,128 @@ impl Point {
 pub const PAPER_MULTIPLIERS: [f64; 10] =
     [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0];
 
-/// ProFeaSM's predictions of `sequences` against what happened (`actual`, one per sequence)
-/// for each multiplier, and the stitch-only baseline: multiplier 0, where exp(stepMultiplier)
-/// stays 1 and the prediction is the stitched trajectory itself.
-pub fn sweep(
+/// Whether ProFeaSM predicts each sequence to fall, per multiplier: `[m][s]` for
+/// `multipliers[m]` and `sequences[s]`.
+pub fn predictions(
     processed: &Processed,
     sequences: &[Vec<usize>],
-    actual: &[bool],
     base: &Params,
     multipliers: &[f64],
-) -> (Vec<(f64, Confusion)>, Confusion) {
-    let score = |inertial_multiplier: f64| {
-        let params = Params {
-            inertial_multiplier,
-            ..*base
-        };
-        let predicted = processed.predict(sequences, &params, false);
-        Confusion::count(
-            predicted
+) -> Vec<Vec<bool>> {
+    multipliers
+        .iter()
+        .map(|&inertial_multiplier| {
+            let params = Params {
+                inertial_multiplier,
+                ..*base
+            };
+            processed
+                .predict(sequences, &params, false)
                 .iter()
                 .map(|p| p.first_fall.is_some())
-                .zip(actual.iter().copied()),
-        )
-    };
-    (
-        multipliers.iter().map(|&m| (m, score(m))).collect(),
-        score(0.0),
-    )
+                .collect()
+        })
+        .collect()
+}
+
+/// `(multiplier, counts)` per multiplier over the sequences `subset` (indices) of a
+/// [`predictions`] matrix.
+pub fn points(
+    multipliers: &[f64],
+    predicted: &[Vec<bool>],
+    actual: &[bool],
+    subset: &[usize],
+) -> Vec<(f64, Confusion)> {
+    multipliers
+        .iter()
+        .zip(predicted)
+        .map(|(&m, row)| (m, Confusion::over(row, actual, subset)))
+        .collect()
+}
+
+/// The fall fractions (runs fell / runs) between which a sequence's outcome is uncertain,
+/// both included: with 10 runs, 2 to 8 falls.
+pub const KNIFE_EDGE: (f64, f64) = (0.2, 0.8);
+
+/// Whether a sequence whose `fell` of `runs` fell is knife-edge ([`KNIFE_EDGE`]).
+pub fn knife_edge(runs: usize, fell: usize) -> bool {
+    let fraction = fell as f64 / runs.max(1) as f64;
+    (KNIFE_EDGE.0 - 1e-12..=KNIFE_EDGE.1 + 1e-12).contains(&fraction)
+}
+
+/// One fold of a held-out calibration: the multiplier its training part chose and how it
+/// scored on the fold.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fold {
+    /// Indices of the fold's (test) sequences.
+    pub test: Vec<usize>,
+    /// The multiplier chosen on the other folds.
+    pub chosen: f64,
+    /// Whether it reached the target recall there (if none did: the highest recall's).
+    pub reached_target: bool,
+    /// Its predictions on this fold.
+    pub counts: Confusion,
+}
+
+/// Stratified k-fold assignment: the falling sequences (in order) dealt to folds 0, 1, …, k−1,
+/// 0, …, then the standing ones continuing the deal, so each fold gets its share of both.
+pub fn fold_of(actual: &[bool], k: usize) -> Vec<usize> {
+    let mut fold = vec![0; actual.len()];
+    let mut next = 0;
+    for want in [true, false] {
+        for (s, &fell) in actual.iter().enumerate() {
+            if fell == want {
+                fold[s] = next % k;
+                next += 1;
+            }
+        }
+    }
+    fold
+}
+
+/// Held-out calibration: for each of `k` stratified folds ([`fold_of`]), choose the multiplier
+/// on the other folds as [`recommend`] does (falling back to the highest recall, then the
+/// highest precision, then the smaller multiplier, when none reaches `target_recall`) and
+/// score it on the fold.
+pub fn held_out(
+    multipliers: &[f64],
+    predicted: &[Vec<bool>],
+    actual: &[bool],
+    k: usize,
+    target_recall: f64,
+) -> Vec<Fold> {
+    let fold = fold_of(actual, k);
+    (0..k)
+        .map(|f| {
+            let (test, train): (Vec<usize>, Vec<usize>) =
+                (0..actual.len()).partition(|&s| fold[s] == f);
+            let trained = points(multipliers, predicted, actual, &train);
+            let recommended = recommend(&trained, target_recall);
+            let chosen = recommended.unwrap_or_else(|| highest_recall(&trained));
+            let row = multipliers
+                .iter()
+                .position(|&m| m == chosen)
+                .expect("chosen among the multipliers");
+            Fold {
+                counts: Confusion::over(&predicted[row], actual, &test),
+                test,
+                chosen,
+                reached_target: recommended.is_some(),
+            }
+        })
+        .collect()
+}
+
+/// The multiplier of the highest recall, then precision, then the smaller multiplier.
+fn highest_recall(points: &[(f64, Confusion)]) -> f64 {
+    let key = |c: &Confusion| (c.recall().unwrap_or(0.0), c.precision().unwrap_or(0.0));
+    points
+        .iter()
+        .fold(None, |best: Option<&(f64, Confusion)>, point| match best {
+            Some(b) if key(&b.1) >= key(&point.1) => Some(b),
+            _ => Some(point),
+        })
+        .map_or(0.0, |(m, _)| *m)
 }
 
 /// Counts of predicted against actual falls; a fall is the positive class, as in the paper.
@@ -95,6 +190,21 @@ pub struct Confusion {
 }
 
 impl Confusion {
+    /// Counts the sequences `subset` (indices) of `predicted` against `actual`.
+    pub fn over(predicted: &[bool], actual: &[bool], subset: &[usize]) -> Self {
+        Confusion::count(subset.iter().map(|&s| (predicted[s], actual[s])))
+    }
+
+    /// The counts of both together.
+    pub fn plus(self, other: Confusion) -> Self {
+        Confusion {
+            tp: self.tp + other.tp,
+            fp: self.fp + other.fp,
+            fn_: self.fn_ + other.fn_,
+            tn: self.tn + other.tn,
+        }
+    }
+
     /// Counts `(predicted_fall, actual_fall)` pairs.
     pub fn count(pairs: impl IntoIterator<Item = (bool, bool)>) -> Self {
         let mut c = Confusion::default();
@@ -178,6 +288,74 @@ mod tests {
         assert!(majority_fell(10, 6));
         assert!(!majority_fell(10, 5));
         assert!(majority_fell(1, 1));
+    }
+
+    #[test]
+    fn knife_edge_is_two_to_eight_of_ten() {
+        let edges: Vec<usize> = (0..=10).filter(|&fell| knife_edge(10, fell)).collect();
+        assert_eq!(edges, [2, 3, 4, 5, 6, 7, 8]);
+        assert!(!knife_edge(1, 1) && !knife_edge(1, 0));
+    }
+
+    #[test]
+    fn folds_are_stratified_and_cover_every_sequence_once() {
+        let actual = [
+            true, false, false, true, false, true, false, false, true, false,
+        ];
+        let fold = fold_of(&actual, 3);
+        for f in 0..3 {
+            let falls = (0..10).filter(|&s| fold[s] == f && actual[s]).count();
+            let stands = (0..10).filter(|&s| fold[s] == f && !actual[s]).count();
+            assert!(
+                (1..=2).contains(&falls) && (1..=3).contains(&stands),
+                "{fold:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn held_out_folds_choose_on_the_rest_and_score_on_themselves() {
+        // Four sequences, two multipliers. Multiplier 10 catches only sequence 0's fall;
+        // 20 catches both falls and raises a false alarm on sequence 3.
+        let actual = [true, true, false, false];
+        let predicted = vec![
+            vec![true, false, false, false],
+            vec![true, true, false, true],
+        ];
+        let folds = held_out(&[10.0, 20.0], &predicted, &actual, 2, 1.0);
+        // Folds by the stratified deal: {0, 2} and {1, 3}.
+        assert_eq!(folds[0].test, [0, 2]);
+        assert_eq!(folds[1].test, [1, 3]);
+        // Training on {1, 3}: only 20 reaches recall 1 (catches 1); it scores {0, 2} cleanly.
+        assert_eq!((folds[0].chosen, folds[0].reached_target), (20.0, true));
+        assert_eq!(
+            folds[0].counts,
+            Confusion {
+                tp: 1,
+                fp: 0,
+                fn_: 0,
+                tn: 1
+            }
+        );
+        // Training on {0, 2}: both reach recall 1 at precision 1; the smaller, 10, misses 1.
+        assert_eq!((folds[1].chosen, folds[1].reached_target), (10.0, true));
+        assert_eq!(
+            folds[1].counts,
+            Confusion {
+                tp: 0,
+                fp: 0,
+                fn_: 1,
+                tn: 1
+            }
+        );
+        // When no multiplier reaches the target, the highest recall is taken: fold 1 trains
+        // on {0, 2, 4}, where 20 catches one of the two falls and 10 none.
+        let actual = [true, true, true, false, false, false];
+        let mut catches_0 = vec![false; 6];
+        catches_0[0] = true;
+        let none = held_out(&[10.0, 20.0], &[vec![false; 6], catches_0], &actual, 2, 1.0);
+        assert_eq!(none[1].test, [1, 3, 5]);
+        assert_eq!((none[1].chosen, none[1].reached_target), (20.0, false));
     }
 
     #[test]
