@@ -1,25 +1,44 @@
 //! Speed and fidelity of the NAO simulator (docs/simulation.md §Speed and fidelity).
 //!
-//! `cargo bench -p profeasm-sim --bench simulation` runs every test motion at `Settings::default()`
-//! and at `Settings::high_fidelity()` for seeds 0 (no perturbation) to 3, and prints per motion
-//! whether (and when) it fell, whether the default setting agrees (same outcome, fall time
-//! within 0.05 s) and how many simulated seconds the default setting computes per CPU second
-//! of this single-threaded process (settling included).
-//! `cargo bench -p profeasm-sim --bench simulation -- HZ ITERS [HZ ITERS …]` checks other settings.
-//! `SEEDS=0,1` picks the seeds, `ONLY=stand,squat` the motions, `MODEL=nao-h21` the model; `WALL=1` measures wall time
-//! instead of CPU time.
+//! `cargo bench -p profeasm-sim --bench simulation` runs two suites at `Settings::default()` and
+//! at `Settings::high_fidelity()`, seeds 0 (no perturbation) to 9:
+//! - `test`: 14 test motions (standing, waves, squats, bows, kicks, sways and falls);
+//! - `charades`: the 48 sequences of the shipped charades library (examples/charades/) on the
+//!   H25 at velocity fraction 0.7, as the experiment's simulation condition runs them.
+//!
+//! For each motion it prints the reference's outcome per seed (`Y1.23`: fell on AngleY at
+//! 1.23 s; `ok0.42`: stood, peak |angle| 0.42 rad) and where the candidate differs, then per
+//! setting: runs with the reference's outcome, runs whose fall time is within 0.05 s too,
+//! motions whose majority outcome over the seeds is the reference's, and simulated seconds per
+//! CPU second (settling included; CPU time of the whole process, so it is a per-core figure
+//! whatever the number of threads).
+//! `… -- HZ ITERS [HZ ITERS …]` checks other settings. Environment: `SUITE=test|charades`,
+//! `PERTURBATION=wide` the family of seeds 1 and up (default `paper`),
+//! `SEEDS=0,1` the seeds, `ONLY=stand,squat` the motions (charades: `Sad1-Angry2-Surprised1`),
+//! `MODEL=nao-h21` the test suite's model, `THREADS=1` the threads (default: every core),
+//! `WALL=1` wall time instead of CPU time, `SPEED_ONLY=1` the speed alone (no reference runs).
 use profeasm_core::domain::{Axis, Keyframe, Model};
-use profeasm_sim::{self as sim, Execution, Perturbation, RobotSetup, Settings};
+use profeasm_sim::{
+    self as sim, Execution, Perturbation, PerturbationFamily, RobotSetup, Settings,
+};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 #[path = "../src/test_motions.rs"]
 mod test_motions;
 use test_motions::{arm_wave, hip_whip, lean_back, pose};
 
-/// (name, velocity fraction, primitives executed as a sequence with a 1 s hold)
-type Motion = (&'static str, f64, Vec<Vec<Keyframe>>);
+/// A motion to simulate: the primitives executed as one sequence with a 1 s hold.
+struct Motion {
+    name: String,
+    model: Model,
+    velocity_fraction: f64,
+    primitives: Vec<Vec<Keyframe>>,
+}
 
-fn motions() -> Vec<Motion> {
+/// The test suite: (name, velocity fraction, primitives).
+fn test_motions() -> Vec<(&'static str, f64, Vec<Vec<Keyframe>>)> {
     vec![
         ("stand", 0.7, vec![vec![pose(3.0, &[])]]),
         (
@@ -244,6 +263,53 @@ fn motions() -> Vec<Motion> {
     ]
 }
 
+/// One primitive of the shipped charades library.
+#[derive(serde::Deserialize)]
+struct LibraryPrimitive {
+    name: String,
+    labels: Vec<String>,
+    keyframes: Vec<Keyframe>,
+}
+
+/// The 48 charades sequences: one primitive per label, the labels in every order.
+fn charades_motions() -> Vec<Motion> {
+    let library: Vec<LibraryPrimitive> =
+        serde_json::from_str(include_str!("../../../examples/charades/library.json"))
+            .expect("the charades library parses");
+    let labels = ["angry", "sad", "surprised"];
+    let with = |label: &str| -> Vec<&LibraryPrimitive> {
+        library.iter().filter(|p| p.labels[0] == label).collect()
+    };
+    let orders = [
+        [0, 1, 2],
+        [0, 2, 1],
+        [1, 0, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [2, 1, 0],
+    ];
+    let mut out = Vec::new();
+    for order in orders {
+        for a in with(labels[order[0]]) {
+            for b in with(labels[order[1]]) {
+                for c in with(labels[order[2]]) {
+                    out.push(Motion {
+                        name: format!("{}-{}-{}", a.name, b.name, c.name),
+                        model: Model::NaoH25,
+                        velocity_fraction: 0.7,
+                        primitives: vec![
+                            a.keyframes.clone(),
+                            b.keyframes.clone(),
+                            c.keyframes.clone(),
+                        ],
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
 /// CPU time of this process (user + system), seconds, from /proc (Linux; 10 ms ticks).
 fn cpu_s() -> f64 {
     let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
@@ -259,37 +325,81 @@ fn cpu_s() -> f64 {
     }
 }
 
-/// One run: the trace, the seconds it took, and the seconds it simulated (settling included).
-fn run(model: Model, motion: &Motion, settings: &Settings, seed: u64) -> (sim::Trace, f64, f64) {
-    let (_, vf, prims) = motion;
+/// One run: the trace and the seconds it simulated (settling included).
+fn run(
+    motion: &Motion,
+    settings: &Settings,
+    seed: u64,
+    family: PerturbationFamily,
+) -> (sim::Trace, f64) {
     let setup = RobotSetup {
-        velocity_fraction: *vf,
-        ..RobotSetup::new(model)
+        velocity_fraction: motion.velocity_fraction,
+        ..RobotSetup::new(motion.model)
     };
     let exec = Execution::Sequence {
-        primitives: prims.iter().map(|p| p.as_slice()).collect(),
+        primitives: motion.primitives.iter().map(|p| p.as_slice()).collect(),
         hold_s: 1.0,
     };
     let perturbation = if seed == 0 {
         Perturbation::NONE
     } else {
-        Perturbation::default()
+        family.perturbation()
     };
     let s = Settings {
         perturbation,
         fall_axis: Axis::Both,
         ..settings.clone()
     };
+    let trace = sim::simulate(&setup, &exec, seed, &s, &|| false).expect("simulates");
+    let simulated = s.settle_s + (trace.angle_y.len() - 1) as f64 / trace.sample_rate_hz;
+    (trace, simulated)
+}
+
+/// Every (motion, seed) run of one setting, spread over `threads`; the traces in
+/// motion-major order, the simulated seconds and the seconds it took.
+fn run_all(
+    motions: &[Motion],
+    seeds: &[u64],
+    settings: &Settings,
+    threads: usize,
+    family: PerturbationFamily,
+) -> (Vec<sim::Trace>, f64, f64) {
+    let count = motions.len() * seeds.len();
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<(sim::Trace, f64)>>> = Mutex::new(vec![None; count]);
     let wall = std::env::var("WALL").is_ok();
     let (t, c) = (Instant::now(), cpu_s());
-    let trace = sim::simulate(&setup, &exec, seed, &s, &|| false).expect("simulates");
+    std::thread::scope(|scope| {
+        for _ in 0..threads {
+            scope.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    if i >= count {
+                        break;
+                    }
+                    let ran = run(
+                        &motions[i / seeds.len()],
+                        settings,
+                        seeds[i % seeds.len()],
+                        family,
+                    );
+                    results.lock().expect("not poisoned")[i] = Some(ran);
+                }
+            });
+        }
+    });
     let took = if wall {
         t.elapsed().as_secs_f64()
     } else {
         cpu_s() - c
     };
-    let simulated = s.settle_s + (trace.angle_y.len() - 1) as f64 / trace.sample_rate_hz;
-    (trace, took, simulated)
+    let (traces, simulated): (Vec<_>, Vec<_>) = results
+        .into_inner()
+        .expect("not poisoned")
+        .into_iter()
+        .map(|r| r.expect("every run ran"))
+        .unzip();
+    (traces, simulated.iter().sum(), took)
 }
 
 fn outcome(t: &sim::Trace) -> String {
@@ -306,8 +416,35 @@ fn outcome(t: &sim::Trace) -> String {
     }
 }
 
+/// What the speed is measured against.
+fn clock_name() -> &'static str {
+    if std::env::var("WALL").is_ok() {
+        "wall"
+    } else {
+        "CPU"
+    }
+}
+
+/// Whether more than half of the runs fell.
+fn majority_falls(runs: &[sim::Trace]) -> bool {
+    2 * runs.iter().filter(|t| t.fell).count() > runs.len()
+}
+
+/// How one setting compares with the reference.
+#[derive(Default)]
+struct Agreement {
+    same_outcome: usize,
+    same_fall_time: usize,
+    runs: usize,
+    same_majority: usize,
+    motions: usize,
+}
+
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| a != "--bench")
+        .collect();
     let mut candidates: Vec<Settings> = args
         .chunks(2)
         .filter(|c| c.len() == 2)
@@ -321,62 +458,127 @@ fn main() {
         candidates.push(Settings::default());
     }
     let seeds: Vec<u64> = std::env::var("SEEDS")
-        .unwrap_or_else(|_| "0,1,2,3".into())
+        .unwrap_or_else(|_| "0,1,2,3,4,5,6,7,8,9".into())
         .split(',')
         .map(|s| s.parse().expect("seed"))
         .collect();
-    let reference = Settings::high_fidelity();
+    let threads = std::env::var("THREADS")
+        .ok()
+        .and_then(|t| t.parse().ok())
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let model = std::env::var("MODEL")
         .ok()
         .and_then(|m| Model::parse(&m))
         .unwrap_or(Model::NaoH25);
+    let family: PerturbationFamily = std::env::var("PERTURBATION")
+        .map_or(Ok(PerturbationFamily::Paper), |f| f.parse())
+        .expect("PERTURBATION is paper or wide");
+    let suite = std::env::var("SUITE").ok();
     let only = std::env::var("ONLY").ok();
-    let motions: Vec<Motion> = motions()
-        .into_iter()
-        .filter(|m| only.as_ref().is_none_or(|o| o.split(',').any(|n| n == m.0)))
+    let mut motions: Vec<Motion> = Vec::new();
+    if suite.as_deref().is_none_or(|s| s == "test") {
+        motions.extend(
+            test_motions()
+                .into_iter()
+                .map(|(name, vf, primitives)| Motion {
+                    name: name.to_string(),
+                    model,
+                    velocity_fraction: vf,
+                    primitives,
+                }),
+        );
+    }
+    if suite.as_deref().is_none_or(|s| s == "charades") {
+        motions.extend(charades_motions());
+    }
+    motions.retain(|m| {
+        only.as_ref()
+            .is_none_or(|o| o.split(',').any(|n| n == m.name))
+    });
+    let ran: Vec<_> = candidates
+        .iter()
+        .map(|c| run_all(&motions, &seeds, c, threads, family))
         .collect();
-    print!("{:>6}", "seed");
-    for (name, _, _) in &motions {
-        print!(" {:>10}", &name[..name.len().min(10)]);
+    if std::env::var("SPEED_ONLY").is_ok() {
+        for (c, (_, simulated, took)) in candidates.iter().zip(&ran) {
+            println!(
+                "{} Hz x {} iterations: {:.1} simulated s per {} s ({simulated:.0} s in {took:.1} s)",
+                c.step_hz,
+                c.solver_iterations,
+                simulated / took,
+                clock_name()
+            );
+        }
+        return;
+    }
+    let reference = Settings::high_fidelity();
+    let (refs, _, _) = run_all(&motions, &seeds, &reference, threads, family);
+
+    let width = motions.iter().map(|m| m.name.len()).max().unwrap_or(0);
+    print!("{:width$}  {:>11}", "motion", "setting");
+    for seed in &seeds {
+        print!(" {:>9}", format!("seed {seed}"));
     }
     println!();
-    let mut totals = vec![(0.0, 0.0, 0usize, 0usize); candidates.len()];
-    for &seed in &seeds {
-        let refs: Vec<_> = motions
-            .iter()
-            .map(|m| run(model, m, &reference, seed).0)
-            .collect();
-        print!("{seed:>6}");
-        for r in &refs {
-            print!(" {:>10}", outcome(r));
-        }
-        println!(
-            "   reference {} Hz x {}",
-            reference.step_hz, reference.solver_iterations
+    let mut totals: Vec<Agreement> = candidates.iter().map(|_| Agreement::default()).collect();
+    for (m, motion) in motions.iter().enumerate() {
+        let runs = m * seeds.len()..(m + 1) * seeds.len();
+        let reference_runs = &refs[runs.clone()];
+        print!(
+            "{:width$}  {:>11}",
+            motion.name,
+            format!("{} x {}", reference.step_hz, reference.solver_iterations)
         );
-        for (c, total) in candidates.iter().zip(totals.iter_mut()) {
-            print!("{:>6}", "");
-            for (m, r) in motions.iter().zip(&refs) {
-                let (trace, took, simulated) = run(model, m, c, seed);
-                total.0 += simulated;
-                total.1 += took;
-                let agrees = trace.fell == r.fell
+        for r in reference_runs {
+            print!(" {:>9}", outcome(r));
+        }
+        println!();
+        for ((c, (traces, _, _)), total) in candidates.iter().zip(&ran).zip(totals.iter_mut()) {
+            let candidate_runs = &traces[runs.clone()];
+            let same_majority = majority_falls(candidate_runs) == majority_falls(reference_runs);
+            print!(
+                "{:width$}  {:>11}",
+                if same_majority {
+                    ""
+                } else {
+                    "  majority differs"
+                },
+                format!("{} x {}", c.step_hz, c.solver_iterations)
+            );
+            for (trace, r) in candidate_runs.iter().zip(reference_runs) {
+                let same_outcome = trace.fell == r.fell;
+                let same_time = same_outcome
                     && match (trace.fall_time_s, r.fall_time_s) {
                         (Some(a), Some(b)) => (a - b).abs() <= 0.05 + 1e-9,
                         _ => true,
                     };
-                total.2 += agrees as usize;
-                total.3 += 1;
-                print!(" {:>9}{}", outcome(&trace), if agrees { ' ' } else { '!' });
+                total.same_outcome += same_outcome as usize;
+                total.same_fall_time += same_time as usize;
+                total.runs += 1;
+                let mark = if !same_outcome {
+                    '!'
+                } else if !same_time {
+                    '~'
+                } else {
+                    ' '
+                };
+                print!(" {:>8}{mark}", outcome(trace));
             }
-            println!("   {} Hz x {}", c.step_hz, c.solver_iterations);
+            println!();
+            total.same_majority += same_majority as usize;
+            total.motions += 1;
         }
     }
-    for (c, (simulated, took, agree, all)) in candidates.iter().zip(totals) {
+    for ((c, (_, simulated, took)), total) in candidates.iter().zip(&ran).zip(&totals) {
         println!(
-            "{model} at {} Hz x {} iterations: {:.1} simulated s per {} s ({simulated:.0} s in {took:.1} s); agrees with the reference on {agree} of {all} runs",
+            "{} Hz x {} iterations: the reference's outcome in {} of {} runs (fall time within 0.05 s in {}), its majority outcome on {} of {} motions; {:.1} simulated s per {} s ({simulated:.0} s in {took:.1} s)",
             c.step_hz,
             c.solver_iterations,
+            total.same_outcome,
+            total.runs,
+            total.same_fall_time,
+            total.same_majority,
+            total.motions,
             simulated / took,
             if std::env::var("WALL").is_ok() {
                 "wall"

@@ -54,31 +54,34 @@
 //!   moves). Joint damping 0.1 N·m·s/rad;
 //!   reflected rotor inertia (armature) 0.02 kg·m² per leg motor, 0.005 per head/arm motor (our
 //!   estimate: not published; §Servos, §Hip yaw-pitch).
-//! - Floor contacts at 200 Hz natural frequency (rapier's default 60 Hz let a toe sink 6 mm),
-//!   `friction_in_bias_pass` on (§Contacts). Standing still, the soles creep under 1 mm in
-//!   10 s at the default setting (more at 1 kHz: rapier's soft friction lets a steady
-//!   tangential load creep slowly).
+//! - Floor contacts at 200 Hz natural frequency (rapier's default 60 Hz let a toe sink 6 mm);
+//!   friction solved in the relaxation pass only, with 2 PGS iterations per substep (§Contacts:
+//!   friction in the bias pass made the 100 Hz step dissipate a rocking robot's energy).
+//!   Standing still, the soles creep under 1 mm in 10 s.
 //! - Initial placement: joint angles set directly (`apply_displacement` + forward kinematics),
 //!   then the robot is turned so the lower foot's sole is flat and facing +X, and lowered until
 //!   it touches the floor.
 //!
 //! # Iterations (seeded perturbation, [`Perturbation`])
 //! The seed drives a SplitMix64 generator; the same seed gives bit-identical traces on the
-//! same build and machine. Defaults: servo gains × U(0.9, 1.1) per joint, friction × U(0.9, 1.1),
-//! initial joint angles + U(−0.01, 0.01) rad (the first move starts from there), and white
-//! Gaussian IMU noise σ = 0.0005 rad on each angle sample. [`Perturbation::NONE`] disables all.
+//! same build and machine. Defaults ([`Perturbation::PAPER`]): servo gains × U(0.9, 1.1) per
+//! joint, friction × U(0.9, 1.1), initial joint angles + U(−0.01, 0.01) rad (the first move
+//! starts from there), and white Gaussian IMU noise σ = 0.0005 rad on each angle sample.
+//! [`Perturbation::WIDE`] adds the model's uncertainty (gains ±20 %, friction 0.6–1.0,
+//! velocity fraction ±0.05, toe edge ±5 mm, joint damping ×0.5–2). [`Perturbation::NONE`]
+//! disables all.
 //!
 //! # Speed
 //! [`Settings::default`] is the fast setting (100 Hz steps, the rate of NAO's own DCM cycle, with
 //! 2 solver substeps), [`Settings::high_fidelity`] the reference (1 kHz, 8 iterations) it is
-//! checked against. On one core of the 2.6 GHz Xeon development VM the default setting computes
-//! about 36 simulated seconds per second for the H25 (settling included); on 14 test motions ×
-//! 4 seeds it gives the reference's fall outcome in 56 of 56 runs and its fall time within
-//! 0.05 s in 54 (the two others are slow tip-overs on which 1 kHz × 8 and 2 kHz × 8 differ from
-//! each other by 0.06 and 0.17 s). What makes it fast: 23 bodies instead of 27 (hands welded),
-//! 200 substeps per simulated second, and armature plus stiff floor contacts, which make the
-//! coarse step agree with the fine one (docs/simulation.md §Speed and fidelity, and
-//! docs/nao-model.md §Rapier for the rapier settings).
+//! checked against. The benchmark (`benches/simulation.rs`) runs 14 test motions and the 48
+//! charades sequences, seeds 0–9, at both: the default gives the reference's outcome in 620 of
+//! 620 runs and its majority outcome on all 62 motions, at 19–21 simulated seconds per CPU
+//! second on one core of the development VM on 2026-12-17 (the setting before the contact fix,
+//! measured back to back, 18–21). What makes it fast: 23 bodies instead of 27 (hands welded),
+//! 200 substeps per simulated second, armature, stiff floor contacts and friction kept out of
+//! the bias pass, which make the coarse step agree with the fine one (docs/simulation.md
+//! §Speed and fidelity, and docs/nao-model.md §Rapier for the rapier settings).
 #![warn(missing_docs)]
 
 mod model;
@@ -163,7 +166,8 @@ pub enum Execution<'a> {
 }
 
 /// Magnitudes of the per-iteration perturbation; each is drawn once per run from the seed,
-/// except the IMU noise, which is drawn per sample.
+/// except the IMU noise, which is drawn per sample. [`Perturbation::PAPER`] (the default) and
+/// [`Perturbation::WIDE`] are the named families ([`PerturbationFamily`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Perturbation {
     /// Servo kp and kd of each joint scaled by U(1 − g, 1 + g).
@@ -174,6 +178,12 @@ pub struct Perturbation {
     pub joint_rad: f64,
     /// Standard deviation of white noise on each body-angle sample (rad).
     pub imu_noise_rad: f64,
+    /// The robot's velocity fraction offset by U(−v, v) (the result kept within [0.05, 1]).
+    pub velocity_fraction: f64,
+    /// Each sole's toe edge moved by U(−l, l) m (the sole longer or shorter at the front).
+    pub sole_length_m: f64,
+    /// Joint damping scaled by k^U(−1, 1), log-uniform between 1/k and k (1: unchanged).
+    pub damping_factor: f64,
 }
 
 impl Perturbation {
@@ -183,17 +193,85 @@ impl Perturbation {
         friction: 0.0,
         joint_rad: 0.0,
         imu_noise_rad: 0.0,
+        velocity_fraction: 0.0,
+        sole_length_m: 0.0,
+        damping_factor: 1.0,
+    };
+
+    /// Run-to-run variation of one robot, as between the paper's repeated executions: servo
+    /// gains and friction ±10 %, initial joint angles ±0.01 rad, IMU noise σ 0.0005 rad.
+    pub const PAPER: Perturbation = Perturbation {
+        gain: 0.1,
+        friction: 0.1,
+        joint_rad: 0.01,
+        imu_noise_rad: 0.0005,
+        ..Perturbation::NONE
+    };
+
+    /// The model's own uncertainty on top of that (docs/simulation.md §Perturbations): servo
+    /// gains ±20 %, friction 0.6–1.0 (0.8 ± 25 %), velocity fraction ±0.05, toe edge ±5 mm,
+    /// joint damping ×0.5–2, initial angles and IMU noise as in [`Perturbation::PAPER`].
+    pub const WIDE: Perturbation = Perturbation {
+        gain: 0.2,
+        friction: 0.25,
+        velocity_fraction: 0.05,
+        sole_length_m: 0.005,
+        damping_factor: 2.0,
+        ..Perturbation::PAPER
     };
 }
 
 impl Default for Perturbation {
     fn default() -> Self {
-        Perturbation {
-            gain: 0.1,
-            friction: 0.1,
-            joint_rad: 0.01,
-            imu_noise_rad: 0.0005,
+        Perturbation::PAPER
+    }
+}
+
+/// The named perturbation families, as flags and reports spell them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PerturbationFamily {
+    /// [`Perturbation::PAPER`].
+    #[default]
+    Paper,
+    /// [`Perturbation::WIDE`].
+    Wide,
+}
+
+impl PerturbationFamily {
+    /// Every family, for listings.
+    pub const ALL: [PerturbationFamily; 2] = [PerturbationFamily::Paper, PerturbationFamily::Wide];
+
+    /// Its magnitudes.
+    pub fn perturbation(self) -> Perturbation {
+        match self {
+            PerturbationFamily::Paper => Perturbation::PAPER,
+            PerturbationFamily::Wide => Perturbation::WIDE,
         }
+    }
+
+    /// Its name: `paper` or `wide`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            PerturbationFamily::Paper => "paper",
+            PerturbationFamily::Wide => "wide",
+        }
+    }
+}
+
+impl std::fmt::Display for PerturbationFamily {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl std::str::FromStr for PerturbationFamily {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|f| f.as_str() == s)
+            .ok_or_else(|| format!("unknown perturbation family {s:?}: give paper or wide"))
     }
 }
 
@@ -301,10 +379,12 @@ struct Draws {
     joint_offset: JointAngles,
     imu: SplitMix64,
     imu_sigma: f64,
+    velocity_offset: f64,
 }
 
 /// The draws of a run from its seed: per-joint gain factors, the friction factor, per-joint
-/// initial offsets, then the IMU noise generator's seed.
+/// initial offsets, the IMU noise generator's seed, then the velocity offset, the toe offset
+/// and the damping factor (last, so that a seed keeps the draws it had before they existed).
 fn draws(seed: u64, p: &Perturbation) -> Draws {
     let mut g = SplitMix64::new(seed);
     let mut gain_scale = [1.0; N];
@@ -326,14 +406,20 @@ fn draws(seed: u64, p: &Perturbation) -> Draws {
     gain_scale[r] = gain_scale[l];
     joint_offset[r] = joint_offset[l];
     let imu = SplitMix64::new(g.next_u64());
+    let velocity_offset = p.velocity_fraction * g.symmetric();
+    let toe_offset_m = p.sole_length_m * g.symmetric();
+    let damping_scale = p.damping_factor.powf(g.symmetric());
     Draws {
         variation: Variation {
             gain_scale,
             friction_scale,
+            toe_offset_m,
+            damping_scale,
         },
         joint_offset,
         imu,
         imu_sigma: p.imu_noise_rad,
+        velocity_offset,
     }
 }
 
@@ -394,14 +480,14 @@ pub(crate) fn run(
     check(setup, settings)?;
     let model = setup.model;
     let initial = motion::initial_pose(model, &setup.initial_pose)?;
+    let mut d = draws(seed, &settings.perturbation);
     let timeline = Timeline::new(
         model,
         &initial,
         execution,
-        setup.velocity_fraction,
+        (setup.velocity_fraction + d.velocity_offset).clamp(0.05, 1.0),
         setup.profile,
     )?;
-    let mut d = draws(seed, &settings.perturbation);
 
     let mut start = timeline.start;
     for (i, joint) in profeasm_core::nao::JOINTS.iter().enumerate() {

@@ -382,6 +382,11 @@ const NO_SHAPES: &[Shape] = &[];
 /// Height of the sole plane below the ankle-roll axis: the bottom face of [`FOOT_SHAPES`].
 pub(crate) const SOLE_BELOW_ANKLE: f64 = 0.0452;
 
+/// The URDF names of the foot links, which carry the soles.
+pub(crate) const LEFT_FOOT: &str = "l_ankle";
+/// See [`LEFT_FOOT`].
+pub(crate) const RIGHT_FOOT: &str = "r_ankle";
+
 /// Indices into the link table, fixed by [`links`].
 pub(crate) const TORSO_LINK: usize = 0;
 
@@ -568,7 +573,7 @@ impl Side {
             (Side::Left, "Thigh") => "LThigh",
             (Side::Left, "Tibia") => "LTibia",
             (Side::Left, "AnklePitch") => "LAnklePitch",
-            (Side::Left, "Foot") => "l_ankle",
+            (Side::Left, "Foot") => LEFT_FOOT,
             (Side::Right, "Shoulder") => "RShoulder",
             (Side::Right, "Bicep") => "RBicep",
             (Side::Right, "Elbow") => "RElbow",
@@ -578,7 +583,7 @@ impl Side {
             (Side::Right, "Thigh") => "RThigh",
             (Side::Right, "Tibia") => "RTibia",
             (Side::Right, "AnklePitch") => "RAnklePitch",
-            (Side::Right, "Foot") => "r_ankle",
+            (Side::Right, "Foot") => RIGHT_FOOT,
             _ => unreachable!("unknown link part {part}"),
         }
     }

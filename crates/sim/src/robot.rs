@@ -70,6 +70,40 @@ pub(crate) struct Variation {
     pub gain_scale: JointAngles,
     /// Factor on the friction coefficient.
     pub friction_scale: f64,
+    /// How far each sole's toe edge moves forward (m; negative: back).
+    pub toe_offset_m: f64,
+    /// Factor on the joint damping.
+    pub damping_scale: f64,
+}
+
+impl Variation {
+    /// The nominal robot.
+    #[cfg(test)]
+    pub(crate) const NOMINAL: Variation = Variation {
+        gain_scale: [1.0; super::motion::N],
+        friction_scale: 1.0,
+        toe_offset_m: 0.0,
+        damping_scale: 1.0,
+    };
+
+    /// A link's collision shapes with this variation's sole: the foot's box lengthened or
+    /// shortened at the toe, its heel where it was.
+    fn shapes(&self, link: &LinkSpec) -> Vec<Shape> {
+        link.shapes
+            .iter()
+            .map(|shape| match *shape {
+                Shape::Cuboid {
+                    mut half,
+                    mut center,
+                } if link.name == model::LEFT_FOOT || link.name == model::RIGHT_FOOT => {
+                    half[0] += 0.5 * self.toe_offset_m;
+                    center[0] += 0.5 * self.toe_offset_m;
+                    Shape::Cuboid { half, center }
+                }
+                other => other,
+            })
+            .collect()
+    }
 }
 
 /// A model vector as rapier's single-precision one.
@@ -119,11 +153,7 @@ impl World {
         let links = model::links(model).ok_or(SimError::UnsupportedModel(model))?;
         let mut world = PhysicsWorld::new();
         world.gravity = Vec3::new(0.0, 0.0, -9.81);
-        let p = &mut world.integration_parameters;
-        p.dt = (1.0 / settings.step_hz) as f32;
-        p.num_solver_iterations = settings.solver_iterations.max(1);
-        p.friction_in_bias_pass = true;
-        p.static_contact_softness.natural_frequency = STATIC_CONTACT_HZ;
+        configure_solver(&mut world.integration_parameters, settings);
 
         let mu = (FRICTION * variation.friction_scale) as f32;
         let robot_groups =
@@ -155,7 +185,7 @@ impl World {
                     .can_sleep(false)
                     .additional_mass_properties(mprops),
             );
-            for shape in link.shapes {
+            for shape in &variation.shapes(link) {
                 world.insert_collider(
                     collider(shape)
                         .density(0.0)
@@ -198,7 +228,11 @@ impl World {
         // The free root's 6 DoFs come first; only the joints get damping.
         let damping = mb.damping_mut();
         for k in 0..damping.len() {
-            damping[k] = if k < 6 { 0.0 } else { JOINT_DAMPING };
+            damping[k] = if k < 6 {
+                0.0
+            } else {
+                JOINT_DAMPING * variation.damping_scale as f32
+            };
         }
         // Reflected rotor inertia (the shared HipYawPitch motor's split over its two joints).
         let rotors: Vec<(usize, f32)> = actuators
@@ -243,7 +277,7 @@ impl World {
                 .iter()
                 .find(|l| l.name == name)
                 .ok_or_else(|| SimError::Model(format!("no link {name}")))?;
-            match link.shapes.first() {
+            match variation.shapes(link).first() {
                 Some(Shape::Cuboid { half, center }) => {
                     let (c, h) = (v3(*center), v3(*half));
                     Ok([(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0)]
@@ -252,7 +286,7 @@ impl World {
                 _ => Err(SimError::Model(format!("{name} has no sole box"))),
             }
         };
-        let foot_corners = [foot_box("l_ankle")?, foot_box("r_ankle")?];
+        let foot_corners = [foot_box(model::LEFT_FOOT)?, foot_box(model::RIGHT_FOOT)?];
         let foot_body =
             |name: &str| bodies[links.iter().position(|l| l.name == name).expect("foot")];
         debug_assert!(
@@ -262,7 +296,7 @@ impl World {
         );
         Ok(World {
             torso: bodies[TORSO_LINK],
-            feet: [foot_body("l_ankle"), foot_body("r_ankle")],
+            feet: [foot_body(model::LEFT_FOOT), foot_body(model::RIGHT_FOOT)],
             world,
             handle,
             actuators,
@@ -368,6 +402,54 @@ impl World {
         self.world.step();
     }
 
+    /// For the energy tests: servos off, gravity off, the robot a metre above the floor with
+    /// every joint turning at `speed` rad/s towards the middle of its range.
+    #[cfg(test)]
+    pub(crate) fn set_free_flight(&mut self, speed: f32) {
+        self.world.gravity = Vec3::ZERO;
+        let (mb, _) = self
+            .world
+            .multibody_joints
+            .get_mut(self.handle)
+            .expect("robot");
+        let mut velocities = vec![0.0; mb.ndofs()];
+        for a in &self.actuators {
+            let link = mb.link_mut(a.link).expect("link");
+            // Zero gains would make the motor a rigid velocity lock: take its torque away.
+            link.joint.data.set_motor_max_force(JointAxis::AngX, 0.0);
+            let joint = &nao::JOINTS[a.command];
+            let middle = 0.5 * (joint.lower + joint.upper) as f32;
+            let dof = link.assembly_id();
+            velocities[dof] = speed * (middle - link.joint.coords()[3]).signum();
+        }
+        mb.generalized_velocity_mut().copy_from_slice(&velocities);
+        let lifted = *self.world.bodies[self.torso].position() * Pose3::from_translation(Vec3::Z);
+        self.world.bodies[self.torso].set_position(lifted, true);
+        mb.forward_kinematics(&self.world.bodies, true);
+        mb.update_rigid_bodies(&mut self.world.bodies, false);
+    }
+
+    /// For the energy tests: (kinetic energy of the bodies and of the rotors, power the joint
+    /// damping dissipates), J and W.
+    #[cfg(test)]
+    pub(crate) fn energy(&self) -> (f64, f64) {
+        let (mb, _) = self.world.multibody_joints.get(self.handle).expect("robot");
+        let v = mb.generalized_velocity();
+        let mut rotors = 0.0;
+        let mut damping = 0.0;
+        for k in 6..v.len() {
+            rotors += 0.5 * (mb.armature()[k] * v[k] * v[k]) as f64;
+            damping += (mb.damping()[k] * v[k] * v[k]) as f64;
+        }
+        let bodies: f64 = self
+            .world
+            .bodies
+            .iter()
+            .map(|(_, b)| b.kinetic_energy() as f64)
+            .sum();
+        (bodies + rotors, damping)
+    }
+
     #[cfg(test)]
     /// The angle of every simulated joint, by [`nao::JOINTS`] index (others left at 0).
     pub(crate) fn joint_angles(&self) -> JointAngles {
@@ -396,6 +478,19 @@ impl World {
             *pose * ((c[0] + c[3]) * 0.5)
         })
     }
+}
+
+/// The solver parameters every world of the simulator uses (docs/nao-model.md §Rapier).
+pub(crate) fn configure_solver(p: &mut IntegrationParameters, settings: &Settings) {
+    p.dt = (1.0 / settings.step_hz) as f32;
+    p.num_solver_iterations = settings.solver_iterations.max(1);
+    // Friction stays out of the position-correction (bias) pass: there it resisted the
+    // correction's own velocities and, at 100 Hz, drained the energy of a robot rocking on its
+    // toes, so it swung back where finer steps tip over. Two PGS iterations per substep stop the
+    // soles creeping that friction in the bias pass used to stop.
+    p.friction_in_bias_pass = false;
+    p.num_internal_pgs_iterations = 2;
+    p.static_contact_softness.natural_frequency = STATIC_CONTACT_HZ;
 }
 
 /// (AngleX, AngleY) of a torso rotation `q` (world ← torso); see [`World::body_angles`].

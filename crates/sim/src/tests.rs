@@ -400,3 +400,218 @@ fn body_angles_follow_the_nao_signs() {
     let q = Quat::from_axis_angle(Vec3::Z, 1.0) * Quat::from_axis_angle(Vec3::Y, 0.3);
     assert!((robot::body_angles(q).1 - 0.3).abs() < 1e-6);
 }
+
+/// A rigid block of the NAO's mass and about its size (0.15 × 0.10 × 0.50 m, 5.2 kg) on the
+/// simulator's floor with its solver settings, released at rest tilted 0.2 rad onto its front
+/// edge: (pitch, energy above rest) after every step for 2 s.
+fn rocking_block(settings: &Settings) -> Vec<(f64, f64)> {
+    use rapier3d::glamx::{Quat, Vec3};
+    use rapier3d::prelude::*;
+    let (half_x, half_z) = (BLOCK_HALF_WIDTH as f32, BLOCK_HALF_HEIGHT as f32);
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vec3::new(0.0, 0.0, -9.81);
+    robot::configure_solver(&mut world.integration_parameters, settings);
+    let floor = world.insert_body(RigidBodyBuilder::fixed());
+    world.insert_collider(
+        ColliderBuilder::new(SharedShape::halfspace(Vec3::Z)).friction(robot::FRICTION as f32),
+        Some(floor),
+    );
+    let tilt = Quat::from_rotation_y(BLOCK_TILT as f32);
+    // The front bottom edge on the floor at the origin.
+    let centre = -(tilt * Vec3::new(half_x, 0.0, -half_z));
+    let body = world.insert_body(
+        RigidBodyBuilder::dynamic()
+            .translation(centre)
+            .rotation(tilt.to_scaled_axis())
+            .can_sleep(false),
+    );
+    world.insert_collider(
+        ColliderBuilder::cuboid(half_x, 0.05, half_z)
+            .mass(BLOCK_MASS as f32)
+            .friction(robot::FRICTION as f32)
+            .restitution(0.0),
+        Some(body),
+    );
+    let rest = BLOCK_MASS * 9.81 * BLOCK_HALF_HEIGHT;
+    (0..(2.0 * settings.step_hz) as usize)
+        .map(|_| {
+            world.step();
+            let b = &world.bodies[body];
+            let energy = b.kinetic_energy() as f64 + BLOCK_MASS * 9.81 * b.translation().z as f64;
+            (robot::body_angles(*b.rotation()).1, energy - rest)
+        })
+        .collect()
+}
+
+const BLOCK_HALF_WIDTH: f64 = 0.075;
+const BLOCK_HALF_HEIGHT: f64 = 0.25;
+const BLOCK_MASS: f64 = 5.2;
+const BLOCK_TILT: f64 = 0.2;
+
+/// The rocking energy of a block at rest tilted `theta` onto an edge.
+fn rocking_energy(theta: f64) -> f64 {
+    let radius = BLOCK_HALF_WIDTH.hypot(BLOCK_HALF_HEIGHT);
+    let alpha = (BLOCK_HALF_WIDTH / BLOCK_HALF_HEIGHT).atan();
+    BLOCK_MASS * 9.81 * radius * ((alpha - theta.abs()).cos() - alpha.cos())
+}
+
+/// (share of the rocking energy lost while pivoting towards the first impact, the energy kept
+/// by each of the first three impacts, from the amplitudes either side of it).
+fn rocking_losses(settings: &Settings) -> (f64, Vec<f64>) {
+    let run = rocking_block(settings);
+    let e0 = rocking_energy(BLOCK_TILT);
+    // Pivoting down to 0.03 rad, when the other edge is 4.5 mm above the floor: before any
+    // step can reach it.
+    let pivoted = run
+        .iter()
+        .position(|(pitch, _)| *pitch < 0.03)
+        .expect("it rocks back");
+    let pivot_loss = (e0 - run[pivoted - 1].1) / e0;
+    let mut amplitudes = vec![BLOCK_TILT];
+    for w in run.windows(3) {
+        let (before, peak, after) = (w[0].0.abs(), w[1].0.abs(), w[2].0.abs());
+        if peak >= before && peak > after && peak > 0.005 {
+            amplitudes.push(peak);
+        }
+    }
+    let kept = amplitudes
+        .windows(2)
+        .take(3)
+        .map(|a| rocking_energy(a[1]) / rocking_energy(a[0]))
+        .collect();
+    (pivot_loss, kept)
+}
+
+#[test]
+fn a_rocking_block_keeps_its_energy_while_pivoting_and_loses_it_at_housners_rate() {
+    // Housner (1963): an impact onto the other edge keeps (1 − 3/2 sin²α)² of a rectangular
+    // block's rocking energy, α its slenderness angle; rigid pivoting loses none.
+    let alpha = (BLOCK_HALF_WIDTH / BLOCK_HALF_HEIGHT).atan();
+    let housner = (1.0 - 1.5 * alpha.sin().powi(2)).powi(2);
+    // The reference is rigid-body physics within 1 %. The 100 Hz step loses about 3 % while
+    // pivoting and keeps 0.55–0.68 instead of 0.77 at an impact (docs/simulation.md §Speed and
+    // fidelity): bounded here so that a change making it worse fails.
+    for (settings, pivot_tolerance, impact_tolerance) in [
+        (Settings::high_fidelity(), 0.005, 0.02),
+        (Settings::default(), 0.04, 0.25),
+    ] {
+        let (pivot_loss, kept) = rocking_losses(&settings);
+        println!(
+            "{} Hz x {}: pivot loss {pivot_loss:.4}, kept per impact {kept:.3?} (Housner {housner:.3})",
+            settings.step_hz, settings.solver_iterations
+        );
+        assert!(pivot_loss.abs() < pivot_tolerance, "{pivot_loss}");
+        assert_eq!(kept.len(), 3);
+        for k in kept {
+            assert!((k - housner).abs() < impact_tolerance, "{k} vs {housner}");
+        }
+    }
+}
+
+#[test]
+fn a_free_flying_limp_robot_loses_energy_only_to_joint_damping() {
+    // No gravity, no contact, servos off: all the kinetic energy the joints lose must be the
+    // work of the joint damping, ∫ Σ c·q̇² dt, at either setting.
+    for settings in [Settings::high_fidelity(), Settings::default()] {
+        let variation = Variation {
+            gain_scale: [0.0; N],
+            ..Variation::NOMINAL
+        };
+        let mut robot = World::new(Model::NaoH25, &settings, &variation).unwrap();
+        robot.place(&motion::initial_pose(Model::NaoH25, &Default::default()).unwrap());
+        robot.set_free_flight(1.0);
+        robot.step();
+        let (start, mut power) = robot.energy();
+        let dt = 1.0 / settings.step_hz;
+        let mut dissipated = 0.0;
+        for _ in 0..(0.3 * settings.step_hz) as usize {
+            robot.step();
+            let (_, now) = robot.energy();
+            dissipated += 0.5 * (power + now) * dt;
+            power = now;
+        }
+        let (end, _) = robot.energy();
+        let unexplained = (start - end - dissipated) / start;
+        println!(
+            "{} Hz x {}: kinetic {start:.4} J -> {end:.4} J, damping {dissipated:.4} J, unexplained {unexplained:.4}",
+            settings.step_hz, settings.solver_iterations
+        );
+        assert!(dissipated > 0.05 * start, "{dissipated}");
+        assert!(unexplained.abs() < 0.02, "{unexplained}");
+    }
+}
+
+#[test]
+fn the_wide_family_spans_its_ranges_and_the_paper_family_leaves_the_rest_nominal() {
+    let spread = |values: &[f64], low: f64, high: f64| {
+        let (min, max) = values
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(*v), b.max(*v)));
+        assert!(
+            min >= low && max <= high,
+            "{min} {max} outside {low} {high}"
+        );
+        assert!(
+            max - min > 0.8 * (high - low),
+            "{min} {max} cover too little of {low} {high}"
+        );
+    };
+    let wide: Vec<Draws> = (1..300)
+        .map(|seed| draws(seed, &Perturbation::WIDE))
+        .collect();
+    let pick = |f: fn(&Draws) -> f64| wide.iter().map(f).collect::<Vec<f64>>();
+    spread(&pick(|d| d.variation.gain_scale[0]), 0.8, 1.2);
+    spread(
+        &pick(|d| robot::FRICTION * d.variation.friction_scale),
+        0.6,
+        1.0,
+    );
+    spread(&pick(|d| d.velocity_offset), -0.05, 0.05);
+    spread(&pick(|d| d.variation.toe_offset_m), -0.005, 0.005);
+    spread(&pick(|d| d.variation.damping_scale.log2()), -1.0, 1.0);
+    for seed in 1..50 {
+        let (paper, wide) = (
+            draws(seed, &Perturbation::PAPER),
+            draws(seed, &Perturbation::WIDE),
+        );
+        assert_eq!(paper.velocity_offset, 0.0);
+        assert_eq!(paper.variation.toe_offset_m, 0.0);
+        assert_eq!(paper.variation.damping_scale, 1.0);
+        // The families share the order of the draws: the wide one scales the same numbers.
+        let paper_gain = paper.variation.gain_scale[3] - 1.0;
+        let wide_gain = wide.variation.gain_scale[3] - 1.0;
+        assert!((wide_gain - 2.0 * paper_gain).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn a_wide_run_moves_at_its_own_speed_on_its_own_soles() {
+    // A velocity-limited move: its time follows the drawn velocity fraction.
+    let squat = [pose(
+        0.0,
+        &[
+            ("HipPitch", -0.9),
+            ("KneePitch", 1.6),
+            ("AnklePitch", -0.75),
+        ],
+    )];
+    let settings = Settings {
+        perturbation: Perturbation::WIDE,
+        ..Settings::default()
+    };
+    let nominal = simulate(&h25(), &Execution::Single(&squat), 0, &quiet(), &never).unwrap();
+    let mut durations = Vec::new();
+    for seed in 1..4 {
+        let run = simulate(&h25(), &Execution::Single(&squat), seed, &settings, &never).unwrap();
+        let expected =
+            nominal.duration_s * 0.7 / (0.7 + draws(seed, &Perturbation::WIDE).velocity_offset);
+        assert!(
+            (run.duration_s - expected).abs() < 1e-9,
+            "{} vs {expected}",
+            run.duration_s
+        );
+        assert!(!run.fell);
+        durations.push(run.duration_s);
+    }
+    assert!(durations.windows(2).all(|w| w[0] != w[1]), "{durations:?}");
+}
