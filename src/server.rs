@@ -56,6 +56,22 @@ pub enum Experiment {
         /// m, the iterations of every recording in the simulation condition.
         #[arg(long, default_value_t = 10)]
         iterations: u64,
+        /// Seeded trials per sequence (and runs of each primitive alone).
+        #[arg(long, default_value_t = app::experiment::DEFAULT_RUNS as u64, value_parser = clap::value_parser!(u64).range(1..=1000))]
+        runs: u64,
+        /// The simulator setting of every job: `default` (100 Hz × 2) or `high` (the 1 kHz × 8
+        /// reference, about 40 times slower).
+        #[arg(long, default_value = "default")]
+        fidelity: app::experiment::Fidelity,
+        /// The perturbation of every run: `paper` (gains and friction ±10 %, initial angles,
+        /// IMU noise) or `wide` (also the model's uncertainty: gains ±20 %, friction 0.6–1.0,
+        /// velocity fraction ±0.05, toe ±5 mm, joint damping ×0.5–2).
+        #[arg(long, default_value = "wide")]
+        perturbation: profeasm_sim::PerturbationFamily,
+        /// Skip re-running every trial at the reference to check the setting's outcomes
+        /// (about half the experiment's time).
+        #[arg(long)]
+        skip_fidelity_check: bool,
         /// Where report.json and the figures go.
         #[arg(long, default_value = "charades-out")]
         out: PathBuf,
@@ -72,9 +88,20 @@ pub async fn experiment(which: Experiment) -> Result<(), Box<dyn std::error::Err
     match which {
         Experiment::Charades {
             iterations,
+            runs,
+            fidelity,
+            perturbation,
+            skip_fidelity_check,
             out,
             db,
         } => {
+            let options = app::experiment::Options {
+                iterations,
+                runs: runs as usize,
+                fidelity,
+                perturbation,
+                fidelity_check: !skip_fidelity_check,
+            };
             // The experiment registers its own robots, so it needs a database of its own.
             let (path, temporary) = match db {
                 Some(path) if path.exists() => {
@@ -88,8 +115,12 @@ pub async fn experiment(which: Experiment) -> Result<(), Box<dyn std::error::Err
                 None => (tempfile_path("profeasm-charades"), true),
             };
             let pool = storage::open(&storage::Location::Sqlite(path.clone())).await?;
-            let app = app::App::new(pool.clone(), app::Config::default());
-            let report = app::experiment::charades(&app, &out, iterations).await;
+            let config = app::Config {
+                simulation: options.settings(),
+                ..app::Config::default()
+            };
+            let app = app::App::new(pool.clone(), config);
+            let report = app::experiment::charades(&app, &out, options).await;
             pool.close().await;
             if temporary {
                 for suffix in ["", "-wal", "-shm"] {

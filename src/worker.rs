@@ -17,6 +17,10 @@ use crate::storage::robots::Robot;
 use crate::storage::{self, trials};
 use profeasm_core::domain::{JobKind, JobStatus, Keyframe, Name, RecordingKey, Source};
 use profeasm_sim::{Execution, RobotSetup, Settings, SimError, Trace, iteration_seed};
+
+/// How long a sequence job holds the last pose after the last keyframe (s): a fall the
+/// sequence sets off may come after it ends.
+pub const SEQUENCE_HOLD_S: f64 = 1.0;
 use std::collections::HashMap;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
@@ -447,7 +451,7 @@ impl Workers {
                 },
                 JobKind::Sequence => Execution::Sequence {
                     primitives: (0..keyframes.len()).map(k).collect(),
-                    hold_s: 1.0,
+                    hold_s: SEQUENCE_HOLD_S,
                 },
             };
             profeasm_sim::simulate(&setup, &execution, seed, &inner.settings, &|| {

@@ -40,8 +40,9 @@ pub struct EvaluationRequest {
     /// The sweep; the paper's 10, 20, …, 100 when absent.
     #[serde(default, deserialize_with = "present")]
     pub inertial_multipliers: Option<Vec<f64>>,
+    /// The parameters held fixed (the defaults when absent).
     #[serde(default)]
-    params: ParamsInput,
+    pub params: ParamsInput,
     /// Which trials are the truth.
     #[serde(default)]
     pub source: TrialSource,

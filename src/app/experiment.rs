@@ -1,9 +1,11 @@
 //! The paper's charades experiment (Section 4), end to end through the same use cases the
 //! service runs: register a robot per condition, import the shipped library, check that each
 //! primitive alone stands, queue the recordings ProFeaSM needs and the seeded trials that give
-//! the truth as simulation jobs, let the worker pool run them into the database, evaluate
-//! inertialMultiplier 10..100 against the stored trials, and draw the Fig. 2 and Fig. 3
-//! analogues. One function per stage; [`charades`] runs them in order.
+//! the truth as simulation jobs, let the worker pool run them into the database, re-run every
+//! trial at the high-fidelity reference to check the fast setting's outcomes, evaluate
+//! inertialMultiplier 10..300 against the stored trials (with a held-out calibration), and
+//! draw the Fig. 2 and Fig. 3 analogues. One function per stage; [`charades`] runs them in
+//! order.
 
 use super::error::{Error, Result};
 use super::evaluations::{EvaluationReport, EvaluationRequest};
@@ -11,14 +13,16 @@ use super::figures::SequenceFigure;
 use super::primitives::NewPrimitive;
 use super::robots::RegisterRobot;
 use super::simulations::SimulationRequest;
-use super::{App, cores, evaluations, figures, jobs, primitives, robots, simulations};
+use super::{App, cores, evaluations, figures, jobs, primitives, robots, simulations, trials};
 use crate::worker::Ran;
 use profeasm_core::algorithms::{LabelOrder, Params, generate_sequences};
 use profeasm_core::batch::needed_keys;
 use profeasm_core::domain::{JobKind, JobStatus, Keyframe, Model, Name, RecordingKey};
 use profeasm_core::nao;
-use profeasm_sim::{Execution, RobotSetup, iteration_seed};
+use profeasm_core::scoring::{Confusion, majority_fell, recommend};
+use profeasm_sim::{Execution, PerturbationFamily, RobotSetup, Settings, iteration_seed};
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -27,10 +31,94 @@ use std::time::Instant;
 /// The library shipped with the project, in the shape `POST …/primitives` takes.
 pub const CHARADES_LIBRARY: &str = include_str!("../../examples/charades/library.json");
 const LABELS: [&str; 3] = ["angry", "sad", "surprised"];
-/// Seeded runs per sequence for the truth, and per primitive for the stability check.
-pub const TRIAL_RUNS: usize = 10;
+/// Seeded runs per sequence for the truth, and per primitive for the stability check, by
+/// default.
+pub const DEFAULT_RUNS: usize = 10;
 /// The most sequences the labels may generate (the charades library gives 48).
 const MAX_CHARADES_SEQUENCES: usize = 1000;
+/// The sweep: 10, 20, …, 300. Its first ten points are the paper's 10–100.
+const SWEEP: std::ops::RangeInclusive<u32> = 1..=30;
+/// The paper's sweep within it.
+const PAPER_SWEEP_POINTS: usize = 10;
+/// Folds of the held-out calibration.
+const HOLDOUT_FOLDS: usize = 4;
+
+/// Which simulator setting runs the jobs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Fidelity {
+    /// [`Settings::default`], the fast setting the service runs.
+    #[default]
+    Default,
+    /// [`Settings::high_fidelity`], the reference (about 40 times slower).
+    High,
+}
+
+impl Fidelity {
+    /// Its step and solver settings.
+    pub fn settings(self) -> Settings {
+        match self {
+            Fidelity::Default => Settings::default(),
+            Fidelity::High => Settings::high_fidelity(),
+        }
+    }
+
+    /// `default` or `high`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Fidelity::Default => "default",
+            Fidelity::High => "high",
+        }
+    }
+}
+
+impl std::str::FromStr for Fidelity {
+    type Err = String;
+
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        [Fidelity::Default, Fidelity::High]
+            .into_iter()
+            .find(|f| f.as_str() == s)
+            .ok_or_else(|| format!("unknown fidelity {s:?}: give default or high"))
+    }
+}
+
+/// How the experiment runs (`profeasm experiment charades` flags).
+#[derive(Debug, Clone, Copy)]
+pub struct Options {
+    /// m, the iterations of every recording in the simulation condition.
+    pub iterations: u64,
+    /// Seeded trials per sequence (and runs per primitive alone).
+    pub runs: usize,
+    /// The setting the jobs run at.
+    pub fidelity: Fidelity,
+    /// The perturbation of every run.
+    pub perturbation: PerturbationFamily,
+    /// Re-run every trial at the reference to check the setting's outcomes (nothing to check
+    /// when the jobs run at the reference).
+    pub fidelity_check: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            iterations: 10,
+            runs: DEFAULT_RUNS,
+            fidelity: Fidelity::Default,
+            perturbation: PerturbationFamily::Wide,
+            fidelity_check: true,
+        }
+    }
+}
+
+impl Options {
+    /// The simulator settings the experiment's workers must run with.
+    pub fn settings(&self) -> Settings {
+        Settings {
+            perturbation: self.perturbation.perturbation(),
+            ..self.fidelity.settings()
+        }
+    }
+}
 
 /// One primitive of the shipped library.
 #[derive(Debug, Clone, Deserialize)]
@@ -54,6 +142,16 @@ pub struct Condition {
     pub velocity_fraction: f64,
     /// m, the iterations of every recording.
     pub iterations: u64,
+}
+
+impl Condition {
+    /// The robot as the service's jobs simulate it.
+    fn setup(&self) -> RobotSetup {
+        RobotSetup {
+            velocity_fraction: self.velocity_fraction,
+            ..RobotSetup::new(self.model)
+        }
+    }
 }
 
 /// The two conditions of the paper: Webots' H25 at 70 % speed with m = 10 (here m as asked),
@@ -80,7 +178,7 @@ pub fn conditions(iterations: u64) -> [Condition; 2] {
 pub struct ExperimentReport {
     /// `charades`.
     pub experiment: &'static str,
-    /// The simulator's step and solver settings.
+    /// The simulator's setting and perturbation.
     pub settings: SimulatorSettings,
     /// One report per condition.
     pub conditions: Vec<ConditionReport>,
@@ -91,10 +189,94 @@ pub struct ExperimentReport {
 /// The simulator settings every job ran with.
 #[derive(Debug, Serialize)]
 pub struct SimulatorSettings {
+    /// `default` or `high`.
+    pub fidelity: &'static str,
     /// Physics steps per simulated second.
     pub step_hz: f64,
     /// Solver iterations per step.
     pub solver_iterations: usize,
+    /// The perturbation family.
+    pub perturbation: &'static str,
+    /// Its magnitudes.
+    pub perturbation_magnitudes: PerturbationMagnitudes,
+}
+
+/// A perturbation's magnitudes ([`profeasm_sim::Perturbation`]).
+#[derive(Debug, Serialize)]
+pub struct PerturbationMagnitudes {
+    /// Servo gains × U(1 − g, 1 + g).
+    pub gain: f64,
+    /// Friction × U(1 − f, 1 + f).
+    pub friction: f64,
+    /// Initial joint angles + U(−a, a) rad.
+    pub joint_rad: f64,
+    /// IMU noise σ (rad).
+    pub imu_noise_rad: f64,
+    /// Velocity fraction + U(−v, v).
+    pub velocity_fraction: f64,
+    /// Toe edge moved by U(−l, l) m.
+    pub sole_length_m: f64,
+    /// Joint damping × k^U(−1, 1).
+    pub damping_factor: f64,
+}
+
+impl SimulatorSettings {
+    fn of(options: &Options, settings: &Settings) -> Self {
+        let p = settings.perturbation;
+        SimulatorSettings {
+            fidelity: options.fidelity.as_str(),
+            step_hz: settings.step_hz,
+            solver_iterations: settings.solver_iterations,
+            perturbation: options.perturbation.as_str(),
+            perturbation_magnitudes: PerturbationMagnitudes {
+                gain: p.gain,
+                friction: p.friction,
+                joint_rad: p.joint_rad,
+                imu_noise_rad: p.imu_noise_rad,
+                velocity_fraction: p.velocity_fraction,
+                sole_length_m: p.sole_length_m,
+                damping_factor: p.damping_factor,
+            },
+        }
+    }
+}
+
+/// The fast setting's trials against the same runs (seeds, perturbation) at the reference.
+#[derive(Debug, Serialize)]
+pub struct FidelityAgreement {
+    /// The reference: steps per second.
+    pub reference_step_hz: f64,
+    /// The reference: solver iterations per step.
+    pub reference_solver_iterations: usize,
+    /// Runs compared.
+    pub runs: usize,
+    /// Runs whose outcome (fell or not) is the reference's.
+    pub same_outcome_runs: usize,
+    /// Their share.
+    pub same_outcome_fraction: f64,
+    /// Sequences compared.
+    pub sequences: usize,
+    /// Sequences whose majority outcome is the reference's.
+    pub same_majority_sequences: usize,
+    /// Each sequence's falls at both settings, in the order the labels generate them.
+    pub per_sequence: Vec<SequenceAgreement>,
+    /// Wall seconds the reference runs took on every core.
+    pub reference_seconds: f64,
+}
+
+/// One sequence at both settings.
+#[derive(Debug, Serialize)]
+pub struct SequenceAgreement {
+    /// The sequence.
+    pub sequence: Vec<Name>,
+    /// Runs that fell at the experiment's setting.
+    pub runs_fell: usize,
+    /// The same runs that fell at the reference.
+    pub reference_runs_fell: usize,
+    /// Runs made at each.
+    pub runs: usize,
+    /// Whether the majority outcomes agree.
+    pub same_majority: bool,
 }
 
 /// How one primitive alone fared over its seeded runs.
@@ -137,6 +319,10 @@ pub struct ConditionReport {
     pub trial_runs: usize,
     /// How the truth is decided.
     pub rule: String,
+    /// The fast setting against the reference, when checked.
+    pub fidelity: Option<FidelityAgreement>,
+    /// The recommendation within the paper's 10–100 alone.
+    pub paper_sweep_recommended_inertial_multiplier: Option<f64>,
     /// Each primitive alone.
     pub singles: Vec<SingleRuns>,
     /// No primitive fell alone in any run (the paper's premise).
@@ -154,29 +340,41 @@ pub struct ConditionReport {
     pub seconds: f64,
 }
 
-/// Runs the whole experiment against the database `app` stores in and writes `report.json`
-/// and the figures into `out`.
-#[tracing::instrument(skip(app))]
-pub async fn charades(app: &App, out: &Path, iterations: u64) -> Result<ExperimentReport> {
-    if iterations == 0 {
-        return Err(Error::invalid("/iterations", "must be at least 1"));
-    }
+/// Runs the whole experiment on the shipped library against the database `app` stores in and
+/// writes `report.json` and the figures into `out`. `app`'s workers must run with
+/// [`Options::settings`].
+pub async fn charades(app: &App, out: &Path, options: Options) -> Result<ExperimentReport> {
     let library: Vec<LibraryPrimitive> =
         serde_json::from_str(CHARADES_LIBRARY).map_err(Error::internal)?;
+    run(app, out, &library, options).await
+}
+
+/// [`charades`] with another library, whose primitives carry the labels angry, sad and
+/// surprised (one each).
+#[tracing::instrument(skip(app, library))]
+pub async fn run(
+    app: &App,
+    out: &Path,
+    library: &[LibraryPrimitive],
+    options: Options,
+) -> Result<ExperimentReport> {
+    if options.iterations == 0 {
+        return Err(Error::invalid("/iterations", "must be at least 1"));
+    }
+    if options.runs == 0 {
+        return Err(Error::invalid("/runs", "must be at least 1"));
+    }
     std::fs::create_dir_all(out).map_err(Error::internal)?;
     let started = Instant::now();
-    let sequences = charades_sequences(&library)?;
-    let settings = app.workers().settings();
+    let sequences = charades_sequences(library)?;
+    let settings = app.workers().settings().clone();
     let mut reports = Vec::new();
-    for (c, condition) in conditions(iterations).into_iter().enumerate() {
-        reports.push(run_condition(app, out, &library, &sequences, c, condition).await?);
+    for (c, condition) in conditions(options.iterations).into_iter().enumerate() {
+        reports.push(run_condition(app, out, library, &sequences, c, condition, &options).await?);
     }
     let report = ExperimentReport {
         experiment: "charades",
-        settings: SimulatorSettings {
-            step_hz: settings.step_hz,
-            solver_iterations: settings.solver_iterations,
-        },
+        settings: SimulatorSettings::of(&options, &settings),
         conditions: reports,
         seconds: started.elapsed().as_secs_f64(),
     };
@@ -199,7 +397,7 @@ fn charades_sequences(library: &[LibraryPrimitive]) -> Result<Vec<Vec<usize>>> {
 }
 
 /// One condition, stage by stage.
-#[tracing::instrument(skip(app, out, library, sequences, condition), fields(condition = condition.name))]
+#[tracing::instrument(skip(app, out, library, sequences, condition, options), fields(condition = condition.name))]
 async fn run_condition(
     app: &App,
     out: &Path,
@@ -207,28 +405,54 @@ async fn run_condition(
     sequences: &[Vec<usize>],
     c: usize,
     condition: Condition,
+    options: &Options,
 ) -> Result<ConditionReport> {
     let started = Instant::now();
+    let runs = options.runs;
     let keyframes: Vec<Vec<Keyframe>> = library
         .iter()
         .map(|p| keyframes_for(condition.model, &p.keyframes))
         .collect();
     let robot = register(app, condition, library, &keyframes).await?;
-    let (singles, singles_stable) = check_singles(app, library, &keyframes, c, condition).await?;
+    let (singles, singles_stable) =
+        check_singles(app, library, &keyframes, c, condition, runs).await?;
     record(app, &robot, library, sequences, c, condition).await?;
-    run_trials(app, &robot, library, sequences, c).await?;
+    run_trials(app, &robot, library, sequences, c, runs).await?;
+    let reference = Settings {
+        perturbation: app.workers().settings().perturbation,
+        ..Settings::high_fidelity()
+    };
+    let fidelity = if options.fidelity_check && *app.workers().settings() != reference {
+        Some(
+            check_fidelity(
+                app, &robot, library, &keyframes, sequences, condition, reference,
+            )
+            .await?,
+        )
+    } else {
+        None
+    };
     let (evaluation_id, evaluation) = evaluate(app, &robot, library, sequences).await?;
     let figures = draw(app, out, &robot, condition, &evaluation, evaluation_id).await?;
     let falling = evaluation.sequences.iter().filter(|s| s.fell).count();
     tracing::info!(falling, sequences = sequences.len(), "condition done");
+    let paper_points: Vec<(f64, Confusion)> = evaluation.points[..PAPER_SWEEP_POINTS]
+        .iter()
+        .map(|p| (p.inertial_multiplier, p.scores.counts))
+        .collect();
     Ok(ConditionReport {
         name: condition.name,
         model: condition.model,
         velocity_fraction: condition.velocity_fraction,
         iterations: condition.iterations,
-        trial_runs: TRIAL_RUNS,
+        trial_runs: runs,
         rule: format!(
-            "a sequence falls when more than half of its {TRIAL_RUNS} seeded runs fall (|AngleY| > 1.0 rad)"
+            "a sequence falls when more than half of its {runs} seeded runs fall (|AngleY| > 1.0 rad); knife-edge when 20–80 % of them fall"
+        ),
+        fidelity,
+        paper_sweep_recommended_inertial_multiplier: recommend(
+            &paper_points,
+            evaluation.target_recall,
         ),
         singles,
         singles_stable,
@@ -293,27 +517,25 @@ async fn register(
     Ok(robot.name.to_string())
 }
 
-/// Stage 2: each primitive alone, [`TRIAL_RUNS`] seeded runs: the library's premise. These
-/// runs are a check, not data ProFeaSM uses, so they are simulated here and not stored.
+/// Stage 2: each primitive alone, `runs` seeded runs: the library's premise. These runs are
+/// a check, not data ProFeaSM uses, so they are simulated here and not stored.
 async fn check_singles(
     app: &App,
     library: &[LibraryPrimitive],
     keyframes: &[Vec<Keyframe>],
     c: usize,
     condition: Condition,
+    runs: usize,
 ) -> Result<(Vec<SingleRuns>, bool)> {
     let keyframes = keyframes.to_vec();
     let n = keyframes.len();
     let settings = app.workers().settings().clone();
     // One CPU slot for the whole check, which spreads over every core itself.
-    let runs = app
+    let outcomes = app
         .run_cpu(move || {
-            let setup = RobotSetup {
-                velocity_fraction: condition.velocity_fraction,
-                ..RobotSetup::new(condition.model)
-            };
-            on_every_core(n * TRIAL_RUNS, |i| {
-                let (p, run) = (i / TRIAL_RUNS, i % TRIAL_RUNS);
+            let setup = condition.setup();
+            on_every_core(n * runs, |i| {
+                let (p, run) = (i / runs, i % runs);
                 let seed = iteration_seed(series_seed(c, 0, p), run as i64);
                 let execution = Execution::Single(&keyframes[p]);
                 profeasm_sim::simulate(&setup, &execution, seed, &settings, &|| false)
@@ -323,14 +545,14 @@ async fn check_singles(
         .await?;
     let singles: Vec<SingleRuns> = library
         .iter()
-        .zip(runs.chunks(TRIAL_RUNS))
-        .map(|(p, runs)| SingleRuns {
+        .zip(outcomes.chunks(runs))
+        .map(|(p, outcomes)| SingleRuns {
             primitive: p.name.clone(),
-            runs_fell: runs.iter().filter(|r| matches!(r, Ok(true))).count(),
-            runs: TRIAL_RUNS,
+            runs_fell: outcomes.iter().filter(|r| matches!(r, Ok(true))).count(),
+            runs,
         })
         .collect();
-    let stable = singles.iter().all(|s| s.runs_fell == 0) && runs.iter().all(|r| r.is_ok());
+    let stable = singles.iter().all(|s| s.runs_fell == 0) && outcomes.iter().all(|r| r.is_ok());
     tracing::info!(stable, "singles checked");
     Ok((singles, stable))
 }
@@ -397,19 +619,20 @@ async fn record(
     run_jobs(app, robot, "recordings").await
 }
 
-/// Stage 4: the truth, every sequence executed [`TRIAL_RUNS`] times as one sequence job.
+/// Stage 4: the truth, every sequence executed `runs` times as one sequence job.
 async fn run_trials(
     app: &App,
     robot: &str,
     library: &[LibraryPrimitive],
     sequences: &[Vec<usize>],
     c: usize,
+    runs: usize,
 ) -> Result<()> {
     for (s, sequence) in sequences.iter().enumerate() {
         let request = SimulationRequest {
             kind: Some(JobKind::Sequence),
             sequence: Some(sequence.iter().map(|&p| library[p].name.clone()).collect()),
-            iterations: Some(TRIAL_RUNS as i64),
+            iterations: Some(runs as i64),
             seed: Some(series_seed(c, 2, s)),
             ..SimulationRequest::default()
         };
@@ -456,16 +679,118 @@ async fn run_jobs(app: &App, robot: &str, stage: &str) -> Result<()> {
     Ok(())
 }
 
-/// Stage 5: ProFeaSM over the paper's sweep against the stored trials, as
-/// `POST …/evaluations` runs it; its id and its report, with the sequences in the order the
-/// labels generated them (the evaluation lists them by name).
+/// Stage 5: every stored trial run again, same seed and perturbation, at the reference
+/// setting; the outcomes compared run by run and by majority.
+async fn check_fidelity(
+    app: &App,
+    robot: &str,
+    library: &[LibraryPrimitive],
+    keyframes: &[Vec<Keyframe>],
+    sequences: &[Vec<usize>],
+    condition: Condition,
+    reference: Settings,
+) -> Result<FidelityAgreement> {
+    let index: BTreeMap<&Name, usize> = library
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (&p.name, i))
+        .collect();
+    let mut runs: Vec<(Vec<usize>, u64, bool)> = Vec::new();
+    let mut after = 0;
+    loop {
+        let page = trials::list(app, robot, after, 1000).await?;
+        for trial in page.items {
+            let seed = trial
+                .seed
+                .ok_or_else(|| Error::internal("a simulated trial without a seed"))?;
+            let primitives = trial.sequence.iter().map(|n| index[n]).collect();
+            runs.push((primitives, seed as u64, trial.fell));
+        }
+        match page.next_after {
+            Some(next) => after = next,
+            None => break,
+        }
+    }
+    let keyframes = keyframes.to_vec();
+    let jobs: Vec<(Vec<usize>, u64)> = runs.iter().map(|(s, seed, _)| (s.clone(), *seed)).collect();
+    let started = Instant::now();
+    let (step_hz, solver_iterations) = (reference.step_hz, reference.solver_iterations);
+    let reference_fell = app
+        .run_cpu(move || {
+            let setup = condition.setup();
+            on_every_core(jobs.len(), |i| {
+                let (sequence, seed) = &jobs[i];
+                let execution = Execution::Sequence {
+                    primitives: sequence.iter().map(|&p| keyframes[p].as_slice()).collect(),
+                    hold_s: crate::worker::SEQUENCE_HOLD_S,
+                };
+                profeasm_sim::simulate(&setup, &execution, *seed, &reference, &|| false)
+                    .map(|t| t.fell)
+            })
+        })
+        .await?
+        .into_iter()
+        .collect::<std::result::Result<Vec<bool>, _>>()
+        .map_err(Error::internal)?;
+    let reference_seconds = started.elapsed().as_secs_f64();
+    let mut per_sequence = Vec::new();
+    for sequence in sequences {
+        let (mut n, mut fell, mut reference) = (0, 0, 0);
+        for ((s, _, f), r) in runs.iter().zip(&reference_fell) {
+            if s == sequence {
+                n += 1;
+                fell += usize::from(*f);
+                reference += usize::from(*r);
+            }
+        }
+        per_sequence.push(SequenceAgreement {
+            sequence: sequence.iter().map(|&p| library[p].name.clone()).collect(),
+            runs_fell: fell,
+            reference_runs_fell: reference,
+            runs: n,
+            same_majority: majority_fell(n, fell) == majority_fell(n, reference),
+        });
+    }
+    let same_outcome_runs = runs
+        .iter()
+        .zip(&reference_fell)
+        .filter(|((_, _, f), r)| f == *r)
+        .count();
+    let agreement = FidelityAgreement {
+        reference_step_hz: step_hz,
+        reference_solver_iterations: solver_iterations,
+        runs: runs.len(),
+        same_outcome_runs,
+        same_outcome_fraction: same_outcome_runs as f64 / runs.len().max(1) as f64,
+        sequences: per_sequence.len(),
+        same_majority_sequences: per_sequence.iter().filter(|s| s.same_majority).count(),
+        per_sequence,
+        reference_seconds,
+    };
+    tracing::info!(
+        same_outcome_runs = agreement.same_outcome_runs,
+        runs = agreement.runs,
+        same_majority = agreement.same_majority_sequences,
+        "fidelity checked"
+    );
+    Ok(agreement)
+}
+
+/// Stage 6: ProFeaSM over 10..300 against the stored trials, as `POST …/evaluations` runs
+/// it, with a stratified 4-fold held-out calibration; its id and its report, with the
+/// sequences in the order the labels generated them (the evaluation lists them by name).
 async fn evaluate(
     app: &App,
     robot: &str,
     library: &[LibraryPrimitive],
     sequences: &[Vec<usize>],
 ) -> Result<(i64, EvaluationReport)> {
-    let stored = evaluations::evaluate(app, robot, EvaluationRequest::default()).await?;
+    let request = EvaluationRequest {
+        inertial_multipliers: Some(SWEEP.map(|k| 10.0 * k as f64).collect()),
+        holdout_folds: Some(HOLDOUT_FOLDS),
+        ..EvaluationRequest::default()
+    };
+    let stored = evaluations::evaluate(app, robot, request).await?;
     let mut evaluation = stored.report;
     let generated: Vec<Vec<&Name>> = sequences
         .iter()
@@ -478,7 +803,7 @@ async fn evaluate(
     Ok((stored.id, evaluation))
 }
 
-/// Stage 6: Fig. 2 for one sequence that falls and one that stands, and Fig. 3.
+/// Stage 7: Fig. 2 for one sequence that falls and one that stands, and Fig. 3.
 async fn draw(
     app: &App,
     out: &Path,

@@ -15,11 +15,14 @@ use serde::{Deserialize, Serialize};
 pub struct TrialView {
     /// Its id, in the robot's list.
     pub id: i64,
-    sequence: Vec<Name>,
-    fell: bool,
+    /// The sequence executed.
+    pub sequence: Vec<Name>,
+    /// Whether it fell.
+    pub fell: bool,
     fall_time_s: Option<f64>,
     source: Source,
-    seed: Option<i64>,
+    /// The simulator's seed of a simulated trial.
+    pub seed: Option<i64>,
     job_id: Option<i64>,
     /// Body angles kept with the trial, if any.
     samples: Option<i64>,

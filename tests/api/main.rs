@@ -6,6 +6,7 @@ mod compose;
 mod contract;
 mod errors;
 mod evaluations;
+mod experiment;
 mod fleet;
 mod helpers;
 mod idempotency;
