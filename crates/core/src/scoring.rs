@@ -38,7 +38,7 @@ pub struct Point {
 }
 
 impl Point {
-    /// The point of one `(multiplier, counts)` pair as [`sweep`] returns them.
+    /// The point of one `(multiplier, counts)` pair as [`points`] returns them.
     pub fn of(&(inertial_multiplier, counts): &(f64, Confusion)) -> Self {
         Point {
             inertial_multiplier,
