@@ -62,7 +62,7 @@ pub enum Experiment {
         /// The simulator setting of every job: `default` (100 Hz × 2) or `high` (the 1 kHz × 8
         /// reference, about 40 times slower).
         #[arg(long, default_value = "default")]
-        fidelity: app::experiment::Fidelity,
+        fidelity: profeasm_sim::Fidelity,
         /// The perturbation of every run: `paper` (gains and friction ±10 %, initial angles,
         /// IMU noise) or `wide` (also the model's uncertainty: gains ±20 %, friction 0.6–1.0,
         /// velocity fraction ±0.05, toe ±5 mm, joint damping ×0.5–2).

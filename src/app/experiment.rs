@@ -20,7 +20,7 @@ use profeasm_core::batch::needed_keys;
 use profeasm_core::domain::{JobKind, JobStatus, Keyframe, Model, Name, RecordingKey};
 use profeasm_core::nao;
 use profeasm_core::scoring::{Confusion, majority_fell, recommend};
-use profeasm_sim::{Execution, PerturbationFamily, RobotSetup, Settings, iteration_seed};
+use profeasm_sim::{Execution, Fidelity, PerturbationFamily, RobotSetup, Settings, iteration_seed};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -42,45 +42,6 @@ const SWEEP: std::ops::RangeInclusive<u32> = 1..=30;
 const PAPER_SWEEP_POINTS: usize = 10;
 /// Folds of the held-out calibration.
 const HOLDOUT_FOLDS: usize = 4;
-
-/// Which simulator setting runs the jobs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Fidelity {
-    /// [`Settings::default`], the fast setting the service runs.
-    #[default]
-    Default,
-    /// [`Settings::high_fidelity`], the reference (about 40 times slower).
-    High,
-}
-
-impl Fidelity {
-    /// Its step and solver settings.
-    pub fn settings(self) -> Settings {
-        match self {
-            Fidelity::Default => Settings::default(),
-            Fidelity::High => Settings::high_fidelity(),
-        }
-    }
-
-    /// `default` or `high`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Fidelity::Default => "default",
-            Fidelity::High => "high",
-        }
-    }
-}
-
-impl std::str::FromStr for Fidelity {
-    type Err = String;
-
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
-        [Fidelity::Default, Fidelity::High]
-            .into_iter()
-            .find(|f| f.as_str() == s)
-            .ok_or_else(|| format!("unknown fidelity {s:?}: give default or high"))
-    }
-}
 
 /// How the experiment runs (`profeasm experiment charades` flags).
 #[derive(Debug, Clone, Copy)]
@@ -113,10 +74,7 @@ impl Default for Options {
 impl Options {
     /// The simulator settings the experiment's workers must run with.
     pub fn settings(&self) -> Settings {
-        Settings {
-            perturbation: self.perturbation.perturbation(),
-            ..self.fidelity.settings()
-        }
+        Settings::of(self.fidelity, self.perturbation)
     }
 }
 
@@ -198,45 +156,17 @@ pub struct SimulatorSettings {
     /// The perturbation family.
     pub perturbation: &'static str,
     /// Its magnitudes.
-    pub perturbation_magnitudes: PerturbationMagnitudes,
-}
-
-/// A perturbation's magnitudes ([`profeasm_sim::Perturbation`]).
-#[derive(Debug, Serialize)]
-pub struct PerturbationMagnitudes {
-    /// Servo gains × U(1 − g, 1 + g).
-    pub gain: f64,
-    /// Friction × U(1 − f, 1 + f).
-    pub friction: f64,
-    /// Initial joint angles + U(−a, a) rad.
-    pub joint_rad: f64,
-    /// IMU noise σ (rad).
-    pub imu_noise_rad: f64,
-    /// Velocity fraction + U(−v, v).
-    pub velocity_fraction: f64,
-    /// Toe edge moved by U(−l, l) m.
-    pub sole_length_m: f64,
-    /// Joint damping × k^U(−1, 1).
-    pub damping_factor: f64,
+    pub perturbation_magnitudes: profeasm_sim::Perturbation,
 }
 
 impl SimulatorSettings {
     fn of(options: &Options, settings: &Settings) -> Self {
-        let p = settings.perturbation;
         SimulatorSettings {
             fidelity: options.fidelity.as_str(),
             step_hz: settings.step_hz,
             solver_iterations: settings.solver_iterations,
             perturbation: options.perturbation.as_str(),
-            perturbation_magnitudes: PerturbationMagnitudes {
-                gain: p.gain,
-                friction: p.friction,
-                joint_rad: p.joint_rad,
-                imu_noise_rad: p.imu_noise_rad,
-                velocity_fraction: p.velocity_fraction,
-                sole_length_m: p.sole_length_m,
-                damping_factor: p.damping_factor,
-            },
+            perturbation_magnitudes: settings.perturbation,
         }
     }
 }

@@ -2,9 +2,9 @@
 //! and held-out calibration must be those of the stored trials and of the reference runs.
 
 use crate::helpers::TestDb;
-use profeasm::app::experiment::{self, Fidelity, LibraryPrimitive, Options};
+use profeasm::app::experiment::{self, LibraryPrimitive, Options};
 use profeasm::app::{App, Config};
-use profeasm_sim::PerturbationFamily;
+use profeasm_sim::{Fidelity, PerturbationFamily};
 use serde_json::{Value, json};
 
 /// One short primitive per label: 6 sequences of 3.

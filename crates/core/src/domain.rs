@@ -93,6 +93,15 @@ macro_rules! wire_enum {
                 f.write_str(self.as_str())
             }
         }
+
+        /// Parses a spelling (command-line flags read through this).
+        impl std::str::FromStr for $name {
+            type Err = String;
+
+            fn from_str(text: &str) -> Result<Self, Self::Err> {
+                Self::try_from(text.to_string())
+            }
+        }
     };
 }
 
@@ -100,6 +109,19 @@ wire_enum! {
     /// The robot models the service knows. `other` stores recordings and predicts, but has no
     /// joint table, so keyframes are not checked against limits.
     Model { NaoH25 => "nao-h25", NaoH21 => "nao-h21", Other => "other" }
+}
+
+wire_enum! {
+    /// How much each simulated run differs from the nominal robot: `paper`, run-to-run
+    /// variation of one robot, or `wide`, also the model's own uncertainty (the simulator
+    /// holds the magnitudes).
+    PerturbationFamily { Paper => "paper", Wide => "wide" }
+}
+
+wire_enum! {
+    /// The simulator setting: `default`, the fast one, or `high`, the reference it is checked
+    /// against.
+    Fidelity { Default => "default", High => "high" }
 }
 
 wire_enum! {

@@ -343,7 +343,7 @@ fn run(
     let perturbation = if seed == 0 {
         Perturbation::NONE
     } else {
-        family.perturbation()
+        family.into()
     };
     let s = Settings {
         perturbation,

@@ -96,6 +96,7 @@ mod tests;
 use motion::{JointAngles, N, Timeline};
 use noise::SplitMix64;
 use profeasm_core::domain::{Axis, InterpolationProfile, Keyframe, Model};
+pub use profeasm_core::domain::{Fidelity, PerturbationFamily};
 use robot::{Variation, World};
 use std::collections::BTreeMap;
 
@@ -168,7 +169,7 @@ pub enum Execution<'a> {
 /// Magnitudes of the per-iteration perturbation; each is drawn once per run from the seed,
 /// except the IMU noise, which is drawn per sample. [`Perturbation::PAPER`] (the default) and
 /// [`Perturbation::WIDE`] are the named families ([`PerturbationFamily`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Perturbation {
     /// Servo kp and kd of each joint scaled by U(1 − g, 1 + g).
     pub gain: f64,
@@ -227,51 +228,13 @@ impl Default for Perturbation {
     }
 }
 
-/// The named perturbation families, as flags and reports spell them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum PerturbationFamily {
-    /// [`Perturbation::PAPER`].
-    #[default]
-    Paper,
-    /// [`Perturbation::WIDE`].
-    Wide,
-}
-
-impl PerturbationFamily {
-    /// Every family, for listings.
-    pub const ALL: [PerturbationFamily; 2] = [PerturbationFamily::Paper, PerturbationFamily::Wide];
-
-    /// Its magnitudes.
-    pub fn perturbation(self) -> Perturbation {
-        match self {
+impl From<PerturbationFamily> for Perturbation {
+    /// The family's magnitudes.
+    fn from(family: PerturbationFamily) -> Self {
+        match family {
             PerturbationFamily::Paper => Perturbation::PAPER,
             PerturbationFamily::Wide => Perturbation::WIDE,
         }
-    }
-
-    /// Its name: `paper` or `wide`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            PerturbationFamily::Paper => "paper",
-            PerturbationFamily::Wide => "wide",
-        }
-    }
-}
-
-impl std::fmt::Display for PerturbationFamily {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-impl std::str::FromStr for PerturbationFamily {
-    type Err = String;
-
-    fn from_str(s: &str) -> Result<Self, String> {
-        Self::ALL
-            .into_iter()
-            .find(|f| f.as_str() == s)
-            .ok_or_else(|| format!("unknown perturbation family {s:?}: give paper or wide"))
     }
 }
 
@@ -319,6 +282,18 @@ impl Settings {
             step_hz: 1000.0,
             solver_iterations: 8,
             ..Settings::default()
+        }
+    }
+
+    /// The setting a [`Fidelity`] names, with `perturbation`.
+    pub fn of(fidelity: Fidelity, perturbation: PerturbationFamily) -> Settings {
+        let steps = match fidelity {
+            Fidelity::Default => Settings::default(),
+            Fidelity::High => Settings::high_fidelity(),
+        };
+        Settings {
+            perturbation: perturbation.into(),
+            ..steps
         }
     }
 }
