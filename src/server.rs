@@ -60,7 +60,7 @@ pub enum Experiment {
         #[arg(long, default_value_t = app::experiment::DEFAULT_RUNS as u64, value_parser = clap::value_parser!(u64).range(1..=1000))]
         runs: u64,
         /// The simulator setting of every job: `default` (100 Hz × 2) or `high` (the 1 kHz × 8
-        /// reference, about 40 times slower).
+        /// reference, 30–40 times slower).
         #[arg(long, default_value = "default")]
         fidelity: profeasm_sim::Fidelity,
         /// The perturbation of every run: `paper` (gains and friction ±10 %, initial angles,

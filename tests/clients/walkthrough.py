@@ -441,8 +441,10 @@ def s_evaluation(ctx: Ctx) -> str:
     ev = expect(create_evaluation.sync_detailed(ctx.sim_nao, client=ctx.client, body=body), 201, Evaluation)
     check([p.inertial_multiplier for p in ev.points] == [0, 90], f"points {[p.to_dict() for p in ev.points]}")
     check([t.to_dict() for t in ev.sequences]
-          == [{"sequence": ["Sad2", "Angry1", "Surprised1"], "runs": 1, "runs_fell": 1, "fell": True}],
+          == [{"sequence": ["Sad2", "Angry1", "Surprised1"], "runs": 1, "runs_fell": 1, "fell": True,
+               "fall_fraction": 1.0, "knife_edge": False}],
           f"sequences {[t.to_dict() for t in ev.sequences]}")
+    check(ev.knife_edge_sequences == [] and ev.holdout is None, "no knife-edge sequence, no held-out part")
     got = expect(get_evaluation.sync_detailed(ctx.sim_nao, ev.id, client=ctx.client), 200, Evaluation)
     check(got.to_dict() == ev.to_dict(), "GET of the evaluation differs from its POST")
     page = expect(list_evaluations.sync_detailed(ctx.sim_nao, client=ctx.client), 200, EvaluationPage)
