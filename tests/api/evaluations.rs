@@ -57,6 +57,23 @@ async fn trial(app: &TestApp, sequence: &[&str], fell: bool) {
     .expect(201);
 }
 
+/// Whether the predictions endpoint says each of `sequences` falls at multiplier `m`.
+async fn predicted_falls(app: &TestApp, sequences: Value, m: f64) -> Vec<bool> {
+    let answer = app
+        .post(
+            &format!("/v1/robots/{ROBOT}/predictions"),
+            json!({"sequences": sequences, "params": {"inertial_multiplier": m}}),
+        )
+        .await
+        .expect(200);
+    answer["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["falls"].as_bool().unwrap())
+        .collect()
+}
+
 #[tokio::test]
 async fn an_evaluation_scores_every_multiplier_and_recommends_one() {
     let app = TestApp::new().await;
@@ -105,19 +122,7 @@ async fn an_evaluation_scores_every_multiplier_and_recommends_one() {
         .zip(&multipliers)
     {
         assert_eq!(point["inertial_multiplier"], m);
-        let predicted = app
-            .post(
-                &format!("/v1/robots/{ROBOT}/predictions"),
-                json!({"sequences": [["A", "B"], ["B", "C"], ["C", "A"]], "params": {"inertial_multiplier": m}}),
-            )
-            .await
-            .expect(200);
-        let falls: Vec<bool> = predicted["results"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|r| r["falls"].as_bool().unwrap())
-            .collect();
+        let falls = predicted_falls(&app, json!([["A", "B"], ["B", "C"], ["C", "A"]]), m).await;
         let actual = [true, false, false];
         let count = |p: bool, a: bool| {
             falls
@@ -354,20 +359,7 @@ async fn knife_edge_sequences_are_flagged_scored_apart_and_held_out_folds_choose
     // What each multiplier predicts, from the predictions endpoint.
     let mut predicted = Vec::new();
     for m in multipliers {
-        let answer = app
-            .post(
-                &format!("/v1/robots/{ROBOT}/predictions"),
-                json!({"sequences": names, "params": {"inertial_multiplier": m}}),
-            )
-            .await
-            .expect(200);
-        let falls: Vec<bool> = answer["results"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|r| r["falls"].as_bool().unwrap())
-            .collect();
-        predicted.push(falls);
+        predicted.push(predicted_falls(&app, json!(names), m).await);
     }
     let count_over = |row: &[bool], subset: &[usize]| {
         let mut c = [0u64; 4];
