@@ -17,7 +17,7 @@ use std::time::{Duration, Instant};
 /// keeps a job its process's).
 pub(crate) const LEASE_SECONDS: u64 = 2;
 const JOBS: usize = 4;
-/// How long the test waits for every job to end.
+/// How long the tests wait for the jobs to make progress.
 const PATIENCE: Duration = Duration::from_secs(45);
 
 /// The log lines a process has written so far.
@@ -167,21 +167,34 @@ pub(crate) fn jobs(server: &Server) -> Vec<Value> {
         .clone()
 }
 
-/// Polls the jobs until `done` says so; panics after `PATIENCE`.
+/// Polls the jobs until `done` says so; panics once they have made no progress (no
+/// iteration stored, no status changed) for `PATIENCE`. Progress rather than a fixed deadline,
+/// because the suite's other tests share the two cores and may slow the workers down a lot.
 pub(crate) fn wait_for(
     server: &Server,
     what: &str,
     mut done: impl FnMut(&[Value]) -> bool,
 ) -> Vec<Value> {
-    let deadline = Instant::now() + PATIENCE;
+    let progress = |jobs: &[Value]| -> Vec<(Value, Value)> {
+        jobs.iter()
+            .map(|j| (j["status"].clone(), j["completed"].clone()))
+            .collect()
+    };
+    let mut last = None;
+    let mut deadline = Instant::now() + PATIENCE;
     loop {
         let now = jobs(server);
         if done(&now) {
             return now;
         }
+        let seen = progress(&now);
+        if last.as_ref() != Some(&seen) {
+            last = Some(seen);
+            deadline = Instant::now() + PATIENCE;
+        }
         assert!(
             Instant::now() < deadline,
-            "waited in vain for {what}: {now:?}"
+            "waited in vain for {what}, no progress in {PATIENCE:?}: {now:?}"
         );
         std::thread::sleep(Duration::from_millis(25));
     }
