@@ -50,8 +50,9 @@ pub enum Command {
 
 #[derive(Debug, Subcommand)]
 pub enum Experiment {
-    /// The charades experiment (Section 4): the 48 sequences of the shipped library in two
-    /// conditions, the truth by seeded trials, ProFeaSM for inertialMultiplier 10..100.
+    /// The charades experiment (Section 4): the 48 sequences of a shipped library in each of
+    /// two conditions (examples/charades/), the truth by seeded trials, ProFeaSM for
+    /// inertialMultiplier 10..300.
     Charades {
         /// m, the iterations of every recording in the simulation condition.
         #[arg(long, default_value_t = 10)]
@@ -69,7 +70,7 @@ pub enum Experiment {
         #[arg(long, default_value = "wide")]
         perturbation: profeasm_sim::PerturbationFamily,
         /// Skip re-running every trial at the reference to check the setting's outcomes
-        /// (about half the experiment's time).
+        /// (nearly all of the experiment's time).
         #[arg(long)]
         skip_fidelity_check: bool,
         /// Where report.json and the figures go.

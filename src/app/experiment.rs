@@ -28,8 +28,13 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-/// The library shipped with the project, in the shape `POST …/primitives` takes.
+/// The library shipped with the project, in the shape `POST …/primitives` takes: the
+/// simulation condition's.
 pub const CHARADES_LIBRARY: &str = include_str!("../../examples/charades/library.json");
+/// The real-robot-analogue condition's library (examples/charades/README.md): at 40 % speed
+/// the shipped library's falls, which come from its motions' momentum, all vanish, so this
+/// one's falls come from a transition whose middle the robot cannot hold at any speed.
+pub const SLOW_LIBRARY: &str = include_str!("../../examples/charades/slow-library.json");
 const LABELS: [&str; 3] = ["angry", "sad", "surprised"];
 /// Seeded runs per sequence for the truth, and per primitive for the stability check, by
 /// default.
@@ -113,7 +118,8 @@ impl Condition {
 }
 
 /// The two conditions of the paper: Webots' H25 at 70 % speed with m = 10 (here m as asked),
-/// and the real H21 at 40 % with m = 1.
+/// and the real H21 at 40 % with m = 1; [`charades`] runs the first with
+/// [`CHARADES_LIBRARY`], the second with [`SLOW_LIBRARY`].
 pub fn conditions(iterations: u64) -> [Condition; 2] {
     [
         Condition {
@@ -274,18 +280,19 @@ pub struct ConditionReport {
 /// writes `report.json` and the figures into `out`. `app`'s workers must run with
 /// [`Options::settings`].
 pub async fn charades(app: &App, out: &Path, options: Options) -> Result<ExperimentReport> {
-    let library: Vec<LibraryPrimitive> =
-        serde_json::from_str(CHARADES_LIBRARY).map_err(Error::internal)?;
-    run(app, out, &library, options).await
+    let parse = |text| serde_json::from_str::<Vec<LibraryPrimitive>>(text);
+    let fast = parse(CHARADES_LIBRARY).map_err(Error::internal)?;
+    let slow = parse(SLOW_LIBRARY).map_err(Error::internal)?;
+    run(app, out, [&fast, &slow], options).await
 }
 
-/// [`charades`] with another library, whose primitives carry the labels angry, sad and
-/// surprised (one each).
-#[tracing::instrument(skip(app, library))]
+/// [`charades`] with other libraries, one per condition of [`conditions`], whose primitives
+/// carry the labels angry, sad and surprised (one each).
+#[tracing::instrument(skip(app, libraries))]
 pub async fn run(
     app: &App,
     out: &Path,
-    library: &[LibraryPrimitive],
+    libraries: [&[LibraryPrimitive]; 2],
     options: Options,
 ) -> Result<ExperimentReport> {
     if options.iterations == 0 {
@@ -296,10 +303,14 @@ pub async fn run(
     }
     std::fs::create_dir_all(out).map_err(Error::internal)?;
     let started = Instant::now();
-    let sequences = charades_sequences(library)?;
     let settings = app.workers().settings().clone();
     let mut reports = Vec::new();
-    for (c, condition) in conditions(options.iterations).into_iter().enumerate() {
+    for (c, (condition, library)) in conditions(options.iterations)
+        .into_iter()
+        .zip(libraries)
+        .enumerate()
+    {
+        let sequences = charades_sequences(library)?;
         reports.push(run_condition(app, out, library, &sequences, c, condition, &options).await?);
     }
     let report = ExperimentReport {
@@ -799,41 +810,117 @@ async fn draw(
 mod tests {
     use super::*;
 
+    /// Each shipped library with the model of the condition that runs it.
+    fn shipped() -> [(Vec<LibraryPrimitive>, Model); 2] {
+        let parse = |text| serde_json::from_str(text).expect("the library parses");
+        [
+            (parse(CHARADES_LIBRARY), Model::NaoH25),
+            (parse(SLOW_LIBRARY), Model::NaoH21),
+        ]
+    }
+
     #[test]
-    fn the_shipped_library_is_the_charades_library() {
-        let library: Vec<LibraryPrimitive> =
-            serde_json::from_str(CHARADES_LIBRARY).expect("library.json parses");
-        let names: Vec<&str> = library.iter().map(|p| p.name.as_str()).collect();
-        assert_eq!(
-            names,
-            [
-                "Angry1",
-                "Angry2",
-                "Sad1",
-                "Sad2",
-                "Surprised1",
-                "Surprised2"
-            ]
-        );
-        for p in &library {
-            assert_eq!(p.labels.len(), 1);
-            assert!(
-                LABELS.contains(&p.labels[0].as_str())
-                    && p.name.as_str().to_lowercase().starts_with(&p.labels[0])
+    fn the_shipped_libraries_are_charades_libraries() {
+        for (library, model) in shipped() {
+            let names: Vec<&str> = library.iter().map(|p| p.name.as_str()).collect();
+            assert_eq!(
+                names,
+                [
+                    "Angry1",
+                    "Angry2",
+                    "Sad1",
+                    "Sad2",
+                    "Surprised1",
+                    "Surprised2"
+                ]
             );
-            for k in &p.keyframes {
-                for (joint, angle) in &k.joints {
-                    let limits =
-                        nao::find_joint(Model::NaoH25, joint).unwrap_or_else(|| panic!("{joint}"));
-                    assert!(
-                        (limits.lower..=limits.upper).contains(angle),
-                        "{} {joint} {angle}",
-                        p.name
-                    );
+            for p in &library {
+                assert_eq!(p.labels.len(), 1);
+                assert!(
+                    LABELS.contains(&p.labels[0].as_str())
+                        && p.name.as_str().to_lowercase().starts_with(&p.labels[0])
+                );
+                for k in &p.keyframes {
+                    for (joint, angle) in &k.joints {
+                        let limits =
+                            nao::find_joint(model, joint).unwrap_or_else(|| panic!("{joint}"));
+                        assert!(
+                            (limits.lower..=limits.upper).contains(angle),
+                            "{} {joint} {angle}",
+                            p.name
+                        );
+                    }
                 }
             }
+            assert_eq!(charades_sequences(&library).unwrap().len(), 48);
         }
-        assert_eq!(charades_sequences(&library).unwrap().len(), 48);
+    }
+
+    /// The smallest (toe, heel) margin of the static centre of mass along the straight joint
+    /// path from `from` to `to` (full poses), in mm.
+    fn least_margins(model: Model, from: &Pose, to: &Pose) -> (f64, f64) {
+        (0..=20)
+            .map(|i| {
+                let t = f64::from(i) / 20.0;
+                let pose: Pose = from
+                    .iter()
+                    .map(|(joint, a)| (joint.clone(), a + t * (to[joint] - a)))
+                    .collect();
+                let balance = profeasm_sim::static_balance(model, &pose).expect("a pose");
+                (1e3 * balance.toe_margin_m, 1e3 * balance.heel_margin_m)
+            })
+            .fold((f64::MAX, f64::MAX), |(t, h), (toe, heel)| {
+                (t.min(toe), h.min(heel))
+            })
+    }
+
+    type Pose = BTreeMap<String, f64>;
+
+    /// `pose` with a keyframe's joints applied.
+    fn after(pose: &Pose, keyframe: &Keyframe) -> Pose {
+        let mut next = pose.clone();
+        next.extend(keyframe.joints.clone());
+        next
+    }
+
+    /// The slow library's design (examples/charades/README.md), statically: every primitive
+    /// and every transition keeps the centre of mass well inside the soles, except those from
+    /// the end of a `…2` primitive (a lean) to the start of another (a reach), whose middle
+    /// has it beyond the toes. The simulated runs of the experiment check that they fall.
+    #[test]
+    fn only_lean_to_reach_transitions_of_the_slow_library_leave_the_soles() {
+        let [_, (library, model)] = shipped();
+        let stand = profeasm_sim::stand_init(model);
+        let inside = 15.0;
+        let mut ends = Vec::new();
+        for p in &library {
+            let mut pose = stand.clone();
+            for k in &p.keyframes {
+                let next = after(&pose, k);
+                let (toe, heel) = least_margins(model, &pose, &next);
+                assert!(toe > inside && heel > inside, "{}: {toe} {heel}", p.name);
+                pose = next;
+            }
+            ends.push(pose);
+        }
+        for (a, end) in library.iter().zip(&ends) {
+            for b in library.iter().filter(|b| b.labels != a.labels) {
+                let (toe, heel) = least_margins(model, end, &after(end, &b.keyframes[0]));
+                let lean_to_reach =
+                    a.name.as_str().ends_with('2') && b.name.as_str().ends_with('2');
+                let beyond = 8.0;
+                assert!(
+                    if lean_to_reach {
+                        toe < -beyond
+                    } else {
+                        toe > inside && heel > inside
+                    },
+                    "{} → {}: {toe} {heel}",
+                    a.name,
+                    b.name
+                );
+            }
+        }
     }
 
     #[test]

@@ -39,7 +39,8 @@ async fn the_report_gives_fall_fractions_the_reference_check_and_a_held_out_cali
         },
     );
     let out = std::env::temp_dir().join(format!("profeasm-experiment-{}", std::process::id()));
-    let report = experiment::run(&app, &out, &library(), options)
+    let library = library();
+    let report = experiment::run(&app, &out, [&library, &library], options)
         .await
         .expect("the experiment runs");
     let written: Value =

@@ -114,6 +114,46 @@ pub fn supports(model: Model) -> bool {
     model::links(model).is_some()
 }
 
+/// Where a pose's centre of mass lies over the soles when the robot stands still in it (the
+/// lower foot flat on the floor, as a simulation starts): whether the pose can be held at all,
+/// whatever the speed it is reached at.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StaticBalance {
+    /// Distance of the centre of mass behind the soles' front edge (m; negative: beyond it).
+    pub toe_margin_m: f64,
+    /// Distance of the centre of mass ahead of the soles' back edge (m; negative: behind it).
+    pub heel_margin_m: f64,
+}
+
+/// The [`StaticBalance`] of a pose of `model` with the nominal sole; joints `joints` does not
+/// name take their StandInit value.
+///
+/// # Errors
+///
+/// [`SimError`]: an unsupported model, or a joint it does not have.
+pub fn static_balance(
+    model: Model,
+    joints: &BTreeMap<String, f64>,
+) -> Result<StaticBalance, SimError> {
+    let pose = motion::initial_pose(model, joints)?;
+    let mut robot = World::new(model, &Settings::default(), &Variation::NOMINAL)?;
+    robot.place(&pose);
+    let (toe_margin_m, heel_margin_m) = robot.support_margins();
+    Ok(StaticBalance {
+        toe_margin_m,
+        heel_margin_m,
+    })
+}
+
+/// StandInit, every joint of `model` by name.
+pub fn stand_init(model: Model) -> BTreeMap<String, f64> {
+    model::STAND_INIT
+        .iter()
+        .filter(|(name, _)| profeasm_core::nao::find_joint(model, name).is_some())
+        .map(|&(name, angle)| (name.to_string(), angle))
+        .collect()
+}
+
 /// What is simulated: the robot's fields.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RobotSetup {

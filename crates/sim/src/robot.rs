@@ -61,6 +61,9 @@ pub(crate) struct World {
     actuators: Vec<Actuator>,
     /// The four bottom corners of each sole box in its foot's frame (left, right).
     foot_corners: [[Vec3; 4]; 2],
+    /// Each body with its mass and centre of mass in its own frame, for the static balance
+    /// (rapier fills in the bodies' mass properties only at the first step).
+    masses: Vec<(RigidBodyHandle, f32, Vec3)>,
 }
 
 /// Per-run changes to the nominal robot (see [`super::Perturbation`]).
@@ -78,7 +81,6 @@ pub(crate) struct Variation {
 
 impl Variation {
     /// The nominal robot.
-    #[cfg(test)]
     pub(crate) const NOMINAL: Variation = Variation {
         gain_scale: [1.0; super::motion::N],
         friction_scale: 1.0,
@@ -171,6 +173,7 @@ impl World {
         // Bodies at their q = 0 places: every link frame is parallel to the torso's.
         let mut origins: Vec<Vec3> = Vec::with_capacity(links.len());
         let mut bodies = Vec::with_capacity(links.len());
+        let mut masses = Vec::with_capacity(links.len());
         for link in &links {
             let at = link.parent.map_or(Vec3::ZERO, |p| origins[p]) + v3(link.origin);
             origins.push(at);
@@ -196,6 +199,7 @@ impl World {
                 );
             }
             bodies.push(body);
+            masses.push((body, link.inertial.mass as f32, v3(link.inertial.com)));
         }
 
         let mut handles = Vec::with_capacity(links.len());
@@ -301,6 +305,7 @@ impl World {
             handle,
             actuators,
             foot_corners,
+            masses,
         })
     }
 
@@ -467,6 +472,33 @@ impl World {
     /// AngleY > 0 leaning forward, AngleX > 0 leaning to the robot's right.
     pub(crate) fn body_angles(&self) -> (f64, f64) {
         body_angles(*self.world.bodies[self.torso].rotation())
+    }
+
+    /// How far the centre of mass lies behind the front edge and ahead of the back edge of
+    /// the soles on the floor (m), along the robot's forward axis (+X after [`World::place`]).
+    pub(crate) fn support_margins(&self) -> (f64, f64) {
+        let bodies = &self.world.bodies;
+        let (mass, moment) = self
+            .masses
+            .iter()
+            .fold((0.0, 0.0), |(m, mx), (body, mass, com)| {
+                let at = *bodies[*body].position() * *com;
+                (m + *mass as f64, mx + (*mass * at.x) as f64)
+            });
+        let com_x = moment / mass;
+        let corners: Vec<Vec3> = (0..2)
+            .flat_map(|k| {
+                let pose = *bodies[self.feet[k]].position();
+                self.foot_corners[k].map(|c| pose * c)
+            })
+            .collect();
+        // A sole whose corners are within a millimetre of the lowest one is on the floor.
+        let floor = corners.iter().map(|c| c.z).fold(f32::MAX, f32::min);
+        let touching = corners.iter().filter(|c| c.z < floor + 1e-3);
+        let (heel, toe) = touching.fold((f32::MAX, f32::MIN), |(lo, hi), c| {
+            (lo.min(c.x), hi.max(c.x))
+        });
+        (toe as f64 - com_x, com_x - heel as f64)
     }
 
     /// Where each foot's sole centre is in the world (for tests).

@@ -615,3 +615,26 @@ fn a_wide_run_moves_at_its_own_speed_on_its_own_soles() {
     }
     assert!(durations.windows(2).all(|w| w[0] != w[1]), "{durations:?}");
 }
+
+#[test]
+fn static_balance_of_stand_init_matches_the_kinematic_derivation() {
+    // docs/nao-model.md §Postures: StandInit's centre of mass is 23.3 mm ahead of the ankles
+    // (the kinematics and masses give it independently of rapier); the sole box runs from 55 mm
+    // behind them to 95 mm ahead.
+    for model in [Model::NaoH25, Model::NaoH21] {
+        let balance = static_balance(model, &stand_init(model)).unwrap();
+        assert!(
+            (balance.toe_margin_m - 0.0717).abs() < 0.002
+                && (balance.heel_margin_m - 0.0783).abs() < 0.002,
+            "{model:?}: {balance:?}"
+        );
+    }
+    // Leaning on the ankles moves it forward by about the CoM height times the lean.
+    let mut leaning = stand_init(Model::NaoH25);
+    for ankle in ["LAnklePitch", "RAnklePitch"] {
+        *leaning.get_mut(ankle).unwrap() -= 0.1;
+    }
+    let lean = static_balance(Model::NaoH25, &leaning).unwrap();
+    let moved = 0.0717 - lean.toe_margin_m;
+    assert!((0.02..0.035).contains(&moved), "{lean:?}");
+}
