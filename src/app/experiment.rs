@@ -24,8 +24,8 @@ use profeasm_sim::{Execution, Fidelity, PerturbationFamily, RobotSetup, Settings
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
-use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 /// The library shipped with the project, in the shape `POST …/primitives` takes: the
@@ -184,9 +184,10 @@ pub struct FidelityAgreement {
     pub reference_step_hz: f64,
     /// The reference: solver iterations per step.
     pub reference_solver_iterations: usize,
-    /// Runs compared.
+    /// Runs made again at the reference (each sequence's first ones, until its majority
+    /// there was decided).
     pub runs: usize,
-    /// Runs whose outcome (fell or not) is the reference's.
+    /// Of those, the runs whose outcome (fell or not) is the reference's.
     pub same_outcome_runs: usize,
     /// Their share.
     pub same_outcome_fraction: f64,
@@ -207,10 +208,13 @@ pub struct SequenceAgreement {
     pub sequence: Vec<Name>,
     /// Runs that fell at the experiment's setting.
     pub runs_fell: usize,
-    /// The same runs that fell at the reference.
-    pub reference_runs_fell: usize,
-    /// Runs made at each.
+    /// Runs made at the experiment's setting.
     pub runs: usize,
+    /// The first of the same runs (same seeds) made again at the reference: as many as it
+    /// took to decide the reference's majority over all `runs`.
+    pub reference_runs: usize,
+    /// Those that fell.
+    pub reference_runs_fell: usize,
     /// Whether the majority outcomes agree.
     pub same_majority: bool,
 }
@@ -620,8 +624,9 @@ async fn run_jobs(app: &App, robot: &str, stage: &str) -> Result<()> {
     Ok(())
 }
 
-/// Stage 5: every stored trial run again, same seed and perturbation, at the reference
-/// setting; the outcomes compared run by run and by majority.
+/// Stage 5: the stored trials run again, same seed and perturbation, at the reference
+/// setting, each sequence's first ones until the reference's majority over all of them is
+/// decided; the outcomes compared run by run and by majority.
 async fn check_fidelity(
     app: &App,
     robot: &str,
@@ -636,7 +641,8 @@ async fn check_fidelity(
         .enumerate()
         .map(|(i, p)| (&p.name, i))
         .collect();
-    let mut runs: Vec<(Vec<usize>, u64, bool)> = Vec::new();
+    // Each sequence's stored runs, as (seed, fell), in the order they were made.
+    let mut stored: Vec<Vec<(u64, bool)>> = vec![Vec::new(); sequences.len()];
     let mut after = 0;
     loop {
         let page = trials::list(app, robot, after, 1000).await?;
@@ -644,65 +650,104 @@ async fn check_fidelity(
             let seed = trial
                 .seed
                 .ok_or_else(|| Error::internal("a simulated trial without a seed"))?;
-            let primitives = trial.sequence.iter().map(|n| index[n]).collect();
-            runs.push((primitives, seed as u64, trial.fell));
+            let primitives: Vec<usize> = trial.sequence.iter().map(|n| index[n]).collect();
+            let s = sequences
+                .iter()
+                .position(|s| *s == primitives)
+                .ok_or_else(|| Error::internal("a trial of no charades sequence"))?;
+            stored[s].push((seed as u64, trial.fell));
         }
         match page.next_after {
             Some(next) => after = next,
             None => break,
         }
     }
-    let keyframes = keyframes.to_vec();
-    let jobs: Vec<(Vec<usize>, u64)> = runs.iter().map(|(s, seed, _)| (s.clone(), *seed)).collect();
     let started = Instant::now();
     let (step_hz, solver_iterations) = (reference.step_hz, reference.solver_iterations);
-    let reference_fell = app
-        .run_cpu(move || {
-            let setup = condition.setup();
-            on_every_core(jobs.len(), |i| {
-                let (sequence, seed) = &jobs[i];
-                let execution = Execution::Sequence {
-                    primitives: sequence.iter().map(|&p| keyframes[p].as_slice()).collect(),
-                    hold_s: crate::worker::SEQUENCE_HOLD_S,
-                };
-                profeasm_sim::simulate(&setup, &execution, *seed, &reference, &|| false)
-                    .map(|t| t.fell)
-            })
-        })
-        .await?
-        .into_iter()
-        .collect::<std::result::Result<Vec<bool>, _>>()
-        .map_err(Error::internal)?;
-    let reference_seconds = started.elapsed().as_secs_f64();
-    let mut per_sequence = Vec::new();
-    for sequence in sequences {
-        let (mut n, mut fell, mut reference) = (0, 0, 0);
-        for ((s, _, f), r) in runs.iter().zip(&reference_fell) {
-            if s == sequence {
-                n += 1;
-                fell += usize::from(*f);
-                reference += usize::from(*r);
-            }
+    // The reference's outcome of each sequence's first runs. Its majority over n runs is
+    // decided once more than n/2 fell or at least n/2 stood; rounds add to each undecided
+    // sequence the fewest runs that could decide it, so most sequences need about half of
+    // their runs (the reference is 30–40 times slower than the default).
+    let mut reference_fell: Vec<Vec<bool>> = vec![Vec::new(); sequences.len()];
+    let keyframes = Arc::new(keyframes.to_vec());
+    let sequences_of = Arc::new(sequences.to_vec());
+    loop {
+        let mut batch: Vec<(usize, u64)> = Vec::new();
+        for (s, runs) in stored.iter().enumerate() {
+            let n = runs.len();
+            let done = &reference_fell[s];
+            let fell = done.iter().filter(|f| **f).count();
+            let stood = done.len() - fell;
+            let to_fall = (n / 2 + 1).saturating_sub(fell);
+            let to_stand = n.div_ceil(2).saturating_sub(stood);
+            let more = to_fall.min(to_stand).min(n - done.len());
+            batch.extend(
+                runs[done.len()..done.len() + more]
+                    .iter()
+                    .map(|(seed, _)| (s, *seed)),
+            );
         }
-        per_sequence.push(SequenceAgreement {
-            sequence: sequence.iter().map(|&p| library[p].name.clone()).collect(),
-            runs_fell: fell,
-            reference_runs_fell: reference,
-            runs: n,
-            same_majority: majority_fell(n, fell) == majority_fell(n, reference),
-        });
+        if batch.is_empty() {
+            break;
+        }
+        tracing::info!(runs = batch.len(), "reference round");
+        let (keyframes, sequences_of, jobs) =
+            (keyframes.clone(), sequences_of.clone(), batch.clone());
+        let reference = reference.clone();
+        let fell = app
+            .run_cpu(move || {
+                let setup = condition.setup();
+                on_every_core(jobs.len(), |i| {
+                    let (s, seed) = jobs[i];
+                    let execution = Execution::Sequence {
+                        primitives: sequences_of[s]
+                            .iter()
+                            .map(|&p| keyframes[p].as_slice())
+                            .collect(),
+                        hold_s: crate::worker::SEQUENCE_HOLD_S,
+                    };
+                    profeasm_sim::simulate(&setup, &execution, seed, &reference, &|| false)
+                        .map(|t| t.fell)
+                })
+            })
+            .await?
+            .into_iter()
+            .collect::<std::result::Result<Vec<bool>, _>>()
+            .map_err(Error::internal)?;
+        for ((s, _), f) in batch.into_iter().zip(fell) {
+            reference_fell[s].push(f);
+        }
     }
-    let same_outcome_runs = runs
+    let reference_seconds = started.elapsed().as_secs_f64();
+    let per_sequence: Vec<SequenceAgreement> = sequences
+        .iter()
+        .zip(stored.iter().zip(&reference_fell))
+        .map(|(sequence, (runs, reference))| {
+            let n = runs.len();
+            let fell = runs.iter().filter(|(_, f)| *f).count();
+            let reference_runs_fell = reference.iter().filter(|f| **f).count();
+            SequenceAgreement {
+                sequence: sequence.iter().map(|&p| library[p].name.clone()).collect(),
+                runs_fell: fell,
+                runs: n,
+                reference_runs: reference.len(),
+                reference_runs_fell,
+                same_majority: majority_fell(n, fell) == majority_fell(n, reference_runs_fell),
+            }
+        })
+        .collect();
+    let compared: Vec<(bool, bool)> = stored
         .iter()
         .zip(&reference_fell)
-        .filter(|((_, _, f), r)| f == *r)
-        .count();
+        .flat_map(|(runs, reference)| runs.iter().zip(reference).map(|((_, f), r)| (*f, *r)))
+        .collect();
+    let same_outcome_runs = compared.iter().filter(|(f, r)| f == r).count();
     let agreement = FidelityAgreement {
         reference_step_hz: step_hz,
         reference_solver_iterations: solver_iterations,
-        runs: runs.len(),
+        runs: compared.len(),
         same_outcome_runs,
-        same_outcome_fraction: same_outcome_runs as f64 / runs.len().max(1) as f64,
+        same_outcome_fraction: same_outcome_runs as f64 / compared.len().max(1) as f64,
         sequences: per_sequence.len(),
         same_majority_sequences: per_sequence.iter().filter(|s| s.same_majority).count(),
         per_sequence,

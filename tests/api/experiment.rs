@@ -72,7 +72,8 @@ async fn the_report_gives_fall_fractions_the_reference_check_and_a_held_out_cali
         }
         assert_eq!(condition["knife_edge_sequences"], Value::Array(knife_edge));
 
-        // The reference re-ran every stored trial; its counts are the trials' own.
+        // The reference re-ran each sequence's first trials until its majority over both
+        // was decided: one run that stands decides, a fall needs a second.
         let fidelity = &condition["fidelity"];
         assert_eq!(
             (
@@ -81,26 +82,26 @@ async fn the_report_gives_fall_fractions_the_reference_check_and_a_held_out_cali
             ),
             (json!(1000.0), json!(8))
         );
-        assert_eq!(fidelity["runs"], 12);
         let per_sequence = fidelity["per_sequence"].as_array().unwrap();
         assert_eq!(per_sequence.len(), 6);
+        let mut rerun = 0;
         for agreement in per_sequence {
             let truth = sequences
                 .iter()
                 .find(|s| s["sequence"] == agreement["sequence"])
                 .unwrap();
             assert_eq!(agreement["runs_fell"], truth["runs_fell"]);
-            let (mine, reference) = (
-                agreement["runs_fell"].as_u64().unwrap(),
-                agreement["reference_runs_fell"].as_u64().unwrap(),
-            );
-            assert_eq!(
-                agreement["same_majority"],
-                (2 * mine > 2) == (2 * reference > 2)
-            );
+            assert_eq!(agreement["runs"], 2);
+            let [mine, runs, fell] = ["runs_fell", "reference_runs", "reference_runs_fell"]
+                .map(|key| agreement[key].as_u64().unwrap());
+            let decided_by = if fell == 0 { 1 } else { 2 };
+            assert_eq!(runs, decided_by, "{agreement}");
+            assert_eq!(agreement["same_majority"], (mine == 2) == (fell == 2));
+            rerun += runs;
         }
+        assert_eq!(fidelity["runs"], rerun);
         let same = fidelity["same_outcome_runs"].as_u64().unwrap();
-        assert!(same <= 12 && fidelity["same_outcome_fraction"] == same as f64 / 12.0);
+        assert!(same <= rerun && fidelity["same_outcome_fraction"] == same as f64 / rerun as f64);
 
         // 30 multipliers, 10 to 300; the paper's 10–100 are the first ten.
         let points = condition["points"].as_array().unwrap();
