@@ -69,7 +69,7 @@ pub enum Experiment {
         /// velocity fraction ±0.05, toe ±5 mm, joint damping ×0.5–2).
         #[arg(long, default_value = "wide")]
         perturbation: profeasm_sim::PerturbationFamily,
-        /// Skip re-running every trial at the reference to check the setting's outcomes
+        /// Skip re-running the trials at the reference to check the setting's outcomes
         /// (nearly all of the experiment's time).
         #[arg(long)]
         skip_fidelity_check: bool,

@@ -1,8 +1,9 @@
 //! The paper's charades experiment (Section 4), end to end through the same use cases the
-//! service runs: register a robot per condition, import the shipped library, check that each
+//! service runs: register a robot per condition, import its shipped library, check that each
 //! primitive alone stands, queue the recordings ProFeaSM needs and the seeded trials that give
-//! the truth as simulation jobs, let the worker pool run them into the database, re-run every
-//! trial at the high-fidelity reference to check the fast setting's outcomes, evaluate
+//! the truth as simulation jobs, let the worker pool run them into the database, re-run the
+//! trials at the high-fidelity reference until each sequence's majority there is decided to
+//! check the fast setting's outcomes, evaluate
 //! inertialMultiplier 10..300 against the stored trials (with a held-out calibration), and
 //! draw the Fig. 2 and Fig. 3 analogues. One function per stage; [`charades`] runs them in
 //! order.
@@ -59,7 +60,7 @@ pub struct Options {
     pub fidelity: Fidelity,
     /// The perturbation of every run.
     pub perturbation: PerturbationFamily,
-    /// Re-run every trial at the reference to check the setting's outcomes (nothing to check
+    /// Re-run the trials at the reference to check the setting's outcomes (nothing to check
     /// when the jobs run at the reference).
     pub fidelity_check: bool,
 }
