@@ -20,7 +20,7 @@ use profeasm_core::algorithms::{LabelOrder, Params, generate_sequences};
 use profeasm_core::batch::needed_keys;
 use profeasm_core::domain::{JobKind, JobStatus, Keyframe, Model, Name, RecordingKey};
 use profeasm_core::nao;
-use profeasm_core::scoring::{Confusion, majority_fell, recommend};
+use profeasm_core::scoring::{Confusion, majority_fell, recommend, runs_to_decide_majority};
 use profeasm_sim::{Execution, Fidelity, PerturbationFamily, RobotSetup, Settings, iteration_seed};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -637,10 +637,11 @@ async fn check_fidelity(
     condition: Condition,
     reference: Settings,
 ) -> Result<FidelityAgreement> {
-    let index: BTreeMap<&Name, usize> = library
+    // Sequences by their primitives' names, as trials name them.
+    let position: BTreeMap<Vec<&Name>, usize> = sequences
         .iter()
         .enumerate()
-        .map(|(i, p)| (&p.name, i))
+        .map(|(s, sequence)| (sequence.iter().map(|&p| &library[p].name).collect(), s))
         .collect();
     // Each sequence's stored runs, as (seed, fell), in the order they were made.
     let mut stored: Vec<Vec<(u64, bool)>> = vec![Vec::new(); sequences.len()];
@@ -651,10 +652,8 @@ async fn check_fidelity(
             let seed = trial
                 .seed
                 .ok_or_else(|| Error::internal("a simulated trial without a seed"))?;
-            let primitives: Vec<usize> = trial.sequence.iter().map(|n| index[n]).collect();
-            let s = sequences
-                .iter()
-                .position(|s| *s == primitives)
+            let s = *position
+                .get(&trial.sequence.iter().collect::<Vec<_>>())
                 .ok_or_else(|| Error::internal("a trial of no charades sequence"))?;
             stored[s].push((seed as u64, trial.fell));
         }
@@ -665,10 +664,9 @@ async fn check_fidelity(
     }
     let started = Instant::now();
     let (step_hz, solver_iterations) = (reference.step_hz, reference.solver_iterations);
-    // The reference's outcome of each sequence's first runs. Its majority over n runs is
-    // decided once more than n/2 fell or at least n/2 stood; rounds add to each undecided
-    // sequence the fewest runs that could decide it, so most sequences need about half of
-    // their runs (the reference is 30–40 times slower than the default).
+    // The reference's outcome of each sequence's first runs: rounds add to each undecided
+    // sequence the fewest runs that could decide its majority, so most sequences need about
+    // half of their runs (the reference is 30–40 times slower than the default).
     let mut reference_fell: Vec<Vec<bool>> = vec![Vec::new(); sequences.len()];
     let keyframes = Arc::new(keyframes.to_vec());
     let sequences_of = Arc::new(sequences.to_vec());
@@ -678,10 +676,7 @@ async fn check_fidelity(
             let n = runs.len();
             let done = &reference_fell[s];
             let fell = done.iter().filter(|f| **f).count();
-            let stood = done.len() - fell;
-            let to_fall = (n / 2 + 1).saturating_sub(fell);
-            let to_stand = n.div_ceil(2).saturating_sub(stood);
-            let more = to_fall.min(to_stand).min(n - done.len());
+            let more = runs_to_decide_majority(n, fell, done.len() - fell);
             batch.extend(
                 runs[done.len()..done.len() + more]
                     .iter()

@@ -239,6 +239,15 @@ pub fn majority_fell(runs: usize, fell: usize) -> bool {
     2 * fell > runs
 }
 
+/// The fewest further runs that could decide [`majority_fell`] over `runs` once `fell` of the
+/// first ones fell and `stood` stood: 0 when it is decided (more than half fell, or at least
+/// half stood) or no run is left.
+pub fn runs_to_decide_majority(runs: usize, fell: usize, stood: usize) -> usize {
+    let to_fall = (runs / 2 + 1).saturating_sub(fell);
+    let to_stand = runs.div_ceil(2).saturating_sub(stood);
+    to_fall.min(to_stand).min(runs.saturating_sub(fell + stood))
+}
+
 /// The multiplier with the highest precision among those whose recall reaches the target
 /// (the smaller multiplier on a tie); None when none reaches it.
 pub fn recommend(points: &[(f64, Confusion)], target_recall: f64) -> Option<f64> {
@@ -288,6 +297,17 @@ mod tests {
         assert!(majority_fell(10, 6));
         assert!(!majority_fell(10, 5));
         assert!(majority_fell(1, 1));
+    }
+
+    #[test]
+    fn a_majority_is_decided_by_six_falls_or_five_stands_of_ten() {
+        assert_eq!(runs_to_decide_majority(10, 0, 0), 5);
+        assert_eq!(runs_to_decide_majority(10, 4, 3), 2);
+        assert_eq!(runs_to_decide_majority(10, 6, 0), 0);
+        assert_eq!(runs_to_decide_majority(10, 0, 5), 0);
+        assert_eq!(runs_to_decide_majority(10, 5, 4), 1);
+        assert_eq!(runs_to_decide_majority(2, 1, 0), 1);
+        assert_eq!(runs_to_decide_majority(0, 0, 0), 0);
     }
 
     #[test]
