@@ -10,7 +10,7 @@
 //! |---|---|
 //! | Alg. 1 `ProFeaSM` | composed by the service: [`process()`] per recording and axis, then [`predict_batch`] |
 //! | Alg. 2 Process | [`process()`], which returns the *index* of the chosen iteration |
-//! | Alg. 3 Feasibility | [`feasibility`] (one sequence) and [`predict_batch`] (many, sharing prefixes) |
+//! | Alg. 3 Feasibility | [`feasibility`] (one sequence) and [`predict_batch`] (many, sharing prefixes; each segment in O(log n) through its [`SegmentTable`]) |
 //! | Alg. 4 Stitch | [`stitch()`]; also available as [`Trajectories::stitched`] |
 //! | Alg. 5 Multiplier | [`multiplier`] |
 //! | `inertialMultiplier`, `fallenThresh`, `accThres`, `stepMultiplierDec` | [`Params`] |
@@ -34,6 +34,7 @@ mod generate;
 mod predict;
 mod process;
 mod stitch;
+mod tabulated;
 
 #[cfg(test)]
 mod tests;
@@ -42,6 +43,7 @@ pub use generate::{GenerateError, LabelOrder, count_sequences, generate_sequence
 pub use predict::{Library, Outcome, Trajectories, feasibility, predict_batch};
 pub use process::process;
 pub use stitch::{Segment, stitch};
+pub use tabulated::{FALL_BAND, MAX_FAST_EXPONENT, SegmentTable};
 
 /// The tunable constants of Algorithms 3 and 5. The defaults are the values the paper
 /// reports using (Section 4.1; `inertial_multiplier` = 90 gave full recall).
@@ -75,12 +77,18 @@ impl Default for Params {
 /// `exp(stepMultiplier)` used by Algorithm 3 is always at least 1.
 #[must_use]
 pub fn multiplier(a: f64, step_multiplier: f64, params: &Params) -> f64 {
-    let updated = if a.abs() < params.acc_threshold {
-        step_multiplier - params.step_multiplier_dec
-    } else {
-        step_multiplier + a * params.inertial_multiplier
-    };
+    let updated = step_multiplier + increment(a, params);
     if updated < 0.0 { 0.0 } else { updated }
+}
+
+/// Algorithm 5's change to the step multiplier before the clamp at 0. It depends on the
+/// acceleration alone, never on the multiplier: what makes [`SegmentTable`] possible.
+fn increment(a: f64, params: &Params) -> f64 {
+    if a.abs() < params.acc_threshold {
+        -params.step_multiplier_dec
+    } else {
+        a * params.inertial_multiplier
+    }
 }
 
 #[cfg(test)]

@@ -1,7 +1,9 @@
 //! Algorithm 3 (Feasibility), computed incrementally together with Algorithm 4.
 
 use super::stitch::{Segment, segment_deltas};
+use super::tabulated::{FALL_BAND, SegmentTable};
 use super::{Params, multiplier};
+use std::collections::HashMap;
 
 /// What Algorithm 3 decides for one sequence, plus where and how close.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,7 +62,9 @@ pub fn feasibility(
 /// Consecutive primitives should differ (the paper records no interpolation from a
 /// primitive to itself); this is not checked. Each distinct prefix is computed once: the
 /// sequences are walked in sorted order, keeping the state after every primitive of the
-/// current one, so the cost is the number of distinct prefixes' samples.
+/// current one. Without trajectories each segment is tabulated on first use
+/// ([`SegmentTable`]), so a prefix costs O(log n) of its last segment's n samples; with
+/// them, it costs its samples.
 ///
 /// # Panics
 ///
@@ -81,6 +85,7 @@ pub fn predict_batch<L: Library + ?Sized>(
     let mut path: Vec<usize> = Vec::new();
     let mut states: Vec<Predictor> = Vec::new();
     let mut trajectories = with_trajectories.then(Trajectories::default);
+    let mut tables = (!with_trajectories).then(HashMap::<(usize, usize), SegmentTable>::new);
 
     for index in order {
         let sequence = &sequences[index];
@@ -107,7 +112,15 @@ pub fn predict_batch<L: Library + ?Sized>(
                         interpolation: library.interpolation(previous, primitive),
                         start_single: library.start_single(primitive),
                     };
-                    state.append(&segment, params, trajectories.as_mut());
+                    match tables.as_mut() {
+                        Some(tables) => state.append_tabulated(
+                            tables
+                                .entry((previous, primitive))
+                                .or_insert_with(|| SegmentTable::new(&segment, params)),
+                            params,
+                        ),
+                        None => state.append(&segment, params, trajectories.as_mut()),
+                    }
                     state
                 }
                 _ => Predictor::start(library.single(primitive), params, trajectories.as_mut()),
@@ -185,6 +198,35 @@ impl Predictor {
                 params,
                 trajectories.as_deref_mut(),
             );
+        }
+    }
+
+    /// [`Self::append`] without trajectories, through the segment's table: O(log n) unless the
+    /// segment may hold the first fall or overflow `exp`, where it goes sample by sample.
+    fn append_tabulated(&mut self, table: &SegmentTable, params: &Params) {
+        let Some((&first, later)) = table.deltas().split_first() else {
+            return;
+        };
+        self.push(self.stitched + first, true, params, None);
+        let threshold = params.fallen_threshold;
+        let band = FALL_BAND * threshold.max(1.0);
+        match table.effect(self.step_multiplier, self.predicted) {
+            Some(effect)
+                if self.first_fall_index.is_some()
+                    || effect.peak_abs_angle() < threshold - band =>
+            {
+                self.len += later.len();
+                self.stitched += table.later_delta();
+                self.velocity = *table.deltas().last().expect("the first delta is there");
+                self.step_multiplier = effect.step_multiplier;
+                self.predicted = effect.predicted;
+                self.peak_abs_angle = self.peak_abs_angle.max(effect.peak_abs_angle());
+            }
+            _ => {
+                for &delta in later {
+                    self.push(self.stitched + delta, true, params, None);
+                }
+            }
         }
     }
 

@@ -126,11 +126,11 @@ fn assert_same_trajectories(actual: &Trajectories, expected: &Trajectories) {
 
 /// A body-angle trace: a random walk whose step size is drawn per trace, from almost
 /// still (predictions stay low) to jerky (stepMultiplier grows, predictions fall).
-fn trace(min_len: usize) -> impl Strategy<Value = Vec<f64>> {
+fn trace(min_len: usize, max_len: usize) -> impl Strategy<Value = Vec<f64>> {
     (
         -0.3f64..0.3,
         prop_oneof![Just(0.002), Just(0.01), Just(0.05), Just(0.2)],
-        prop::collection::vec(-1.0f64..1.0, min_len.saturating_sub(1)..8),
+        prop::collection::vec(-1.0f64..1.0, min_len.saturating_sub(1)..max_len),
     )
         .prop_map(move |(start, scale, steps)| {
             let mut angle = start;
@@ -147,11 +147,16 @@ fn trace(min_len: usize) -> impl Strategy<Value = Vec<f64>> {
 }
 
 fn library() -> impl Strategy<Value = TestLibrary> {
-    (1usize..=4).prop_flat_map(|n| {
+    library_of(8)
+}
+
+/// A library of 1 to 4 primitives whose traces hold fewer than `max_len` samples.
+fn library_of(max_len: usize) -> impl Strategy<Value = TestLibrary> {
+    (1usize..=4).prop_flat_map(move |n| {
         (
-            prop::collection::vec(trace(1), n),
-            prop::collection::vec(trace(0), n),
-            prop::collection::vec(prop::collection::vec(trace(0), n), n),
+            prop::collection::vec(trace(1, max_len), n),
+            prop::collection::vec(trace(0, max_len), n),
+            prop::collection::vec(prop::collection::vec(trace(0, max_len), n), n),
         )
             .prop_map(|(single, start, interp)| TestLibrary {
                 single,
@@ -187,7 +192,29 @@ fn case() -> impl Strategy<Value = (TestLibrary, Params, Vec<usize>)> {
 
 /// A batch of sequences with shared prefixes and duplicates, in random order.
 fn batch() -> impl Strategy<Value = (TestLibrary, Params, Vec<Vec<usize>>)> {
-    (library(), params()).prop_flat_map(|(lib, p)| {
+    batch_of(library(), params())
+}
+
+/// [`batch`] over longer traces and up to three times the paper's inertialMultiplier: long
+/// segments, most of them tabulated, some overflowing `exp`.
+fn long_batch() -> impl Strategy<Value = (TestLibrary, Params, Vec<Vec<usize>>)> {
+    let params =
+        (0.0f64..300.0, 0.2f64..1.5, 0.0f64..0.02, 0.0f64..0.01).prop_map(|(im, ft, at, dec)| {
+            Params {
+                inertial_multiplier: im,
+                fallen_threshold: ft,
+                acc_threshold: at,
+                step_multiplier_dec: dec,
+            }
+        });
+    batch_of(library_of(120), params)
+}
+
+fn batch_of(
+    library: impl Strategy<Value = TestLibrary>,
+    params: impl Strategy<Value = Params>,
+) -> impl Strategy<Value = (TestLibrary, Params, Vec<Vec<usize>>)> {
+    (library, params).prop_flat_map(|(lib, p)| {
         let n = lib.single.len();
         let sequences = prop::collection::vec((sequence(n), any::<Index>(), any::<bool>()), 1..6)
             .prop_map(|picks| {
@@ -240,11 +267,20 @@ proptest! {
     }
 
     #[test]
+    fn tabulated_batch_matches_the_paper((lib, p, sequences) in long_batch()) {
+        let results = predict_batch(&lib, &sequences, &p, false);
+        for (s, (outcome, _)) in sequences.iter().zip(&results) {
+            assert_same_outcome(outcome, &reference_feasibility(s, &lib, &p).0);
+        }
+    }
+
+    #[test]
     fn batch_with_and_without_trajectories_agree((lib, p, sequences) in batch()) {
         let with = predict_batch(&lib, &sequences, &p, true);
         let without = predict_batch(&lib, &sequences, &p, false);
         for ((o1, t1), (o2, t2)) in with.iter().zip(&without) {
-            prop_assert_eq!(o1, o2);
+            // without trajectories the segments are tabulated: equal falls, peaks to rounding
+            assert_same_outcome(o2, o1);
             prop_assert!(t1.is_some() && t2.is_none());
         }
     }
