@@ -1073,6 +1073,88 @@ paths:
           $ref: '#/components/responses/InternalServerError'
         '503':
           $ref: '#/components/responses/ServiceUnavailable'
+  /v1/robots/{robot}/searches:
+    parameters:
+      - $ref: '#/components/parameters/Robot'
+    post:
+      tags: [predictions]
+      summary: Find the safest sequences that express a task's labels
+      operationId: searchSafest
+      security:
+        - bearer: []
+        - {}
+      description: |
+        Answers the `k` candidates of a task that do not fall, with the lowest peak |angle|,
+        best first, without listing the candidates: a task of 8 labels over 25 primitives each
+        has 25^8 ≈ 1.5 × 10^11. The candidates are those `generate` of a prediction would list
+        for the same `labels` and `order` (one primitive per label, no two neighbours sharing a
+        label), without the `exclude_primitives`. Each is predicted as a prediction request
+        would predict it, with the same `params`.
+
+        **Exact.** A prefix's peak never decreases when it is extended, and a prefix that
+        falls makes all its extensions fall, so a best-first search over prefixes finds the
+        exact answer. Ties of peak go by the robot's primitive order (creation order),
+        position by position.
+
+        **Budget.** The search predicts at most `max_prefixes` prefixes (default 1000000, at
+        most 4000000; about 170 bytes of memory each until the answer). When the budget stops
+        it first, `exhausted` is false and `results` holds the best complete candidates met
+        so far, best first, possibly fewer than `k`. `explored` says how many prefixes were
+        predicted.
+
+        **Recordings.** Every recording some candidate needs must exist (the single of every
+        possible first primitive, and the interpolation and start_single of every possible
+        step); otherwise the answer is 422 `missing-recordings`, listing all of them.
+
+        Labels no candidate can express, unknown primitive names, `k` outside 1–1000 and
+        unknown fields are 422 `invalid-input`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/SearchRequest'
+            examples:
+              fixed:
+                summary: The ten safest ways to be angry, then sad, then surprised
+                value:
+                  labels: [angry, sad, surprised]
+                  order: fixed
+                  k: 10
+                  exclude_primitives: [shrug]
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
+      responses:
+        '200':
+          description: The safest candidates, best first, and what the search took.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SearchResponse'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '409':
+          $ref: '#/components/responses/IdempotencyInProgress'
+        '422':
+          $ref: '#/components/responses/UnprocessableEntity'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/simulations:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -2683,6 +2765,90 @@ components:
             $ref: '#/components/schemas/PredictionResult'
         params:
           $ref: '#/components/schemas/EffectiveParams'
+    SearchRequest:
+      type: object
+      additionalProperties: false
+      required: [labels]
+      properties:
+        labels:
+          type: array
+          minItems: 1
+          maxItems: 64
+          uniqueItems: true
+          description: |
+            Distinct labels, each carried by at least one primitive that is not excluded. At
+            most 12 with `order: any` and 64 with `order: fixed`.
+          items:
+            type: string
+        order:
+          type: string
+          enum: [any, fixed]
+          default: any
+          description: '`any`: the labels in every order. `fixed`: only in the given order.'
+        k:
+          type: integer
+          minimum: 1
+          maximum: 1000
+          default: 10
+          description: How many sequences to return at most.
+        params:
+          $ref: '#/components/schemas/PredictionParams'
+        exclude_primitives:
+          type: array
+          default: []
+          description: Primitives no candidate may use.
+          items:
+            $ref: '#/components/schemas/Name'
+        max_prefixes:
+          type: integer
+          minimum: 1
+          maximum: 4000000
+          default: 1000000
+          description: The most prefixes the search may predict before answering with what it found.
+    SearchResponse:
+      type: object
+      additionalProperties: false
+      required: [results, candidates, explored, exhausted, max_prefixes, params]
+      properties:
+        results:
+          type: array
+          description: At most `k` candidates that do not fall, lowest peak first.
+          items:
+            $ref: '#/components/schemas/SearchResult'
+        candidates:
+          type: integer
+          minimum: 0
+          description: How many candidates the task has (saturating at 2^64 − 1).
+        explored:
+          type: integer
+          minimum: 0
+          description: How many prefixes the search predicted.
+        exhausted:
+          type: boolean
+          description: |
+            Whether the search finished, so that `results` are exactly the best (or every
+            candidate that does not fall, when fewer than `k`). False when `max_prefixes`
+            stopped it first.
+        max_prefixes:
+          type: integer
+          description: The budget the search ran with.
+        params:
+          $ref: '#/components/schemas/EffectiveParams'
+    SearchResult:
+      type: object
+      additionalProperties: false
+      required: [sequence, peak_abs_angle, falls]
+      properties:
+        sequence:
+          type: array
+          items:
+            $ref: '#/components/schemas/Name'
+        peak_abs_angle:
+          type: number
+          description: Largest |angle| of the predicted trajectories over the watched axes, the recorded single of the first primitive included.
+        falls:
+          type: boolean
+          const: false
     SimulationRequest:
       type: object
       additionalProperties: false

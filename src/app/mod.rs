@@ -15,6 +15,7 @@ pub mod predictions;
 pub mod primitives;
 pub mod recordings;
 pub mod robots;
+pub mod searches;
 pub mod sequences;
 pub mod simulations;
 pub mod trials;

@@ -3,7 +3,10 @@
 //! missing and the caller asks for it, queue their simulation instead.
 
 use super::error::{Error, FieldError, Result};
-use super::sequences::{MAX_SEQUENCES, load_iterations, missing_recordings, resolve_sequences};
+use super::sequences::{
+    MAX_SEQUENCES, check_labels, load_iterations, missing_recordings, no_candidates,
+    resolve_sequences,
+};
 use super::simulations::{self, QueuedJobs};
 use super::{App, find_robot, present};
 use crate::storage;
@@ -189,35 +192,12 @@ pub enum Prediction {
 
 /// Sequences generated from labels over the robot's library.
 fn generate(generate: &Generate, labels_of: &[Vec<String>]) -> Result<Vec<Vec<usize>>> {
-    let mut errors = Vec::new();
-    if generate.labels.is_empty() {
-        errors.push(FieldError {
-            pointer: "/generate/labels".into(),
-            detail: "give at least one label".into(),
-        });
-    }
-    for (i, label) in generate.labels.iter().enumerate() {
-        if generate.labels[..i].contains(label) {
-            errors.push(FieldError {
-                pointer: format!("/generate/labels/{i}"),
-                detail: format!("label {label:?} is given twice"),
-            });
-        } else if !labels_of.iter().any(|labels| labels.contains(label)) {
-            errors.push(FieldError {
-                pointer: format!("/generate/labels/{i}"),
-                detail: format!("no primitive is labelled {label:?}"),
-            });
-        }
-    }
-    Error::check(errors)?;
+    check_labels(&generate.labels, labels_of, "/generate/labels")?;
     let sequences =
         algorithms::generate_sequences(&generate.labels, labels_of, generate.order, MAX_SEQUENCES)
             .map_err(|e| Error::invalid("/generate", e.to_string()))?;
     if sequences.is_empty() {
-        return Err(Error::invalid(
-            "/generate",
-            "no sequence satisfies the labels without two primitives sharing a label side by side",
-        ));
+        return Err(no_candidates("/generate"));
     }
     Ok(sequences)
 }

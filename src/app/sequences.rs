@@ -89,6 +89,41 @@ pub fn missing_recordings(missing: &[RecordingKey<usize>], primitives: &[Primiti
     )
 }
 
+/// The labels of a task (to generate or search its candidates) checked against the
+/// library: at least one, none twice, each carried by some primitive. `pointer` addresses
+/// the list.
+pub fn check_labels(labels: &[String], labels_of: &[Vec<String>], pointer: &str) -> Result<()> {
+    let mut errors = Vec::new();
+    if labels.is_empty() {
+        errors.push(FieldError {
+            pointer: pointer.into(),
+            detail: "give at least one label".into(),
+        });
+    }
+    for (i, label) in labels.iter().enumerate() {
+        if labels[..i].contains(label) {
+            errors.push(FieldError {
+                pointer: format!("{pointer}/{i}"),
+                detail: format!("label {label:?} is given twice"),
+            });
+        } else if !labels_of.iter().any(|labels| labels.contains(label)) {
+            errors.push(FieldError {
+                pointer: format!("{pointer}/{i}"),
+                detail: format!("no primitive is labelled {label:?}"),
+            });
+        }
+    }
+    Error::check(errors)
+}
+
+/// The problem of a task whose labels no sequence can express (`pointer`: the task).
+pub fn no_candidates(pointer: &str) -> Error {
+    Error::invalid(
+        pointer,
+        "no sequence satisfies the labels without two primitives sharing a label side by side",
+    )
+}
+
 /// Every iteration of every recording the sequences need (primitives by index into
 /// `primitives`), on the axes `axis` watches (the other axis is left empty), and the needed
 /// keys that have none.
@@ -99,8 +134,18 @@ pub async fn load_iterations(
     sequences: &[Vec<usize>],
     axis: Axis,
 ) -> Result<(Iterations, Vec<RecordingKey<usize>>)> {
-    let needed: BTreeSet<RecordingKey<usize>> =
-        sequences.iter().flat_map(|s| needed_keys(s)).collect();
+    let needed = sequences.iter().flat_map(|s| needed_keys(s)).collect();
+    load_keys(conn, robot_id, primitives, needed, axis).await
+}
+
+/// [`load_iterations`] of the `needed` keys themselves.
+pub async fn load_keys(
+    conn: &mut Connection,
+    robot_id: i64,
+    primitives: &[Primitive],
+    needed: BTreeSet<RecordingKey<usize>>,
+    axis: Axis,
+) -> Result<(Iterations, Vec<RecordingKey<usize>>)> {
     let index_of_id: HashMap<i64, usize> = primitives
         .iter()
         .enumerate()

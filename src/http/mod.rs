@@ -12,8 +12,8 @@ use axum::handler::Handler;
 use axum::http::Method;
 use axum::routing::{MethodFilter, on};
 use handlers::{
-    evaluations, figures, jobs, meta, predictions, primitives, recordings, robots, simulations,
-    trials,
+    evaluations, figures, jobs, meta, predictions, primitives, recordings, robots, searches,
+    simulations, trials,
 };
 use helpers::telemetry::Metrics;
 use helpers::{auth, limits, telemetry};
@@ -151,6 +151,7 @@ fn api_routes() -> Routes {
         .add(M::DELETE, "/v1/robots/{robot}/recordings/{id}", recordings::delete)
         .add(M::GET,    "/v1/robots/{robot}/coverage", recordings::coverage)
         .add(M::POST,   "/v1/robots/{robot}/predictions", predictions::predict)
+        .add(M::POST,   "/v1/robots/{robot}/searches", searches::search)
         .add(M::POST,   "/v1/robots/{robot}/simulations", simulations::create)
         .add(M::GET,    "/v1/robots/{robot}/jobs", jobs::list)
         .add(M::GET,    "/v1/jobs/{id}", jobs::get)

@@ -17,5 +17,6 @@ mod primitives;
 mod process;
 mod recordings;
 mod robots;
+mod searches;
 mod simulations;
 mod telemetry;

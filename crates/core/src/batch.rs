@@ -2,26 +2,46 @@
 //! per recording key and axis, Feasibility per axis, and the axes combined. Pure: the service
 //! loads the recordings and shapes the answer.
 
-use crate::algorithms::{self, Library, Params, Trajectories};
+use crate::algorithms::{
+    self, GenerateError, LabelOrder, Library, Params, SearchLimits, SearchOutcome, Trajectories,
+};
 use crate::domain::{Axis, RecordingKey};
-use std::collections::HashMap;
+use std::collections::{BTreeSet, HashMap};
 
 /// The recordings a sequence needs: single of its first primitive, then per later primitive
 /// the interpolation into it and its start_single (Algorithm 4).
 pub fn needed_keys(sequence: &[usize]) -> impl Iterator<Item = RecordingKey<usize>> + '_ {
-    let first = sequence
-        .first()
-        .map(|&p| RecordingKey::Single { primitive: p });
-    let rest = sequence.windows(2).flat_map(|pair| {
-        [
-            RecordingKey::Interpolation {
-                from: pair[0],
-                to: pair[1],
-            },
-            RecordingKey::StartSingle { primitive: pair[1] },
-        ]
-    });
-    first.into_iter().chain(rest)
+    let first = sequence.first().map(|&p| (None, p));
+    let rest = sequence.windows(2).map(|pair| (Some(pair[0]), pair[1]));
+    first.into_iter().chain(rest).flat_map(step_keys)
+}
+
+/// The recordings one step of a sequence needs: single of a first primitive, or the
+/// interpolation into a later one and its start_single.
+fn step_keys((previous, next): (Option<usize>, usize)) -> Vec<RecordingKey<usize>> {
+    match previous {
+        None => vec![RecordingKey::Single { primitive: next }],
+        Some(from) => vec![
+            RecordingKey::Interpolation { from, to: next },
+            RecordingKey::StartSingle { primitive: next },
+        ],
+    }
+}
+
+/// The recordings a search over the task may need (every step of its candidates).
+///
+/// # Errors
+///
+/// [`GenerateError::TooManyLabels`] beyond [`LabelOrder::max_labels`].
+pub fn search_keys(
+    labels: &[String],
+    primitive_labels: &[Vec<String>],
+    order: LabelOrder,
+) -> Result<BTreeSet<RecordingKey<usize>>, GenerateError> {
+    Ok(algorithms::search_steps(labels, primitive_labels, order)?
+        .into_iter()
+        .flat_map(step_keys)
+        .collect())
 }
 
 /// One trace per recording key, addressed by primitive index: what Feasibility reads.
@@ -156,6 +176,24 @@ impl Processed {
         let x = self.x.as_ref().map(run);
         let y = self.y.as_ref().map(run);
         merge_axes(sequences.len(), x, y)
+    }
+
+    /// The safest candidates of a task over the processed axes (see
+    /// [`algorithms::search_safest`]): every key of [`search_keys`] must have been processed.
+    ///
+    /// # Errors
+    ///
+    /// [`GenerateError::TooManyLabels`] beyond [`LabelOrder::max_labels`].
+    pub fn search(
+        &self,
+        labels: &[String],
+        primitive_labels: &[Vec<String>],
+        order: LabelOrder,
+        params: &Params,
+        limits: SearchLimits,
+    ) -> Result<SearchOutcome, GenerateError> {
+        let libraries: Vec<&Traces> = [&self.x, &self.y].into_iter().flatten().collect();
+        algorithms::search_safest(&libraries, labels, primitive_labels, order, params, limits)
     }
 }
 

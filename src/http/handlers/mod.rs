@@ -9,5 +9,6 @@ pub mod predictions;
 pub mod primitives;
 pub mod recordings;
 pub mod robots;
+pub mod searches;
 pub mod simulations;
 pub mod trials;

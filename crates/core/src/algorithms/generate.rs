@@ -1,7 +1,7 @@
 //! The candidate sequences for a task (Sections 3.1 and 4.1): one primitive per label,
 //! never two primitives that share a label next to each other.
 
-use std::collections::{HashMap, HashSet};
+use std::collections::{BTreeSet, HashMap, HashSet};
 use std::fmt;
 
 /// In which order the labels of a task may be expressed.
@@ -138,26 +138,27 @@ pub fn generate_sequences(
 }
 
 /// The dense id of "no primitive yet", which fits before anything.
-const START: usize = usize::MAX;
+pub(super) const START: usize = usize::MAX;
 
 /// `(mask of expressed label positions, dense id of the last primitive)` → number of
 /// ways to express the remaining labels.
-type Memo = HashMap<(u64, usize), u128>;
+pub(super) type Memo = HashMap<(u64, usize), u128>;
 
 /// The primitives that carry any requested label, renumbered densely.
-struct Space {
+pub(super) struct Space {
     order: LabelOrder,
     /// `candidates[j]`: dense ids of the primitives carrying `labels[j]`, ascending.
-    candidates: Vec<Vec<usize>>,
+    pub(super) candidates: Vec<Vec<usize>>,
     /// dense id → primitive index; dense ids follow primitive order.
-    primitives: Vec<usize>,
+    pub(super) primitives: Vec<usize>,
     /// `compatible[x * primitives.len() + y]`: x and y share no label (so x ≠ y).
     compatible: Vec<bool>,
-    full: u64,
+    /// The mask of every label position: a complete sequence.
+    pub(super) full: u64,
 }
 
 impl Space {
-    fn new(
+    pub(super) fn new(
         labels: &[String],
         primitive_labels: &[Vec<String>],
         order: LabelOrder,
@@ -204,7 +205,7 @@ impl Space {
 
     /// Whether every primitive stands for one label position only, so that a sequence
     /// determines its label order and no order can repeat another's sequence.
-    fn unambiguous(&self) -> bool {
+    pub(super) fn unambiguous(&self) -> bool {
         let mut uses = vec![0usize; self.primitives.len()];
         for &x in self.candidates.iter().flatten() {
             uses[x] += 1;
@@ -212,12 +213,12 @@ impl Space {
         uses.iter().all(|&n| n == 1)
     }
 
-    fn fits(&self, previous: usize, next: usize) -> bool {
+    pub(super) fn fits(&self, previous: usize, next: usize) -> bool {
         previous == START || self.compatible[previous * self.primitives.len() + next]
     }
 
     /// The label positions that may come next after those in `mask`.
-    fn next_positions(&self, mask: u64) -> impl Iterator<Item = usize> + use<> {
+    pub(super) fn next_positions(&self, mask: u64) -> impl Iterator<Item = usize> + use<> {
         let n = self.candidates.len();
         let range = match self.order {
             // in a fixed order the mask is always a prefix
@@ -230,7 +231,7 @@ impl Space {
         range.filter(move |j| mask & (1 << j) == 0)
     }
 
-    fn total(&self, memo: &mut Memo) -> u128 {
+    pub(super) fn total(&self, memo: &mut Memo) -> u128 {
         if self.candidates.is_empty() {
             0
         } else {
@@ -238,8 +239,30 @@ impl Space {
         }
     }
 
+    /// Every step a completable prefix can take, as `(last, next)` dense ids (`last` is
+    /// [`START`] for a first primitive): the recordings a search may need.
+    pub(super) fn steps(&self, memo: &mut Memo) -> BTreeSet<(usize, usize)> {
+        let mut steps = BTreeSet::new();
+        let mut seen = HashSet::from([(0, START)]);
+        let mut open = vec![(0u64, START)];
+        while let Some((mask, last)) = open.pop() {
+            for j in self.next_positions(mask) {
+                let child = mask | (1 << j);
+                for &next in &self.candidates[j] {
+                    if self.fits(last, next) && self.completions(memo, child, next) > 0 {
+                        steps.insert((last, next));
+                        if seen.insert((child, next)) {
+                            open.push((child, next));
+                        }
+                    }
+                }
+            }
+        }
+        steps
+    }
+
     /// The number of ways to express the labels outside `mask` after primitive `last`.
-    fn completions(&self, memo: &mut Memo, mask: u64, last: usize) -> u128 {
+    pub(super) fn completions(&self, memo: &mut Memo, mask: u64, last: usize) -> u128 {
         if mask == self.full {
             return 1;
         }

@@ -85,7 +85,7 @@ pub fn predict_batch<L: Library + ?Sized>(
     let mut path: Vec<usize> = Vec::new();
     let mut states: Vec<Predictor> = Vec::new();
     let mut trajectories = with_trajectories.then(Trajectories::default);
-    let mut tables = (!with_trajectories).then(HashMap::<(usize, usize), SegmentTable>::new);
+    let mut tables = (!with_trajectories).then(|| LazyTables::new(library, params));
 
     for index in order {
         let sequence = &sequences[index];
@@ -108,18 +108,17 @@ pub fn predict_batch<L: Library + ?Sized>(
             let state = match (path.last(), states.last()) {
                 (Some(&previous), Some(&state)) => {
                     let mut state = state;
-                    let segment = Segment {
-                        interpolation: library.interpolation(previous, primitive),
-                        start_single: library.start_single(primitive),
-                    };
                     match tables.as_mut() {
-                        Some(tables) => state.append_tabulated(
-                            tables
-                                .entry((previous, primitive))
-                                .or_insert_with(|| SegmentTable::new(&segment, params)),
-                            params,
-                        ),
-                        None => state.append(&segment, params, trajectories.as_mut()),
+                        Some(tables) => {
+                            state.append_tabulated(tables.get(previous, primitive), params);
+                        }
+                        None => {
+                            let segment = Segment {
+                                interpolation: library.interpolation(previous, primitive),
+                                start_single: library.start_single(primitive),
+                            };
+                            state.append(&segment, params, trajectories.as_mut());
+                        }
                     }
                     state
                 }
@@ -139,11 +138,44 @@ pub fn predict_batch<L: Library + ?Sized>(
         .collect()
 }
 
+/// A library's segments tabulated for one parameter set, each on first use.
+pub(super) struct LazyTables<'a, L: ?Sized> {
+    library: &'a L,
+    params: &'a Params,
+    tables: HashMap<(usize, usize), SegmentTable>,
+}
+
+impl<'a, L: Library + ?Sized> LazyTables<'a, L> {
+    pub(super) fn new(library: &'a L, params: &'a Params) -> Self {
+        Self {
+            library,
+            params,
+            tables: HashMap::new(),
+        }
+    }
+
+    pub(super) fn library(&self) -> &'a L {
+        self.library
+    }
+
+    /// The table of the segment that `to` adds after `from`.
+    pub(super) fn get(&mut self, from: usize, to: usize) -> &SegmentTable {
+        let (library, params) = (self.library, self.params);
+        self.tables.entry((from, to)).or_insert_with(|| {
+            let segment = Segment {
+                interpolation: library.interpolation(from, to),
+                start_single: library.start_single(to),
+            };
+            SegmentTable::new(&segment, params)
+        })
+    }
+}
+
 /// The state of Algorithm 3 after its first `len` samples. Everything a later sample
 /// needs is here: Alg. 4 only adds onto the last stitched angle, v and a only look one
 /// sample back, and `predictTraj(i)` only needs `predictTraj(i−1)`.
 #[derive(Debug, Clone, Copy)]
-struct Predictor {
+pub(super) struct Predictor {
     len: usize,
     /// `data(len)`, Alg. 4's `lastAngle`
     stitched: f64,
@@ -160,7 +192,7 @@ struct Predictor {
 impl Predictor {
     /// Lines 5–9 of Alg. 3 over `single_{P1}` (Alg. 4 line 1): predicted = stitched =
     /// recorded, and only `stepMultiplier` evolves. These samples are never checked.
-    fn start(
+    pub(super) fn start(
         single_first: &[f64],
         params: &Params,
         mut trajectories: Option<&mut Trajectories>,
@@ -203,7 +235,7 @@ impl Predictor {
 
     /// [`Self::append`] without trajectories, through the segment's table: O(log n) unless the
     /// segment may hold the first fall or overflow `exp`, where it goes sample by sample.
-    fn append_tabulated(&mut self, table: &SegmentTable, params: &Params) {
+    pub(super) fn append_tabulated(&mut self, table: &SegmentTable, params: &Params) {
         let Some((&first, later)) = table.deltas().split_first() else {
             return;
         };
@@ -273,7 +305,7 @@ impl Predictor {
         }
     }
 
-    fn outcome(&self) -> Outcome {
+    pub(super) fn outcome(&self) -> Outcome {
         Outcome {
             falls: self.first_fall_index.is_some(),
             first_fall_index: self.first_fall_index,

@@ -475,3 +475,125 @@ proptest! {
         }
     }
 }
+
+// ---- the safest sequences against brute force ----
+
+/// A labelled library and a task over it: up to 6 primitives with one or two of 3 labels.
+fn search_problem()
+-> impl Strategy<Value = (TestLibrary, Vec<Vec<String>>, Vec<String>, LabelOrder)> {
+    let alphabet = ["a", "b", "c"];
+    let label = prop::sample::select(alphabet.to_vec()).prop_map(str::to_owned);
+    (2usize..=6).prop_flat_map(move |n| {
+        (
+            (
+                prop::collection::vec(trace(1, 40), n),
+                prop::collection::vec(trace(0, 40), n),
+                prop::collection::vec(prop::collection::vec(trace(0, 40), n), n),
+            )
+                .prop_map(|(single, start, interp)| TestLibrary {
+                    single,
+                    start,
+                    interp,
+                }),
+            prop::collection::vec(prop::collection::vec(label.clone(), 1..3), n),
+            prop::sample::subsequence(alphabet.to_vec(), 1..=3)
+                .prop_shuffle()
+                .prop_map(|labels| labels.into_iter().map(str::to_owned).collect()),
+            prop_oneof![Just(LabelOrder::Fixed), Just(LabelOrder::Any)],
+        )
+    })
+}
+
+proptest! {
+    #[test]
+    fn search_finds_the_brute_force_top_k(
+        (lib, primitive_labels, labels, order) in search_problem(),
+        p in params(),
+        k in 1usize..8,
+        two_axes in any::<bool>(),
+    ) {
+        // A second axis: the same motions, swaying half as much again.
+        let scaled = |traces: &[Vec<f64>]| -> Vec<Vec<f64>> {
+            traces.iter().map(|t| t.iter().map(|x| x * 1.5).collect()).collect()
+        };
+        let other = TestLibrary {
+            single: scaled(&lib.single),
+            start: scaled(&lib.start),
+            interp: lib.interp.iter().map(|row| scaled(row)).collect(),
+        };
+        let libraries: Vec<&TestLibrary> = if two_axes { vec![&lib, &other] } else { vec![&lib] };
+        let all = generate_sequences(&labels, &primitive_labels, order, usize::MAX).unwrap();
+        let per_axis: Vec<_> = libraries.iter().map(|l| predict_batch(*l, &all, &p, false)).collect();
+        let mut expected: Vec<Found> = all
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| per_axis.iter().all(|axis| !axis[i].0.falls))
+            .map(|(i, sequence)| Found {
+                sequence: sequence.clone(),
+                outcome: Outcome {
+                    falls: false,
+                    first_fall_index: None,
+                    peak_abs_angle: per_axis.iter().map(|axis| axis[i].0.peak_abs_angle).fold(0.0, f64::max),
+                },
+            })
+            .collect();
+        expected.sort_by(|a, b| {
+            a.outcome
+                .peak_abs_angle
+                .total_cmp(&b.outcome.peak_abs_angle)
+                .then_with(|| a.sequence.cmp(&b.sequence))
+        });
+        expected.truncate(k);
+        let limits = SearchLimits { k, max_prefixes: u64::MAX };
+        let found = search_safest(&libraries, &labels, &primitive_labels, order, &p, limits).unwrap();
+        prop_assert_eq!(&found.results, &expected);
+        prop_assert!(found.exhausted);
+        prop_assert_eq!(
+            found.candidates,
+            count_sequences(&labels, &primitive_labels, order).unwrap()
+        );
+        // Each prefix predicted is one of a (label order, choice) pair's, and at most once.
+        prop_assert!(u128::from(found.explored) <= found.candidates * labels.len() as u128);
+    }
+
+    #[test]
+    fn search_steps_are_those_of_the_candidates(
+        (_, primitive_labels, labels, order) in search_problem(),
+    ) {
+        let all = generate_sequences(&labels, &primitive_labels, order, usize::MAX).unwrap();
+        let mut expected: Vec<(Option<usize>, usize)> = all
+            .iter()
+            .flat_map(|s| {
+                std::iter::once((None, s[0])).chain(s.windows(2).map(|w| (Some(w[0]), w[1])))
+            })
+            .collect();
+        expected.sort_unstable();
+        expected.dedup();
+        let mut steps = search_steps(&labels, &primitive_labels, order).unwrap();
+        steps.sort_unstable();
+        prop_assert_eq!(steps, expected);
+    }
+
+    #[test]
+    fn a_stopped_search_returns_safe_candidates_best_first(
+        (lib, primitive_labels, labels, order) in search_problem(),
+        p in params(),
+        max_prefixes in 0u64..6,
+    ) {
+        let limits = SearchLimits { k: 5, max_prefixes };
+        let found = search_safest(&[&lib], &labels, &primitive_labels, order, &p, limits).unwrap();
+        prop_assert!(found.explored <= max_prefixes);
+        let all = generate_sequences(&labels, &primitive_labels, order, usize::MAX).unwrap();
+        for result in &found.results {
+            prop_assert!(all.contains(&result.sequence));
+            prop_assert!(!result.outcome.falls);
+        }
+        prop_assert!(found
+            .results
+            .windows(2)
+            .all(|w| w[0].outcome.peak_abs_angle <= w[1].outcome.peak_abs_angle));
+        if !found.exhausted {
+            prop_assert_eq!(found.explored, max_prefixes);
+        }
+    }
+}
