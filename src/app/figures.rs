@@ -71,7 +71,7 @@ pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<
     slot.run(move || {
         let processed = iterations.processed(Axis::Y);
         let trajectories = processed
-            .predict(&sequences, &params, true)
+            .predict(&sequences, &params, true, 1)
             .remove(0)
             .trajectories
             .expect("asked for trajectories");

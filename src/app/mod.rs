@@ -83,6 +83,7 @@ pub struct App {
     db: Pool,
     workers: Workers,
     cpu: Arc<Semaphore>,
+    cpu_workers: u32,
     max_iterations_per_key: i64,
     idempotency_retention: std::time::Duration,
 }
@@ -93,6 +94,7 @@ impl App {
     pub fn new(db: Pool, config: Config) -> Self {
         App {
             cpu: Arc::new(Semaphore::new(config.cpu_workers.max(1))),
+            cpu_workers: u32::try_from(config.cpu_workers.max(1)).unwrap_or(u32::MAX),
             workers: Workers::new(db.clone(), config.simulation, config.job_lease),
             max_iterations_per_key: config.max_iterations_per_key,
             idempotency_retention: config.idempotency_retention,
@@ -159,13 +161,23 @@ impl App {
     /// its slot first, so at most that many requests hold their loaded data at once, however
     /// many wait.
     pub(crate) async fn cpu_slot(&self) -> Result<CpuSlot> {
+        self.cpu_slots(1).await
+    }
+
+    /// Waits for `threads` slots at once (at most `cpu_workers`), for work that runs on that
+    /// many threads; [`CpuSlot::threads`] says how many were taken.
+    pub(crate) async fn cpu_slots(&self, threads: u32) -> Result<CpuSlot> {
+        let threads = threads.clamp(1, self.cpu_workers);
         let permit = self
             .cpu
             .clone()
-            .acquire_owned()
+            .acquire_many_owned(threads)
             .await
             .map_err(Error::internal)?;
-        Ok(CpuSlot { _permit: permit })
+        Ok(CpuSlot {
+            _permit: permit,
+            threads,
+        })
     }
 }
 
@@ -187,9 +199,15 @@ pub struct Readiness {
 /// One of the slots for CPU-heavy work (see [`App::cpu_slot`]).
 pub(crate) struct CpuSlot {
     _permit: tokio::sync::OwnedSemaphorePermit,
+    threads: u32,
 }
 
 impl CpuSlot {
+    /// How many threads the work may use.
+    pub(crate) fn threads(&self) -> usize {
+        self.threads as usize
+    }
+
     /// Runs the work on the blocking pool, keeping the slot until it is done.
     pub(crate) async fn run<T: Send + 'static>(
         self,

@@ -23,6 +23,10 @@ pub const MAX_SEQUENCES_WITH_TRAJECTORIES: usize = 1_000;
 pub const MAX_BATCH_SAMPLES: u64 = 1_000_000_000;
 /// The most samples a batch's trajectories may hold, both axes counted.
 pub const MAX_TRAJECTORY_SAMPLES: u64 = 5_000_000;
+/// Batches of at least this many sequences take two CPU slots and run on two threads.
+pub const PARALLEL_BATCH: usize = 1_000;
+/// The most threads one batch runs on.
+pub const MAX_BATCH_THREADS: u32 = 2;
 /// The largest inertialMultiplier a prediction, an evaluation or a figure may use.
 pub const MAX_INERTIAL_MULTIPLIER: f64 = 1_000.0;
 
@@ -246,7 +250,12 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
     // The slot before the recordings, so waiting requests hold no samples; and no
     // connection while they wait.
     drop(conn);
-    let slot = app.cpu_slot().await?;
+    let threads = if sequences.len() >= PARALLEL_BATCH {
+        MAX_BATCH_THREADS
+    } else {
+        1
+    };
+    let slot = app.cpu_slots(threads).await?;
     let mut conn = app.db.acquire().await?;
     let (iterations, missing) =
         load_iterations(&mut conn, robot.id, &primitives, &sequences, params.axis).await?;
@@ -276,6 +285,7 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
     )?;
 
     let with_trajectories = request.include_trajectories;
+    let threads = slot.threads();
     let (sequences, predictions) = slot
         .run(move || {
             let predictions = batch::predict(
@@ -284,6 +294,7 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
                 &params.core,
                 params.axis,
                 with_trajectories,
+                threads,
             );
             (sequences, predictions)
         })

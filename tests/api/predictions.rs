@@ -212,6 +212,57 @@ async fn generated_charades_batch_equals_the_papers_algorithms() {
 }
 
 #[tokio::test]
+async fn a_large_batch_on_two_threads_equals_the_papers_algorithms() {
+    let app = TestApp::new().await;
+    let recorded = charades_library(&app, 2).await;
+    // Random sequences of 2 to 6 primitives over different emotions in turn: more than the
+    // batch size that runs on two threads, with prefixes shared across them.
+    let mut rng = Lcg(31);
+    let mut sequences: Vec<Vec<&str>> = Vec::new();
+    while sequences.len() < 1_500 {
+        let mut sequence = vec![CHARADES[(rng.next_f64() * 6.0) as usize % 6]];
+        let length = 2 + (rng.next_f64() * 5.0) as usize;
+        while sequence.len() < length {
+            let next = CHARADES[(rng.next_f64() * 6.0) as usize % 6];
+            if next.1 != sequence.last().unwrap().1 {
+                sequence.push(next);
+            }
+        }
+        sequences.push(sequence.iter().map(|(name, _)| *name).collect());
+    }
+    let answer = app
+        .post(
+            &format!("/v1/robots/{ROBOT}/predictions"),
+            json!({"sequences": sequences, "params": {"inertial_multiplier": 60}}),
+        )
+        .await
+        .expect(200);
+    let params = ReferenceParams {
+        inertial_multiplier: 60.0,
+        ..PAPER_PARAMS
+    };
+    let mut falls = 0;
+    for (sequence, result) in sequences.iter().zip(answer["results"].as_array().unwrap()) {
+        assert_eq!(sequence_of(result), *sequence);
+        let expected = reference_prediction(&recorded, sequence, true, &params);
+        assert_eq!(result["falls"], expected.has_fallen, "{sequence:?}");
+        let time = expected.first_fall_index.map(|i| i as f64 / 100.0);
+        assert_eq!(result["first_fall_time_s"].as_f64(), time, "{sequence:?}");
+        let peak = expected
+            .predict_traj
+            .iter()
+            .fold(0.0f64, |m, v| m.max(v.abs()));
+        let got = result["peak_abs_angle"].as_f64().unwrap();
+        assert!(
+            (got - peak).abs() <= 1e-9 * peak.max(1.0),
+            "{got} vs {peak}"
+        );
+        falls += usize::from(expected.has_fallen);
+    }
+    assert!(falls > 0 && falls < sequences.len(), "{falls} falls");
+}
+
+#[tokio::test]
 async fn explicit_sequences_answer_in_request_order_with_given_params_and_axes() {
     let app = TestApp::new().await;
     let recorded = charades_library(&app, 2).await;

@@ -162,9 +162,49 @@ impl Processed {
         starts
     }
 
-    /// ProFeaSM for a batch over the processed axes: every key the sequences need must have
-    /// been processed.
+    /// ProFeaSM for a batch over the processed axes, on up to `threads` threads (each with a
+    /// share of the first primitives, so that shared prefixes stay shared): every key the
+    /// sequences need must have been processed. Results are the same for any `threads`.
     pub fn predict(
+        &self,
+        sequences: &[Vec<usize>],
+        params: &Params,
+        with_trajectories: bool,
+        threads: usize,
+    ) -> Vec<SequencePrediction> {
+        let parts = split_by_first_primitive(sequences, threads);
+        if parts.len() <= 1 {
+            return self.predict_on_this_thread(sequences, params, with_trajectories);
+        }
+        let predicted: Vec<Vec<SequencePrediction>> = std::thread::scope(|scope| {
+            let handles: Vec<_> = parts
+                .iter()
+                .map(|part| {
+                    let part: Vec<Vec<usize>> =
+                        part.iter().map(|&i| sequences[i].clone()).collect();
+                    scope.spawn(move || {
+                        self.predict_on_this_thread(&part, params, with_trajectories)
+                    })
+                })
+                .collect();
+            handles
+                .into_iter()
+                .map(|handle| handle.join().expect("a part of the batch panicked"))
+                .collect()
+        });
+        let mut results: Vec<Option<SequencePrediction>> = vec![None; sequences.len()];
+        for (part, predictions) in parts.iter().zip(predicted) {
+            for (&i, prediction) in part.iter().zip(predictions) {
+                results[i] = Some(prediction);
+            }
+        }
+        results
+            .into_iter()
+            .map(|r| r.expect("every sequence is in one part"))
+            .collect()
+    }
+
+    fn predict_on_this_thread(
         &self,
         sequences: &[Vec<usize>],
         params: &Params,
@@ -197,6 +237,27 @@ impl Processed {
     }
 }
 
+/// The batch's indices in at most `parts` parts, each whole first primitives (their prefixes
+/// are shared), balanced by sequence count: the largest groups first, each to the lightest part.
+fn split_by_first_primitive(sequences: &[Vec<usize>], parts: usize) -> Vec<Vec<usize>> {
+    let mut groups: HashMap<usize, Vec<usize>> = HashMap::new();
+    for (i, sequence) in sequences.iter().enumerate() {
+        groups.entry(sequence[0]).or_default().push(i);
+    }
+    let mut groups: Vec<Vec<usize>> = groups.into_values().collect();
+    groups.sort_unstable_by_key(|group| (std::cmp::Reverse(group.len()), group[0]));
+    let mut split: Vec<Vec<usize>> = vec![Vec::new(); parts.clamp(1, groups.len().max(1))];
+    for group in groups {
+        let lightest = split
+            .iter_mut()
+            .min_by_key(|part| part.len())
+            .expect("at least one part");
+        lightest.extend(group);
+    }
+    split.retain(|part| !part.is_empty());
+    split
+}
+
 /// The prediction of one sequence, both axes merged.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SequencePrediction {
@@ -211,17 +272,19 @@ pub struct SequencePrediction {
     pub trajectories_x: Option<Trajectories>,
 }
 
-/// ProFeaSM for a batch: every key the sequences need must be in `iterations`.
+/// ProFeaSM for a batch on up to `threads` threads: every key the sequences need must be in
+/// `iterations`.
 pub fn predict(
     iterations: &Iterations,
     sequences: &[Vec<usize>],
     params: &Params,
     axis: Axis,
     with_trajectories: bool,
+    threads: usize,
 ) -> Vec<SequencePrediction> {
     iterations
         .processed(axis)
-        .predict(sequences, params, with_trajectories)
+        .predict(sequences, params, with_trajectories, threads)
 }
 
 /// One prediction per sequence from the per-axis results: the first fall on any axis, the
@@ -309,9 +372,9 @@ mod tests {
     fn both_axes_fall_when_either_falls_and_keep_y_trajectories_first() {
         let params = Params::default();
         let sequences = [vec![0, 1]];
-        let y = predict(&iterations(), &sequences, &params, Axis::Y, true);
-        let x = predict(&iterations(), &sequences, &params, Axis::X, true);
-        let both = predict(&iterations(), &sequences, &params, Axis::Both, true);
+        let y = predict(&iterations(), &sequences, &params, Axis::Y, true, 1);
+        let x = predict(&iterations(), &sequences, &params, Axis::X, true, 1);
+        let both = predict(&iterations(), &sequences, &params, Axis::Both, true, 1);
         assert_eq!(y[0].first_fall, None);
         assert_eq!(x[0].first_fall.map(|(_, axis)| axis), Some(Axis::X));
         assert_eq!(both[0].first_fall, x[0].first_fall);
@@ -322,6 +385,50 @@ mod tests {
         assert_eq!(both[0].trajectories, y[0].trajectories);
         assert_eq!(both[0].trajectories_x, x[0].trajectories);
         assert_eq!(y[0].trajectories_x, None);
+    }
+
+    #[test]
+    fn any_number_of_threads_predicts_the_same() {
+        let mut iterations = iterations();
+        for (key, x) in [
+            (RecordingKey::Single { primitive: 1 }, vec![0.1, 0.2]),
+            (
+                RecordingKey::Interpolation { from: 1, to: 0 },
+                vec![0.0, -0.3, 0.2],
+            ),
+            (RecordingKey::StartSingle { primitive: 0 }, vec![0.0, 0.05]),
+        ] {
+            iterations.push(key, x.clone(), x);
+        }
+        let sequences = [
+            vec![0, 1],
+            vec![1, 0, 1],
+            vec![1],
+            vec![0],
+            vec![1, 0],
+            vec![0, 1, 0],
+        ];
+        let one = predict(
+            &iterations,
+            &sequences,
+            &Params::default(),
+            Axis::Both,
+            true,
+            1,
+        );
+        for threads in [2, 3, 8] {
+            let many = predict(
+                &iterations,
+                &sequences,
+                &Params::default(),
+                Axis::Both,
+                true,
+                threads,
+            );
+            assert_eq!(many, one, "{threads} threads");
+        }
+        let parts = split_by_first_primitive(&sequences, 2);
+        assert_eq!(parts, [vec![0, 3, 5], vec![1, 2, 4]]);
     }
 
     #[test]

@@ -67,7 +67,7 @@ pub fn predictions(
                 ..*base
             };
             processed
-                .predict(sequences, &params, false)
+                .predict(sequences, &params, false, 1)
                 .iter()
                 .map(|p| p.first_fall.is_some())
                 .collect()
