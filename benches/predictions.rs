@@ -1,13 +1,19 @@
-//! Batch prediction throughput, in-process (the ProFeaSM core alone) and over HTTP (the real
-//! service on a loopback port: parsing, loading recordings from SQLite, Process, JSON).
+//! Batch prediction and search throughput, in-process (the ProFeaSM core alone, one core) and
+//! over HTTP (the real service on a loopback port: parsing, loading recordings from SQLite,
+//! Process, JSON), with a plain Python transcription of Algorithm 3 (`benches/algorithm3.py`)
+//! run on the same traces as the denominator of the speed ratios.
 //!
-//! Run with `cargo bench --bench predictions`. Two workloads, as in the README:
+//! Run with `cargo bench --bench predictions`. Workloads, as in docs/performance.md:
 //! - charades: 6 primitives with 3 labels, the 48 generated sequences, m = 10 iterations;
 //! - library: 20 primitives, 10,000 random sequences of 3–5 primitives, m = 1, every recording
-//!   2–4 s at 100 Hz.
+//!   2–4 s at 100 Hz;
+//! - search: k = 10 over 25 primitives a label, 8 labels in a fixed order (about 1.5 × 10^11
+//!   candidates) and 6 labels in any order, recordings as above.
 
 use profeasm::http::{AppState, ServiceConfig, router};
-use profeasm_core::algorithms::{Library, Params, Segment, feasibility, predict_batch};
+use profeasm_core::algorithms::{
+    LabelOrder, Library, Params, SearchLimits, Segment, feasibility, predict_batch, search_safest,
+};
 use profeasm_core::batch::Traces;
 use profeasm_core::domain::RecordingKey;
 use serde_json::{Value, json};
@@ -44,12 +50,8 @@ fn trace(rng: &mut Lcg) -> Vec<f64> {
         .collect()
 }
 
-/// Every key of a library of `n` primitives, with `iterations` traces each.
-fn library(
-    n: usize,
-    iterations: usize,
-    rng: &mut Lcg,
-) -> Vec<(RecordingKey<usize>, Vec<Vec<f64>>)> {
+/// Every key of a library of `n` primitives.
+fn every_key(n: usize) -> Vec<RecordingKey<usize>> {
     let mut keys = Vec::new();
     for p in 0..n {
         keys.push(RecordingKey::Single { primitive: p });
@@ -58,6 +60,15 @@ fn library(
             keys.push(RecordingKey::Interpolation { from: p, to: q });
         }
     }
+    keys
+}
+
+/// `iterations` traces of each key.
+fn record(
+    keys: impl IntoIterator<Item = RecordingKey<usize>>,
+    iterations: usize,
+    rng: &mut Lcg,
+) -> Vec<(RecordingKey<usize>, Vec<Vec<f64>>)> {
     keys.into_iter()
         .map(|k| (k, (0..iterations).map(|_| trace(rng)).collect()))
         .collect()
@@ -82,13 +93,8 @@ fn random_sequences(n: usize, count: usize, rng: &mut Lcg) -> Vec<Vec<usize>> {
 fn charades_sequences() -> Vec<Vec<usize>> {
     let labels = ["angry", "sad", "surprised"].map(String::from);
     let primitive_labels: Vec<Vec<String>> = (0..6).map(|p| vec![labels[p / 2].clone()]).collect();
-    profeasm_core::algorithms::generate_sequences(
-        &labels,
-        &primitive_labels,
-        profeasm_core::algorithms::LabelOrder::Any,
-        1000,
-    )
-    .unwrap()
+    profeasm_core::algorithms::generate_sequences(&labels, &primitive_labels, LabelOrder::Any, 1000)
+        .unwrap()
 }
 
 /// Runs `f` until at least a second has passed (at least 3 times) and returns the best time.
@@ -146,21 +152,137 @@ fn key_json(key: &RecordingKey<usize>, names: &[String]) -> Value {
     serde_json::to_value(key.map(|&p| names[p].clone())).unwrap()
 }
 
-fn main() {
-    let runtime = tokio::runtime::Runtime::new().unwrap();
-    let db_path = std::env::temp_dir().join(format!("profeasm-bench-{}.db", std::process::id()));
-    let db = runtime
-        .block_on(profeasm::storage::open(
-            &profeasm::storage::Location::Sqlite(db_path.clone()),
-        ))
-        .unwrap();
-    let listener = runtime
-        .block_on(tokio::net::TcpListener::bind("127.0.0.1:0"))
-        .unwrap();
-    let addr = listener.local_addr().unwrap();
-    let app = router(AppState::new(db, ServiceConfig::default()));
-    runtime.spawn(async move { axum::serve(listener, app).await.unwrap() });
+/// The service on a loopback port over a temporary SQLite file, and that file.
+struct Server {
+    _runtime: tokio::runtime::Runtime,
+    addr: SocketAddr,
+    db_path: std::path::PathBuf,
+}
 
+impl Server {
+    fn start() -> Self {
+        let runtime = tokio::runtime::Runtime::new().unwrap();
+        let db_path =
+            std::env::temp_dir().join(format!("profeasm-bench-{}.db", std::process::id()));
+        let db = runtime
+            .block_on(profeasm::storage::open(
+                &profeasm::storage::Location::Sqlite(db_path.clone()),
+            ))
+            .unwrap();
+        let listener = runtime
+            .block_on(tokio::net::TcpListener::bind("127.0.0.1:0"))
+            .unwrap();
+        let addr = listener.local_addr().unwrap();
+        let app = router(AppState::new(db, ServiceConfig::default()));
+        runtime.spawn(async move { axum::serve(listener, app).await.unwrap() });
+        Self {
+            _runtime: runtime,
+            addr,
+            db_path,
+        }
+    }
+
+    /// A robot with primitives `P0…` (labelled as given) and every recorded iteration.
+    fn upload(
+        &self,
+        robot: &str,
+        labels_of: &[Vec<String>],
+        recorded: &[(RecordingKey<usize>, Vec<Vec<f64>>)],
+    ) -> Vec<String> {
+        let names: Vec<String> = (0..labels_of.len()).map(|p| format!("P{p}")).collect();
+        let body = json!({"name": robot, "model": "nao-h25", "sample_rate_hz": 100});
+        http(self.addr, "POST", "/v1/robots", &body);
+        for (name, labels) in names.iter().zip(labels_of) {
+            let body = json!({"name": name, "labels": labels});
+            http(
+                self.addr,
+                "POST",
+                &format!("/v1/robots/{robot}/primitives"),
+                &body,
+            );
+        }
+        for (key, runs) in recorded {
+            for run in runs {
+                let mut body = key_json(key, &names);
+                body["angle_x"] = json!(run);
+                body["angle_y"] = json!(run);
+                http(
+                    self.addr,
+                    "POST",
+                    &format!("/v1/robots/{robot}/recordings"),
+                    &body,
+                );
+            }
+        }
+        names
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        for suffix in ["", "-wal", "-shm"] {
+            let _ = std::fs::remove_file(format!("{}{suffix}", self.db_path.display()));
+        }
+    }
+}
+
+/// What `benches/algorithm3.py` measured: sequences a second, and how many fell.
+fn python_transcription(
+    processed: &Traces,
+    sequences: &[Vec<usize>],
+    params: &Params,
+) -> (f64, usize) {
+    let mut single = serde_json::Map::new();
+    let mut start_single = serde_json::Map::new();
+    let mut interpolation = serde_json::Map::new();
+    for (key, trace) in &processed.0 {
+        let (map, name) = match *key {
+            RecordingKey::Single { primitive } => (&mut single, primitive.to_string()),
+            RecordingKey::StartSingle { primitive } => (&mut start_single, primitive.to_string()),
+            RecordingKey::Interpolation { from, to } => {
+                (&mut interpolation, format!("{from},{to}"))
+            }
+        };
+        map.insert(name, json!(trace));
+    }
+    let workload = json!({
+        "single": single, "start_single": start_single, "interpolation": interpolation,
+        "sequences": sequences, "params": params,
+    });
+    let path = std::env::temp_dir().join(format!("profeasm-bench-{}.json", std::process::id()));
+    std::fs::write(&path, workload.to_string()).unwrap();
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/benches/algorithm3.py");
+    let output = std::process::Command::new("python3")
+        .arg(script)
+        .arg(&path)
+        .output()
+        .expect("python3 runs");
+    let _ = std::fs::remove_file(&path);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let measured: Value = serde_json::from_slice(&output.stdout).unwrap();
+    let rate = measured["sequences"].as_f64().unwrap() / measured["seconds"].as_f64().unwrap();
+    (rate, measured["falls"].as_u64().unwrap() as usize)
+}
+
+/// The first iteration of each key: what Process picks for m = 1.
+fn first_iterations(recorded: &[(RecordingKey<usize>, Vec<Vec<f64>>)]) -> Traces {
+    Traces(
+        recorded
+            .iter()
+            .map(|(k, runs)| (*k, runs[0].clone()))
+            .collect(),
+    )
+}
+
+/// The sequences the Python transcription runs (a share of the batch: it is slow).
+const PYTHON_SEQUENCES: usize = 2_000;
+
+fn main() {
+    let server = Server::start();
     let params = Params::default();
     let mut rng = Lcg(2014);
     for (robot, n, iterations, sequences, labelled) in [
@@ -173,21 +295,16 @@ fn main() {
             false,
         ),
     ] {
-        let recorded = library(n, iterations, &mut rng);
-        let names: Vec<String> = (0..n).map(|p| format!("P{p}")).collect();
-        let processed = Traces(
-            recorded
-                .iter()
-                .map(|(k, runs)| (*k, runs[0].clone()))
-                .collect(),
-        );
+        let recorded = record(every_key(n), iterations, &mut rng);
+        let processed = first_iterations(&recorded);
 
+        let core = best_time(|| {
+            std::hint::black_box(predict_batch(&processed, &sequences, &params, false));
+        });
         report(
-            &format!("{robot}: core predict_batch (shared prefixes)"),
+            &format!("{robot}: core predict_batch, one core (shared prefixes)"),
             sequences.len(),
-            best_time(|| {
-                std::hint::black_box(predict_batch(&processed, &sequences, &params, false));
-            }),
+            core,
         );
         report(
             &format!("{robot}: core feasibility per sequence (no sharing)"),
@@ -206,61 +323,113 @@ fn main() {
             }),
         );
 
-        http(
-            addr,
-            "POST",
-            "/v1/robots",
-            &json!({"name": robot, "model": "nao-h25", "sample_rate_hz": 100}),
-        );
-        for (p, name) in names.iter().enumerate() {
-            let labels = if labelled {
-                json!([LABELS[p / 2]])
-            } else {
-                json!([])
-            };
-            http(
-                addr,
-                "POST",
-                &format!("/v1/robots/{robot}/primitives"),
-                &json!({"name": name, "labels": labels}),
-            );
-        }
-        for (key, runs) in &recorded {
-            for run in runs {
-                let mut body = key_json(key, &names);
-                body["angle_x"] = json!(run);
-                body["angle_y"] = json!(run);
-                http(
-                    addr,
-                    "POST",
-                    &format!("/v1/robots/{robot}/recordings"),
-                    &body,
-                );
-            }
-        }
+        let labels_of: Vec<Vec<String>> = (0..n)
+            .map(|p| {
+                if labelled {
+                    vec![LABELS[p / 2].to_string()]
+                } else {
+                    Vec::new()
+                }
+            })
+            .collect();
+        let names = server.upload(robot, &labels_of, &recorded);
         let named: Vec<Vec<&str>> = sequences
             .iter()
             .map(|s| s.iter().map(|&p| names[p].as_str()).collect())
             .collect();
         let request = if labelled {
-            json!({"generate": {"labels": ["angry", "sad", "surprised"]}})
+            json!({"generate": {"labels": LABELS}})
         } else {
             json!({"sequences": named})
         };
+        let over_http = best_time(|| {
+            std::hint::black_box(http(
+                server.addr,
+                "POST",
+                &format!("/v1/robots/{robot}/predictions"),
+                &request,
+            ));
+        });
         report(
-            &format!("{robot}: HTTP POST /predictions (m = {iterations})"),
+            &format!("{robot}: HTTP POST /predictions (m = {iterations}), client time"),
             sequences.len(),
-            best_time(|| {
-                std::hint::black_box(http(
-                    addr,
-                    "POST",
-                    &format!("/v1/robots/{robot}/predictions"),
-                    &request,
-                ));
-            }),
+            over_http,
         );
+
+        if !labelled {
+            let sample = &sequences[..PYTHON_SEQUENCES.min(sequences.len())];
+            let (python, python_falls) = python_transcription(&processed, sample, &params);
+            let falls = predict_batch(&processed, sample, &params, false)
+                .iter()
+                .filter(|(o, _)| o.falls)
+                .count();
+            assert_eq!(
+                python_falls, falls,
+                "the transcription and the core disagree"
+            );
+            let rate = |time: Duration| sequences.len() as f64 / time.as_secs_f64();
+            println!(
+                "{robot}: Python transcription of Algorithm 3 ({} sequences): {python:.0} seq/s; core {:.0}×, HTTP {:.0}× of it",
+                sample.len(),
+                rate(core) / python,
+                rate(over_http) / python,
+            );
+        }
     }
-    for suffix in ["", "-wal", "-shm"] {
-        let _ = std::fs::remove_file(format!("{}{suffix}", db_path.display()));
+    search_benchmarks(&server);
+}
+
+/// k = 10 searches over 25 primitives a label, in-process on one core and (fixed order)
+/// over HTTP.
+fn search_benchmarks(server: &Server) {
+    let params = Params::default();
+    for (labels, order) in [(8, LabelOrder::Fixed), (6, LabelOrder::Any)] {
+        let labels: Vec<String> = (0..labels).map(|l| format!("l{l}")).collect();
+        let labels_of: Vec<Vec<String>> = (0..labels.len() * 25)
+            .map(|p| vec![labels[p / 25].clone()])
+            .collect();
+        let keys = profeasm_core::batch::search_keys(&labels, &labels_of, order).unwrap();
+        let recorded = record(keys, 1, &mut Lcg(8));
+        let processed = first_iterations(&recorded);
+        let limits = SearchLimits {
+            k: 10,
+            max_prefixes: 1_000_000,
+        };
+        let mut found = None;
+        let time = best_time(|| {
+            found = Some(
+                search_safest(&[&processed], &labels, &labels_of, order, &params, limits).unwrap(),
+            );
+        });
+        let found = found.unwrap();
+        println!(
+            "search {} labels × 25, {order:?}: core {:.1} ms, one core; {} candidates, {} prefixes explored, exhausted {}, {} recordings",
+            labels.len(),
+            time.as_secs_f64() * 1e3,
+            found.candidates,
+            found.explored,
+            found.exhausted,
+            recorded.len(),
+        );
+        if order == LabelOrder::Fixed {
+            let robot = format!("search-{}", labels.len());
+            server.upload(&robot, &labels_of, &recorded);
+            let request = json!({"labels": labels, "order": "fixed", "k": 10});
+            let mut answer = Value::Null;
+            let time = best_time(|| {
+                answer = http(
+                    server.addr,
+                    "POST",
+                    &format!("/v1/robots/{robot}/searches"),
+                    &request,
+                );
+            });
+            assert_eq!(answer["exhausted"], true);
+            println!(
+                "search {} labels × 25, Fixed: HTTP POST /searches {:.1} ms, client time",
+                labels.len(),
+                time.as_secs_f64() * 1e3
+            );
+        }
     }
 }

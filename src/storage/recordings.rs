@@ -376,11 +376,14 @@ pub async fn samples_of(
     )
     .await?;
     let keys_sql = Dialects {
+        // CROSS JOIN: SQLite then keeps the key list outermost and looks each key up in the
+        // index. Left to itself it may guess json_each small, scan it once per recording,
+        // and take seconds for a few thousand keys.
         sqlite: concat!(
             "SELECT r.id, r.samples, ",
             key_by_id!(sqlite),
             " FROM json_each($2) k
-             JOIN recordings r
+             CROSS JOIN recordings r
                ON r.robot_id = $1
               AND r.kind = json_extract(k.value, '$[0]')
               AND coalesce(r.primitive_id, 0) = json_extract(k.value, '$[1]')
@@ -412,7 +415,7 @@ pub async fn samples_of(
         sqlite: "SELECT r.id,
                     CASE WHEN $2 THEN r.angle_x ELSE X'' END AS angle_x,
                     CASE WHEN $3 THEN r.angle_y ELSE X'' END AS angle_y
-             FROM json_each($1) j JOIN recordings r ON r.id = j.value",
+             FROM json_each($1) j CROSS JOIN recordings r ON r.id = j.value",
         postgres: "SELECT r.id,
                     CASE WHEN $2 THEN r.angle_x ELSE CAST('' AS BYTEA) END AS angle_x,
                     CASE WHEN $3 THEN r.angle_y ELSE CAST('' AS BYTEA) END AS angle_y
