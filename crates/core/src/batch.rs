@@ -18,14 +18,17 @@ pub fn needed_keys(sequence: &[usize]) -> impl Iterator<Item = RecordingKey<usiz
 
 /// The recordings one step of a sequence needs: single of a first primitive, or the
 /// interpolation into a later one and its start_single.
-fn step_keys((previous, next): (Option<usize>, usize)) -> Vec<RecordingKey<usize>> {
-    match previous {
-        None => vec![RecordingKey::Single { primitive: next }],
-        Some(from) => vec![
+fn step_keys(
+    (previous, next): (Option<usize>, usize),
+) -> impl Iterator<Item = RecordingKey<usize>> {
+    let (first, start_single) = match previous {
+        None => (RecordingKey::Single { primitive: next }, None),
+        Some(from) => (
             RecordingKey::Interpolation { from, to: next },
-            RecordingKey::StartSingle { primitive: next },
-        ],
-    }
+            Some(RecordingKey::StartSingle { primitive: next }),
+        ),
+    };
+    std::iter::once(first).chain(start_single)
 }
 
 /// The recordings a search over the task may need (every step of its candidates).
