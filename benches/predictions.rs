@@ -12,7 +12,8 @@
 
 use profeasm::http::{AppState, ServiceConfig, router};
 use profeasm_core::algorithms::{
-    LabelOrder, Library, Params, SearchLimits, Segment, feasibility, predict_batch, search_safest,
+    LabelOrder, Library, Params, SearchLimits, Segment, SegmentTables, feasibility, predict_batch,
+    predict_outcomes, search_safest,
 };
 use profeasm_core::batch::Traces;
 use profeasm_core::domain::RecordingKey;
@@ -273,7 +274,7 @@ fn first_iterations(recorded: &[(RecordingKey<usize>, Vec<Vec<f64>>)]) -> Traces
     Traces(
         recorded
             .iter()
-            .map(|(k, runs)| (*k, runs[0].clone()))
+            .map(|(k, runs)| (*k, runs[0].as_slice().into()))
             .collect(),
     )
 }
@@ -298,11 +299,24 @@ fn main() {
         let recorded = record(every_key(n), iterations, &mut rng);
         let processed = first_iterations(&recorded);
 
-        let core = best_time(|| {
+        let cold = best_time(|| {
             std::hint::black_box(predict_batch(&processed, &sequences, &params, false));
         });
         report(
-            &format!("{robot}: core predict_batch, one core (shared prefixes)"),
+            &format!("{robot}: core, tabulating every segment, one core"),
+            sequences.len(),
+            cold,
+        );
+        // What the service's library cache holds after a first batch.
+        let mut tables = SegmentTables::new(params);
+        let _ = predict_outcomes(&processed, &sequences, &mut tables);
+        let kept = std::sync::Arc::new(tables.added().clone());
+        let core = best_time(|| {
+            let mut tables = SegmentTables::with_shared(params, kept.clone());
+            std::hint::black_box(predict_outcomes(&processed, &sequences, &mut tables));
+        });
+        report(
+            &format!("{robot}: core, segment tables kept, one core"),
             sequences.len(),
             core,
         );
@@ -342,6 +356,18 @@ fn main() {
         } else {
             json!({"sequences": named})
         };
+        let first = Instant::now();
+        http(
+            server.addr,
+            "POST",
+            &format!("/v1/robots/{robot}/predictions"),
+            &request,
+        );
+        report(
+            &format!("{robot}: HTTP POST /predictions, first (nothing cached)"),
+            sequences.len(),
+            first.elapsed(),
+        );
         let over_http = best_time(|| {
             std::hint::black_box(http(
                 server.addr,
@@ -351,7 +377,7 @@ fn main() {
             ));
         });
         report(
-            &format!("{robot}: HTTP POST /predictions (m = {iterations}), client time"),
+            &format!("{robot}: HTTP POST /predictions (m = {iterations}), cached"),
             sequences.len(),
             over_http,
         );
@@ -369,9 +395,10 @@ fn main() {
             );
             let rate = |time: Duration| sequences.len() as f64 / time.as_secs_f64();
             println!(
-                "{robot}: Python transcription of Algorithm 3 ({} sequences): {python:.0} seq/s; core {:.0}×, HTTP {:.0}× of it",
+                "{robot}: Python transcription of Algorithm 3 ({} sequences): {python:.0} seq/s; core {:.0}× (tabulating {:.0}×), HTTP {:.0}× of it",
                 sample.len(),
                 rate(core) / python,
+                rate(cold) / python,
                 rate(over_http) / python,
             );
         }
@@ -396,16 +423,35 @@ fn search_benchmarks(server: &Server) {
             max_prefixes: 1_000_000,
         };
         let mut found = None;
-        let time = best_time(|| {
-            found = Some(
-                search_safest(&[&processed], &labels, &labels_of, order, &params, limits).unwrap(),
-            );
+        let mut kept = SegmentTables::new(params);
+        let search = |tables: &mut SegmentTables| {
+            search_safest(
+                &[&processed],
+                &mut [tables],
+                &labels,
+                &labels_of,
+                order,
+                limits,
+            )
+            .unwrap()
+        };
+        let cold = best_time(|| {
+            kept = SegmentTables::new(params);
+            found = Some(search(&mut kept));
+        });
+        let kept = std::sync::Arc::new(kept.added().clone());
+        let warm = best_time(|| {
+            std::hint::black_box(search(&mut SegmentTables::with_shared(
+                params,
+                kept.clone(),
+            )));
         });
         let found = found.unwrap();
         println!(
-            "search {} labels × 25, {order:?}: core {:.1} ms, one core; {} candidates, {} prefixes explored, exhausted {}, {} recordings",
+            "search {} labels × 25, {order:?}: core {:.1} ms tabulating, {:.1} ms tables kept, one core; {} candidates, {} prefixes explored, exhausted {}, {} recordings",
             labels.len(),
-            time.as_secs_f64() * 1e3,
+            cold.as_secs_f64() * 1e3,
+            warm.as_secs_f64() * 1e3,
             found.candidates,
             found.explored,
             found.exhausted,
@@ -415,19 +461,19 @@ fn search_benchmarks(server: &Server) {
             let robot = format!("search-{}", labels.len());
             server.upload(&robot, &labels_of, &recorded);
             let request = json!({"labels": labels, "order": "fixed", "k": 10});
+            let path = format!("/v1/robots/{robot}/searches");
+            let first = Instant::now();
+            http(server.addr, "POST", &path, &request);
+            let first = first.elapsed();
             let mut answer = Value::Null;
             let time = best_time(|| {
-                answer = http(
-                    server.addr,
-                    "POST",
-                    &format!("/v1/robots/{robot}/searches"),
-                    &request,
-                );
+                answer = http(server.addr, "POST", &path, &request);
             });
             assert_eq!(answer["exhausted"], true);
             println!(
-                "search {} labels × 25, Fixed: HTTP POST /searches {:.1} ms, client time",
+                "search {} labels × 25, Fixed: HTTP POST /searches {:.1} ms first, {:.1} ms cached, client time",
                 labels.len(),
+                first.as_secs_f64() * 1e3,
                 time.as_secs_f64() * 1e3
             );
         }

@@ -237,6 +237,10 @@ pub struct ServeArgs {
     /// naming the key).
     #[arg(long, env = "PROFEASM_MAX_ITERATIONS_PER_KEY", default_value_t = app::DEFAULT_MAX_ITERATIONS_PER_KEY, value_parser = clap::value_parser!(i64).range(1..))]
     pub max_iterations_per_key: i64,
+    /// How many MiB of processed recordings and segment tables predictions keep across
+    /// requests, least recently used robots evicted first (0: none).
+    #[arg(long, env = "PROFEASM_LIBRARY_CACHE_MB", default_value_t = app::library::DEFAULT_CAPACITY_BYTES >> 20)]
+    pub library_cache_mb: usize,
 }
 
 pub fn init_tracing(format: LogFormat) {
@@ -303,6 +307,7 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
             max_iterations_per_key: args.max_iterations_per_key,
             idempotency_retention: std::time::Duration::from_secs(args.idempotency_hours * 3600),
             job_lease: args.database.lease(),
+            library_cache_bytes: args.library_cache_mb.saturating_mul(1 << 20),
             ..app::Config::default()
         },
     };

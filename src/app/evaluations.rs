@@ -4,11 +4,13 @@
 //! and the experiment alike.
 
 use super::error::{Error, FieldError, Result};
+use super::library;
 use super::predictions::{MAX_INERTIAL_MULTIPLIER, ParamsInput};
-use super::sequences::{load_complete, resolve_sequences};
+use super::sequences::resolve_sequences;
 use super::{App, find_robot, present};
 use crate::storage::Connection;
 use crate::storage::{self, Page};
+use profeasm_core::batch::needed_keys;
 use profeasm_core::domain::{Axis, Name, Source};
 use profeasm_core::scoring::{
     Confusion, PAPER_MULTIPLIERS, Point, Scores, held_out, knife_edge, majority_fell, points,
@@ -299,8 +301,10 @@ pub async fn evaluate(
     drop(conn);
     let slot = app.cpu_slot().await?;
     let mut conn = app.db.acquire().await?;
-    let iterations =
-        load_complete(&mut conn, robot.id, &primitives, &sequences, params.axis).await?;
+    let needed = sequences.iter().flat_map(|s| needed_keys(s)).collect();
+    let loaded = library::load(app, &mut conn, &robot, &primitives, needed, params.axis)
+        .await?
+        .complete(&primitives)?;
     drop(conn);
     let truths: Vec<SequenceTruth> = runs
         .into_iter()
@@ -314,15 +318,17 @@ pub async fn evaluate(
     let axis = params.axis;
     let base = params.core;
     let swept = multipliers.clone();
-    let (predicted, stitch_only) = slot
+    let (predicted, stitch_only, library) = slot
         .run(move || {
-            let processed = iterations.processed(axis);
+            let library = loaded.process();
             (
-                predictions(&processed, &sequences, &base, &swept),
-                predictions(&processed, &sequences, &base, &[0.0]),
+                predictions(&library.processed, &sequences, &base, &swept),
+                predictions(&library.processed, &sequences, &base, &[0.0]),
+                library,
             )
         })
         .await?;
+    library.keep(None);
     let all: Vec<usize> = (0..truths.len()).collect();
     let swept_points = points(&multipliers, &predicted, &actual, &all);
     let holdout = request.holdout_folds.map(|k| {

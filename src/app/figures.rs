@@ -2,10 +2,12 @@
 
 use super::error::{Error, Result};
 use super::evaluations::find_evaluation;
-use super::sequences::{load_complete, resolve_sequences};
+use super::library;
+use super::sequences::resolve_sequences;
 use super::{App, find_robot};
 use crate::storage;
 use profeasm_core::algorithms::Params;
+use profeasm_core::batch::needed_keys;
 use profeasm_core::domain::{Axis, Name};
 use profeasm_core::figures::{self, AngleFigure, PrPoint};
 
@@ -38,7 +40,10 @@ pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<
     drop(conn);
     let slot = app.cpu_slot().await?;
     let mut conn = app.db.acquire().await?;
-    let iterations = load_complete(&mut conn, robot.id, &primitives, &sequences, Axis::Y).await?;
+    let needed = needed_keys(&sequences[0]).collect();
+    let loaded = library::load(app, &mut conn, &robot, &primitives, needed, Axis::Y)
+        .await?
+        .complete(&primitives)?;
     // `samples` is set exactly when a trial kept its angles: only that trial's are read.
     let latest_with_angles = storage::trials::all(&mut conn, robot.id)
         .await?
@@ -68,30 +73,34 @@ pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<
                 .join(", ")
         )
     });
-    slot.run(move || {
-        let processed = iterations.processed(Axis::Y);
-        let trajectories = processed
-            .predict(&sequences, &params, true, 1)
-            .remove(0)
-            .trajectories
-            .expect("asked for trajectories");
-        let starts = processed.part_starts(&sequences[0], |i| primitives[i].name.to_string());
-        let boundaries: Vec<(f64, String)> = starts
-            .into_iter()
-            .map(|(i, label)| (i as f64 / rate, label))
-            .collect();
-        figures::angle_figure(&AngleFigure {
-            title: &title,
-            sample_rate_hz: rate,
-            actual: actual.as_deref(),
-            stitched: &trajectories.stitched,
-            predicted: &trajectories.predicted,
-            fallen_threshold: params.fallen_threshold,
-            boundaries: &boundaries,
+    let (figure, library) = slot
+        .run(move || {
+            let library = loaded.process();
+            let processed = &library.processed;
+            let trajectories = processed
+                .predict(&sequences, &params, true, 1)
+                .remove(0)
+                .trajectories
+                .expect("asked for trajectories");
+            let starts = processed.part_starts(&sequences[0], |i| primitives[i].name.to_string());
+            let boundaries: Vec<(f64, String)> = starts
+                .into_iter()
+                .map(|(i, label)| (i as f64 / rate, label))
+                .collect();
+            let figure = figures::angle_figure(&AngleFigure {
+                title: &title,
+                sample_rate_hz: rate,
+                actual: actual.as_deref(),
+                stitched: &trajectories.stitched,
+                predicted: &trajectories.predicted,
+                fallen_threshold: params.fallen_threshold,
+                boundaries: &boundaries,
+            });
+            (figure, library)
         })
-    })
-    .await?
-    .map_err(Error::internal)
+        .await?;
+    library.keep(None);
+    figure.map_err(Error::internal)
 }
 
 /// Fig. 3: the precision–recall curve of an evaluation, points labelled with their multiplier

@@ -11,6 +11,7 @@ pub mod experiment;
 pub mod figures;
 pub mod idempotency;
 pub mod jobs;
+pub mod library;
 pub mod predictions;
 pub mod primitives;
 pub mod recordings;
@@ -50,6 +51,9 @@ pub struct Config {
     /// How long the first answer to a request with an `Idempotency-Key` is kept and
     /// replayed for retries with the same key (`--idempotency-hours`).
     pub idempotency_retention: std::time::Duration,
+    /// How many bytes of processed traces and segment tables this process keeps across
+    /// requests (`--library-cache-mb`; 0 keeps none).
+    pub library_cache_bytes: usize,
 }
 
 /// [`Config::idempotency_retention`] by default: 24 hours.
@@ -67,6 +71,7 @@ impl Default for Config {
             job_lease: crate::worker::Lease::default(),
             max_iterations_per_key: DEFAULT_MAX_ITERATIONS_PER_KEY,
             idempotency_retention: DEFAULT_IDEMPOTENCY_RETENTION,
+            library_cache_bytes: library::DEFAULT_CAPACITY_BYTES,
         }
     }
 }
@@ -86,6 +91,7 @@ pub struct App {
     cpu_workers: u32,
     max_iterations_per_key: i64,
     idempotency_retention: std::time::Duration,
+    library: Arc<library::LibraryCache>,
 }
 
 impl App {
@@ -98,6 +104,7 @@ impl App {
             workers: Workers::new(db.clone(), config.simulation, config.job_lease),
             max_iterations_per_key: config.max_iterations_per_key,
             idempotency_retention: config.idempotency_retention,
+            library: Arc::new(library::LibraryCache::new(config.library_cache_bytes)),
             db,
         }
     }
@@ -141,6 +148,11 @@ impl App {
             workers_alive,
             workers_started,
         })
+    }
+
+    /// What the cache of processed libraries holds and has served.
+    pub fn library_cache(&self) -> library::CacheStats {
+        self.library.stats()
     }
 
     /// Whether the database answers.

@@ -3,15 +3,15 @@
 //! missing and the caller asks for it, queue their simulation instead.
 
 use super::error::{Error, FieldError, Result};
+use super::library;
 use super::sequences::{
-    MAX_SEQUENCES, check_labels, load_iterations, missing_recordings, no_candidates,
-    resolve_sequences,
+    MAX_SEQUENCES, check_labels, missing_recordings, no_candidates, resolve_sequences,
 };
 use super::simulations::{self, QueuedJobs};
 use super::{App, find_robot, present};
 use crate::storage;
 use profeasm_core::algorithms::{self, LabelOrder, Params, Trajectories};
-use profeasm_core::batch::{self, Iterations};
+use profeasm_core::batch::{Processed, needed_keys};
 use profeasm_core::domain::{Axis, Name, RecordingKey};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
@@ -257,14 +257,15 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
     };
     let slot = app.cpu_slots(threads).await?;
     let mut conn = app.db.acquire().await?;
-    let (iterations, missing) =
-        load_iterations(&mut conn, robot.id, &primitives, &sequences, params.axis).await?;
+    let needed = sequences.iter().flat_map(|s| needed_keys(s)).collect();
+    let loaded = library::load(app, &mut conn, &robot, &primitives, needed, params.axis).await?;
     drop(conn);
-    if !missing.is_empty() {
+    if !loaded.missing().is_empty() {
         return match request.missing {
-            MissingPolicy::Fail => Err(missing_recordings(&missing, &primitives)),
+            MissingPolicy::Fail => Err(missing_recordings(loaded.missing(), &primitives)),
             MissingPolicy::Simulate => {
-                let missing: BTreeSet<RecordingKey<i64>> = missing
+                let missing: BTreeSet<RecordingKey<i64>> = loaded
+                    .missing()
                     .iter()
                     .map(|key| key.map(|&i| primitives[i].id))
                     .collect();
@@ -277,28 +278,44 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
         };
     }
 
-    check_batch_size(
-        &iterations,
-        &sequences,
-        &params,
-        request.include_trajectories,
-    )?;
-
     let with_trajectories = request.include_trajectories;
     let threads = slot.threads();
-    let (sequences, predictions) = slot
+    let tables = (!with_trajectories).then(|| loaded.tables(params.core));
+    let (sequences, predicted, library) = slot
         .run(move || {
-            let predictions = batch::predict(
-                &iterations,
-                &sequences,
-                &params.core,
-                params.axis,
-                with_trajectories,
-                threads,
-            );
-            (sequences, predictions)
+            let library = loaded.process();
+            let predicted =
+                check_batch_size(&library.processed, &sequences, &params, with_trajectories).map(
+                    |()| match tables {
+                        Some(mut tables) => {
+                            let predictions = library.processed.predict_outcomes(
+                                &sequences,
+                                &mut tables,
+                                threads,
+                            );
+                            (predictions, Some(tables))
+                        }
+                        None => (
+                            library
+                                .processed
+                                .predict(&sequences, &params.core, true, threads),
+                            None,
+                        ),
+                    },
+                );
+            (sequences, predicted, library)
         })
         .await?;
+    let predictions = match predicted {
+        Ok((predictions, tables)) => {
+            library.keep(tables);
+            predictions
+        }
+        Err(refused) => {
+            library.keep(None);
+            return Err(refused);
+        }
+    };
     let results = sequences
         .iter()
         .zip(predictions)
@@ -329,9 +346,9 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
     }))
 }
 
-/// Refuses batches whose work or answer would be unreasonably large, before doing any of it.
+/// Refuses batches whose work or answer would be unreasonably large, before predicting.
 fn check_batch_size(
-    iterations: &Iterations,
+    processed: &Processed,
     sequences: &[Vec<usize>],
     params: &EffectiveParams,
     with_trajectories: bool,
@@ -339,7 +356,7 @@ fn check_batch_size(
     let axes = if params.axis == Axis::Both { 2 } else { 1 };
     let samples: u64 = sequences
         .iter()
-        .map(|s| iterations.stitched_length_bound(s))
+        .map(|s| processed.stitched_length(s))
         .sum::<u64>()
         * axes;
     if samples > MAX_BATCH_SAMPLES {

@@ -138,5 +138,6 @@ pub async fn delete(app: &App, robot: &str) -> Result<()> {
     let robot = find_robot(&mut tx, robot).await?;
     storage::robots::delete(&mut tx, robot.id).await?;
     tx.commit().await?;
+    app.library.forget(robot.id);
     Ok(())
 }

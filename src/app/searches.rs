@@ -3,8 +3,9 @@
 //! the candidates (there may be 10^11 of them).
 
 use super::error::{Error, FieldError, Result};
+use super::library;
 use super::predictions::{EffectiveParams, ParamsInput};
-use super::sequences::{check_labels, load_keys, missing_recordings, no_candidates};
+use super::sequences::{check_labels, missing_recordings, no_candidates};
 use super::{App, find_robot, present};
 use crate::storage;
 use profeasm_core::algorithms::{LabelOrder, SearchLimits};
@@ -122,22 +123,25 @@ pub async fn search(app: &App, robot: &str, request: SearchRequest) -> Result<Se
     drop(conn);
     let slot = app.cpu_slot().await?;
     let mut conn = app.db.acquire().await?;
-    let (iterations, missing) =
-        load_keys(&mut conn, robot.id, &primitives, keys, params.axis).await?;
+    let loaded = library::load(app, &mut conn, &robot, &primitives, keys, params.axis).await?;
     drop(conn);
-    if !missing.is_empty() {
-        return Err(missing_recordings(&missing, &primitives));
+    if !loaded.missing().is_empty() {
+        return Err(missing_recordings(loaded.missing(), &primitives));
     }
 
     let SearchRequest { labels, order, .. } = request;
-    let found = slot
+    let mut tables = loaded.tables(params.core);
+    let (found, library, tables) = slot
         .run(move || {
-            iterations
-                .processed(params.axis)
-                .search(&labels, &labels_of, order, &params.core, limits)
-                .expect("search_keys accepted the labels")
+            let library = loaded.process();
+            let found = library
+                .processed
+                .search(&labels, &labels_of, order, &mut tables, limits)
+                .expect("search_keys accepted the labels");
+            (found, library, tables)
         })
         .await?;
+    library.keep(Some(tables));
     Ok(SearchResponse {
         results: found
             .results

@@ -4,7 +4,7 @@
 use super::error::{Error, FieldError, Result};
 use crate::storage::Connection;
 use crate::storage::{self, primitives::Primitive};
-use profeasm_core::batch::{Iterations, needed_keys};
+use profeasm_core::batch::Iterations;
 use profeasm_core::domain::{Axis, Name, RecordingKey};
 use std::collections::{BTreeSet, HashMap};
 
@@ -124,21 +124,8 @@ pub fn no_candidates(pointer: &str) -> Error {
     )
 }
 
-/// Every iteration of every recording the sequences need (primitives by index into
-/// `primitives`), on the axes `axis` watches (the other axis is left empty), and the needed
-/// keys that have none.
-pub async fn load_iterations(
-    conn: &mut Connection,
-    robot_id: i64,
-    primitives: &[Primitive],
-    sequences: &[Vec<usize>],
-    axis: Axis,
-) -> Result<(Iterations, Vec<RecordingKey<usize>>)> {
-    let needed = sequences.iter().flat_map(|s| needed_keys(s)).collect();
-    load_keys(conn, robot_id, primitives, needed, axis).await
-}
-
-/// [`load_iterations`] of the `needed` keys themselves.
+/// Every iteration of each of the `needed` keys (primitives by index into `primitives`), on
+/// the axes `axis` watches (the other axis is left empty), and the needed keys that have none.
 pub async fn load_keys(
     conn: &mut Connection,
     robot_id: i64,
@@ -170,22 +157,4 @@ pub async fn load_keys(
         .filter(|key| !iterations.contains(key))
         .collect();
     Ok((iterations, missing))
-}
-
-/// [`load_iterations`] for callers that cannot use a batch with missing recordings:
-/// [`Error::MissingRecordings`] listing all of them.
-pub async fn load_complete(
-    conn: &mut Connection,
-    robot_id: i64,
-    primitives: &[Primitive],
-    sequences: &[Vec<usize>],
-    axis: Axis,
-) -> Result<Iterations> {
-    let (iterations, missing) =
-        load_iterations(conn, robot_id, primitives, sequences, axis).await?;
-    if missing.is_empty() {
-        Ok(iterations)
-    } else {
-        Err(missing_recordings(&missing, primitives))
-    }
 }

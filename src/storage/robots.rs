@@ -28,6 +28,9 @@ pub struct Robot {
     pub interpolation: InterpolationProfile,
     /// When the robot was stored (RFC 3339, UTC).
     pub created_at: String,
+    /// Bumped by every write to the robot's primitives or recordings (a trigger's work):
+    /// what a cache of the library checks.
+    pub library_version: i64,
 }
 
 /// What a new robot is given.
@@ -49,7 +52,7 @@ pub struct NewRobot<'a> {
 /// The columns a [`Robot`] is read from.
 macro_rules! columns {
     () => {
-        "id, name, model, sample_rate_hz, initial_pose, velocity_fraction, interpolation, created_at"
+        "id, name, model, sample_rate_hz, initial_pose, velocity_fraction, interpolation, created_at, library_version"
     };
 }
 
@@ -88,6 +91,15 @@ pub async fn find(conn: &mut Connection, name: &str) -> Result<Option<Robot>, sq
     .bind(name)
     .fetch_optional(conn)
     .await
+}
+
+/// The robot's library version now (see [`Robot::library_version`]); `None` once the robot
+/// is deleted.
+pub async fn library_version(conn: &mut Connection, id: i64) -> Result<Option<i64>, sqlx::Error> {
+    sqlx::query_scalar("SELECT library_version FROM robots WHERE id = $1")
+        .bind(id)
+        .fetch_optional(conn)
+        .await
 }
 
 /// A page of robots in creation (id) order.

@@ -12,6 +12,7 @@ mod helpers;
 mod idempotency;
 mod imports;
 mod leases;
+mod library_cache;
 mod predictions;
 mod primitives;
 mod process;

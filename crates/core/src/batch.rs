@@ -3,10 +3,12 @@
 //! loads the recordings and shapes the answer.
 
 use crate::algorithms::{
-    self, GenerateError, LabelOrder, Library, Params, SearchLimits, SearchOutcome, Trajectories,
+    self, GenerateError, LabelOrder, Library, Params, SearchLimits, SearchOutcome, SegmentTables,
+    Trajectories,
 };
 use crate::domain::{Axis, RecordingKey};
 use std::collections::{BTreeSet, HashMap};
+use std::sync::Arc;
 
 /// The recordings a sequence needs: single of its first primitive, then per later primitive
 /// the interpolation into it and its start_single (Algorithm 4).
@@ -48,8 +50,9 @@ pub fn search_keys(
 }
 
 /// One trace per recording key, addressed by primitive index: what Feasibility reads.
-#[derive(Debug, Default)]
-pub struct Traces(pub HashMap<RecordingKey<usize>, Vec<f64>>);
+/// Shared, so that a cache and the batches it serves hold one copy.
+#[derive(Debug, Default, Clone)]
+pub struct Traces(pub HashMap<RecordingKey<usize>, Arc<[f64]>>);
 
 impl Library for Traces {
     fn single(&self, primitive: usize) -> &[f64] {
@@ -83,31 +86,6 @@ impl Iterations {
         self.y.contains_key(key)
     }
 
-    /// An upper bound of the length of the sequence's stitched trajectory (the longest
-    /// iteration of every key it needs): what predicting it costs, per axis. Iterations pushed
-    /// with one axis empty (a batch that watches only the other) count by the other.
-    pub fn stitched_length_bound(&self, sequence: &[usize]) -> u64 {
-        needed_keys(sequence)
-            .enumerate()
-            .map(|(i, key)| {
-                // A batch may hold one axis only (the other left empty): the longer counts.
-                let longest = [&self.x, &self.y]
-                    .into_iter()
-                    .filter_map(|axis| axis.get(&key))
-                    .flatten()
-                    .map(Vec::len)
-                    .max()
-                    .unwrap_or(0);
-                // Stitch keeps single_{P1} whole and appends the deltas of the rest.
-                if i == 0 {
-                    longest
-                } else {
-                    longest.saturating_sub(1)
-                }
-            })
-            .sum::<usize>() as u64
-    }
-
     /// Process (Algorithm 2) of every key, for the axes `axis` watches. It depends on the
     /// recordings alone, so a sweep over parameters, or a prediction and its figure, does it
     /// once.
@@ -127,7 +105,7 @@ impl Iterations {
                     let slices: Vec<&[f64]> = runs.iter().map(Vec::as_slice).collect();
                     let chosen =
                         algorithms::process(&slices).expect("a stored key has an iteration");
-                    (*key, runs[chosen].clone())
+                    (*key, Arc::from(runs[chosen].as_slice()))
                 })
                 .collect(),
         )
@@ -135,13 +113,83 @@ impl Iterations {
 }
 
 /// The trace Process chose for every key, per watched axis.
-#[derive(Debug)]
+#[derive(Debug, Default, Clone)]
 pub struct Processed {
-    x: Option<Traces>,
-    y: Option<Traces>,
+    /// Angle X's, when it is watched.
+    pub x: Option<Traces>,
+    /// Angle Y's, when it is watched.
+    pub y: Option<Traces>,
+}
+
+/// Segment tables per watched axis, all for one parameter set (see [`SegmentTables`]).
+#[derive(Debug, Clone)]
+pub struct AxisTables {
+    /// Angle X's, when it is watched.
+    pub x: Option<SegmentTables>,
+    /// Angle Y's, when it is watched.
+    pub y: Option<SegmentTables>,
+}
+
+impl AxisTables {
+    fn watched(&mut self) -> Vec<&mut SegmentTables> {
+        [self.x.as_mut(), self.y.as_mut()]
+            .into_iter()
+            .flatten()
+            .collect()
+    }
+
+    fn params(&self) -> Params {
+        *[&self.x, &self.y]
+            .into_iter()
+            .flatten()
+            .next()
+            .expect("at least one axis is watched")
+            .params()
+    }
+
+    /// Keeps the tables `other` (a copy of these, used elsewhere) added.
+    fn absorb(&mut self, other: AxisTables) {
+        for (mine, theirs) in [(&mut self.x, other.x), (&mut self.y, other.y)] {
+            if let (Some(mine), Some(theirs)) = (mine.as_mut(), theirs) {
+                mine.absorb(theirs);
+            }
+        }
+    }
 }
 
 impl Processed {
+    /// The length of the sequence's stitched trajectory on the longer processed axis: what
+    /// predicting it costs, per axis. Every key it needs must have been processed.
+    pub fn stitched_length(&self, sequence: &[usize]) -> u64 {
+        let length = |key: &RecordingKey<usize>| {
+            [&self.x, &self.y]
+                .into_iter()
+                .flatten()
+                .map(|traces| traces.0[key].len())
+                .max()
+                .unwrap_or(0)
+        };
+        needed_keys(sequence)
+            .enumerate()
+            .map(|(i, key)| {
+                // Stitch keeps single_{P1} whole and appends the deltas of the rest.
+                if i == 0 {
+                    length(&key)
+                } else {
+                    length(&key).saturating_sub(1)
+                }
+            })
+            .sum::<usize>() as u64
+    }
+
+    /// No table yet, for the processed axes and `params`.
+    pub fn tables(&self, params: Params) -> AxisTables {
+        AxisTables {
+            x: self.x.as_ref().map(|_| SegmentTables::new(params)),
+            y: self.y.as_ref().map(|_| SegmentTables::new(params)),
+        }
+    }
+
     /// Where each part of the sequence's stitched angle-Y trajectory starts, as a sample index
     /// and a label: single P1 at 0, then per later primitive its interpolation and its
     /// start_single part (what Fig. 2 marks). Angle Y must be watched.
@@ -175,28 +223,60 @@ impl Processed {
         with_trajectories: bool,
         threads: usize,
     ) -> Vec<SequencePrediction> {
+        let mut tables = (!with_trajectories).then(|| self.tables(*params));
+        self.predict_in_parts(sequences, params, tables.as_mut(), threads)
+    }
+
+    /// [`Self::predict`] without trajectories through `tables` (from [`Self::tables`], for
+    /// their parameters, perhaps kept from earlier batches), which keep what this batch
+    /// tabulates.
+    pub fn predict_outcomes(
+        &self,
+        sequences: &[Vec<usize>],
+        tables: &mut AxisTables,
+        threads: usize,
+    ) -> Vec<SequencePrediction> {
+        let params = tables.params();
+        self.predict_in_parts(sequences, &params, Some(tables), threads)
+    }
+
+    /// Outcomes through `tables` when given, otherwise trajectories too.
+    fn predict_in_parts(
+        &self,
+        sequences: &[Vec<usize>],
+        params: &Params,
+        mut tables: Option<&mut AxisTables>,
+        threads: usize,
+    ) -> Vec<SequencePrediction> {
         let parts = split_by_first_primitive(sequences, threads);
         if parts.len() <= 1 {
-            return self.predict_on_this_thread(sequences, params, with_trajectories);
+            return self.predict_on_this_thread(sequences, params, tables);
         }
-        let predicted: Vec<Vec<SequencePrediction>> = std::thread::scope(|scope| {
-            let handles: Vec<_> = parts
-                .iter()
-                .map(|part| {
-                    let part: Vec<Vec<usize>> =
-                        part.iter().map(|&i| sequences[i].clone()).collect();
-                    scope.spawn(move || {
-                        self.predict_on_this_thread(&part, params, with_trajectories)
+        let predicted: Vec<(Vec<SequencePrediction>, Option<AxisTables>)> =
+            std::thread::scope(|scope| {
+                let handles: Vec<_> = parts
+                    .iter()
+                    .map(|part| {
+                        let part: Vec<Vec<usize>> =
+                            part.iter().map(|&i| sequences[i].clone()).collect();
+                        let mut part_tables = tables.as_deref().cloned();
+                        scope.spawn(move || {
+                            let predicted =
+                                self.predict_on_this_thread(&part, params, part_tables.as_mut());
+                            (predicted, part_tables)
+                        })
                     })
-                })
-                .collect();
-            handles
-                .into_iter()
-                .map(|handle| handle.join().expect("a part of the batch panicked"))
-                .collect()
-        });
+                    .collect();
+                handles
+                    .into_iter()
+                    .map(|handle| handle.join().expect("a part of the batch panicked"))
+                    .collect()
+            });
         let mut results: Vec<Option<SequencePrediction>> = vec![None; sequences.len()];
-        for (part, predictions) in parts.iter().zip(predicted) {
+        for (part, (predictions, part_tables)) in parts.iter().zip(predicted) {
+            if let (Some(tables), Some(part_tables)) = (tables.as_deref_mut(), part_tables) {
+                tables.absorb(part_tables);
+            }
             for (&i, prediction) in part.iter().zip(predictions) {
                 results[i] = Some(prediction);
             }
@@ -211,18 +291,34 @@ impl Processed {
         &self,
         sequences: &[Vec<usize>],
         params: &Params,
-        with_trajectories: bool,
+        tables: Option<&mut AxisTables>,
     ) -> Vec<SequencePrediction> {
-        let run = |traces: &Traces| {
-            algorithms::predict_batch(traces, sequences, params, with_trajectories)
+        let (x, y) = match tables {
+            Some(tables) => {
+                let run = |traces: &Traces, tables: &mut Option<SegmentTables>| {
+                    let tables = tables.as_mut().expect("tables for every processed axis");
+                    algorithms::predict_outcomes(traces, sequences, tables)
+                        .into_iter()
+                        .map(|outcome| (outcome, None))
+                        .collect()
+                };
+                (
+                    self.x.as_ref().map(|traces| run(traces, &mut tables.x)),
+                    self.y.as_ref().map(|traces| run(traces, &mut tables.y)),
+                )
+            }
+            None => {
+                let run =
+                    |traces: &Traces| algorithms::predict_batch(traces, sequences, params, true);
+                (self.x.as_ref().map(run), self.y.as_ref().map(run))
+            }
         };
-        let x = self.x.as_ref().map(run);
-        let y = self.y.as_ref().map(run);
         merge_axes(sequences.len(), x, y)
     }
 
     /// The safest candidates of a task over the processed axes (see
-    /// [`algorithms::search_safest`]): every key of [`search_keys`] must have been processed.
+    /// [`algorithms::search_safest`]) through `tables` (from [`Self::tables`]): every key of
+    /// [`search_keys`] must have been processed.
     ///
     /// # Errors
     ///
@@ -232,11 +328,18 @@ impl Processed {
         labels: &[String],
         primitive_labels: &[Vec<String>],
         order: LabelOrder,
-        params: &Params,
+        tables: &mut AxisTables,
         limits: SearchLimits,
     ) -> Result<SearchOutcome, GenerateError> {
         let libraries: Vec<&Traces> = [&self.x, &self.y].into_iter().flatten().collect();
-        algorithms::search_safest(&libraries, labels, primitive_labels, order, params, limits)
+        algorithms::search_safest(
+            &libraries,
+            &mut tables.watched(),
+            labels,
+            primitive_labels,
+            order,
+            limits,
+        )
     }
 }
 
@@ -273,21 +376,6 @@ pub struct SequencePrediction {
     pub trajectories: Option<Trajectories>,
     /// With both axes, angle X's trajectories.
     pub trajectories_x: Option<Trajectories>,
-}
-
-/// ProFeaSM for a batch on up to `threads` threads: every key the sequences need must be in
-/// `iterations`.
-pub fn predict(
-    iterations: &Iterations,
-    sequences: &[Vec<usize>],
-    params: &Params,
-    axis: Axis,
-    with_trajectories: bool,
-    threads: usize,
-) -> Vec<SequencePrediction> {
-    iterations
-        .processed(axis)
-        .predict(sequences, params, with_trajectories, threads)
 }
 
 /// One prediction per sequence from the per-axis results: the first fall on any axis, the
@@ -334,6 +422,19 @@ fn merge_axes(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn predict(
+        iterations: &Iterations,
+        sequences: &[Vec<usize>],
+        params: &Params,
+        axis: Axis,
+        with_trajectories: bool,
+        threads: usize,
+    ) -> Vec<SequencePrediction> {
+        iterations
+            .processed(axis)
+            .predict(sequences, params, with_trajectories, threads)
+    }
 
     fn iterations() -> Iterations {
         let mut iterations = Iterations::default();
@@ -390,8 +491,8 @@ mod tests {
         assert_eq!(y[0].trajectories_x, None);
     }
 
-    #[test]
-    fn any_number_of_threads_predicts_the_same() {
+    /// [`iterations`] with the keys of 1 → 0 too, and sequences over both.
+    fn both_ways() -> (Iterations, [Vec<usize>; 6]) {
         let mut iterations = iterations();
         for (key, x) in [
             (RecordingKey::Single { primitive: 1 }, vec![0.1, 0.2]),
@@ -411,6 +512,27 @@ mod tests {
             vec![1, 0],
             vec![0, 1, 0],
         ];
+        (iterations, sequences)
+    }
+
+    #[test]
+    fn outcomes_through_tables_on_two_threads_keep_every_segment() {
+        let (iterations, sequences) = both_ways();
+        let processed = iterations.processed(Axis::Both);
+        let params = Params::default();
+        let mut tables = processed.tables(params);
+        let outcomes = processed.predict_outcomes(&sequences, &mut tables, 2);
+        assert_eq!(outcomes, processed.predict(&sequences, &params, false, 1));
+        for axis in [&tables.x, &tables.y] {
+            let mut kept: Vec<_> = axis.as_ref().unwrap().added().keys().copied().collect();
+            kept.sort_unstable();
+            assert_eq!(kept, [(0, 1), (1, 0)]);
+        }
+    }
+
+    #[test]
+    fn any_number_of_threads_predicts_the_same() {
+        let (iterations, sequences) = both_ways();
         let one = predict(
             &iterations,
             &sequences,
@@ -435,10 +557,11 @@ mod tests {
     }
 
     #[test]
-    fn the_length_bound_counts_what_stitch_appends() {
+    fn the_stitched_length_counts_what_stitch_appends() {
+        let processed = iterations().processed(Axis::Both);
         // single 2 + (interpolation 3 − 1) + (start_single 2 − 1)
-        assert_eq!(iterations().stitched_length_bound(&[0, 1]), 5);
-        assert_eq!(iterations().stitched_length_bound(&[0]), 2);
+        assert_eq!(processed.stitched_length(&[0, 1]), 5);
+        assert_eq!(processed.stitched_length(&[0]), 2);
     }
 
     #[test]
@@ -464,7 +587,7 @@ mod tests {
         for (x, y) in [(0.0, 3.0), (1.0, 2.0), (2.0, 1.0)] {
             iterations.push(key, vec![x], vec![y]);
         }
-        assert_eq!(Iterations::process(&iterations.x).0[&key], vec![1.0]);
-        assert_eq!(Iterations::process(&iterations.y).0[&key], vec![2.0]);
+        assert_eq!(*Iterations::process(&iterations.x).0[&key], [1.0]);
+        assert_eq!(*Iterations::process(&iterations.y).0[&key], [2.0]);
     }
 }

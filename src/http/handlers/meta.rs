@@ -37,7 +37,8 @@ pub async fn openapi() -> impl IntoResponse {
     ([(header::CONTENT_TYPE, "application/yaml")], OPENAPI_YAML)
 }
 
-/// The Prometheus text exposition of the request counters and the job queue.
+/// The Prometheus text exposition of the request counters, the job queue and the library
+/// cache.
 pub async fn metrics(
     State(app): State<App>,
     State(metrics): State<Arc<Metrics>>,
@@ -48,7 +49,7 @@ pub async fn metrics(
             header::CONTENT_TYPE,
             "text/plain; version=0.0.4; charset=utf-8",
         )],
-        metrics.render(&jobs),
+        metrics.render(&jobs, app.library_cache()),
     ))
 }
 

@@ -3,6 +3,7 @@
 //! Prometheus text format.
 
 use super::{MOTION_ROUTE, is_motion_export};
+use crate::app::library::CacheStats;
 use axum::extract::{MatchedPath, Request, State};
 use axum::http::{HeaderName, HeaderValue};
 use axum::middleware::Next;
@@ -100,8 +101,8 @@ impl Metrics {
     }
 
     /// The Prometheus text exposition (format 0.0.4) of every series, with `jobs` the number
-    /// of simulation jobs per status.
-    pub fn render(&self, jobs: &[(String, i64)]) -> String {
+    /// of simulation jobs per status and `library` what the library cache holds and served.
+    pub fn render(&self, jobs: &[(String, i64)], library: CacheStats) -> String {
         let routes = self.routes.lock().unwrap_or_else(|e| e.into_inner());
         let labels =
             |route: &str, method: &str| format!("route=\"{}\",method=\"{method}\"", escape(route));
@@ -158,6 +159,20 @@ impl Metrics {
         for (status, count) in jobs {
             let _ = writeln!(out, "profeasm_jobs{{status=\"{status}\"}} {count}");
         }
+        let _ = write!(
+            out,
+            "# HELP profeasm_library_cache_keys_total Recording keys batches needed, by where their processed traces came from.\n\
+             # TYPE profeasm_library_cache_keys_total counter\n\
+             profeasm_library_cache_keys_total{{source=\"cache\"}} {}\n\
+             profeasm_library_cache_keys_total{{source=\"database\"}} {}\n\
+             # HELP profeasm_library_cache_bytes Bytes of processed traces and segment tables cached.\n\
+             # TYPE profeasm_library_cache_bytes gauge\n\
+             profeasm_library_cache_bytes {}\n\
+             # HELP profeasm_library_cache_robots Robots with a cached library.\n\
+             # TYPE profeasm_library_cache_robots gauge\n\
+             profeasm_library_cache_robots {}\n",
+            library.served_keys, library.loaded_keys, library.bytes, library.robots,
+        );
         out
     }
 }
@@ -237,7 +252,13 @@ mod tests {
         record(200, 0.0005);
         record(404, 0.03);
         record(200, 99.0);
-        let text = metrics.render(&[("queued".into(), 2)]);
+        let library = CacheStats {
+            bytes: 4096,
+            robots: 1,
+            served_keys: 7,
+            loaded_keys: 3,
+        };
+        let text = metrics.render(&[("queued".into(), 2)], library);
         let line = |prefix: &str| {
             text.lines()
                 .find(|l| l.starts_with(prefix))
@@ -258,6 +279,11 @@ mod tests {
             "2"
         );
         assert_eq!(line(&format!("{series}_bucket{{{labels},le=\"10\"}}")), "2");
+        assert_eq!(
+            line("profeasm_library_cache_keys_total{source=\"cache\"}"),
+            "7"
+        );
+        assert_eq!(line("profeasm_library_cache_bytes"), "4096");
         assert_eq!(
             line(&format!("{series}_bucket{{{labels},le=\"+Inf\"}}")),
             "3"

@@ -42,11 +42,11 @@ mod tabulated;
 mod tests;
 
 pub use generate::{GenerateError, LabelOrder, count_sequences, generate_sequences};
-pub use predict::{Library, Outcome, Trajectories, feasibility, predict_batch};
+pub use predict::{Library, Outcome, Trajectories, feasibility, predict_batch, predict_outcomes};
 pub use process::process;
 pub use search::{Found, MAX_AXES, SearchLimits, SearchOutcome, search_safest, search_steps};
 pub use stitch::{Segment, stitch};
-pub use tabulated::{FALL_BAND, MAX_FAST_EXPONENT, SegmentTable};
+pub use tabulated::{FALL_BAND, MAX_FAST_EXPONENT, SegmentTable, SegmentTables, TableMap};
 
 /// The tunable constants of Algorithms 3 and 5. The defaults are the values the paper
 /// reports using (Section 4.1; `inertial_multiplier` = 90 gave full recall).

@@ -1,9 +1,8 @@
 //! Algorithm 3 (Feasibility), computed incrementally together with Algorithm 4.
 
 use super::stitch::{Segment, segment_deltas};
-use super::tabulated::{FALL_BAND, SegmentTable};
+use super::tabulated::{FALL_BAND, SegmentTable, SegmentTables};
 use super::{Params, multiplier};
-use std::collections::HashMap;
 
 /// What Algorithm 3 decides for one sequence, plus where and how close.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,15 +76,63 @@ pub fn predict_batch<L: Library + ?Sized>(
     params: &Params,
     with_trajectories: bool,
 ) -> Vec<(Outcome, Option<Trajectories>)> {
+    if with_trajectories {
+        walk(
+            library,
+            sequences,
+            params,
+            &mut Walk::Trajectories(Trajectories::default()),
+        )
+    } else {
+        predict_outcomes(library, sequences, &mut SegmentTables::new(*params))
+            .into_iter()
+            .map(|outcome| (outcome, None))
+            .collect()
+    }
+}
+
+/// [`predict_batch`] without trajectories, through `tables` (for their parameters): the
+/// segments they lack are tabulated into them, for later batches over the same library.
+///
+/// # Panics
+///
+/// As [`predict_batch`].
+#[must_use]
+pub fn predict_outcomes<L: Library + ?Sized>(
+    library: &L,
+    sequences: &[Vec<usize>],
+    tables: &mut SegmentTables,
+) -> Vec<Outcome> {
+    let params = *tables.params();
+    walk(library, sequences, &params, &mut Walk::Tabulated(tables))
+        .into_iter()
+        .map(|(outcome, _)| outcome)
+        .collect()
+}
+
+/// How [`walk`] extends a prefix by a segment.
+enum Walk<'t> {
+    /// Sample by sample, keeping the current path's trajectories.
+    Trajectories(Trajectories),
+    /// Through the segments' tables.
+    Tabulated(&'t mut SegmentTables),
+}
+
+/// The batch walk behind [`predict_batch`] and [`predict_outcomes`].
+fn walk<L: Library + ?Sized>(
+    library: &L,
+    sequences: &[Vec<usize>],
+    params: &Params,
+    how: &mut Walk<'_>,
+) -> Vec<(Outcome, Option<Trajectories>)> {
     let mut order: Vec<usize> = (0..sequences.len()).collect();
     order.sort_unstable_by(|&x, &y| sequences[x].cmp(&sequences[y]));
 
     let mut results = vec![None; sequences.len()];
-    // `states[k]` is the state after `path[..=k]`; `trajectories` holds the current path's.
+    // `states[k]` is the state after `path[..=k]`; a `Walk::Trajectories` holds the current
+    // path's trajectories.
     let mut path: Vec<usize> = Vec::new();
     let mut states: Vec<Predictor> = Vec::new();
-    let mut trajectories = with_trajectories.then(Trajectories::default);
-    let mut tables = (!with_trajectories).then(|| LazyTables::new(library, params));
 
     for index in order {
         let sequence = &sequences[index];
@@ -98,77 +145,52 @@ pub fn predict_batch<L: Library + ?Sized>(
             .count();
         path.truncate(shared);
         states.truncate(shared);
-        if let Some(t) = trajectories.as_mut() {
+        if let Walk::Trajectories(t) = how {
             let len = states.last().map_or(0, |s| s.len);
             t.predicted.truncate(len);
             t.stitched.truncate(len);
         }
 
         for &primitive in &sequence[shared..] {
-            let state = match (path.last(), states.last()) {
-                (Some(&previous), Some(&state)) => {
+            let state = match (path.last(), states.last(), &mut *how) {
+                (Some(&previous), Some(&state), Walk::Tabulated(tables)) => {
                     let mut state = state;
-                    match tables.as_mut() {
-                        Some(tables) => {
-                            state.append_tabulated(tables.get(previous, primitive), params);
-                        }
-                        None => {
-                            let segment = Segment {
-                                interpolation: library.interpolation(previous, primitive),
-                                start_single: library.start_single(primitive),
-                            };
-                            state.append(&segment, params, trajectories.as_mut());
-                        }
-                    }
+                    state.append_tabulated(tables.get(library, previous, primitive), params);
                     state
                 }
-                _ => Predictor::start(library.single(primitive), params, trajectories.as_mut()),
+                (Some(&previous), Some(&state), Walk::Trajectories(t)) => {
+                    let mut state = state;
+                    let segment = Segment {
+                        interpolation: library.interpolation(previous, primitive),
+                        start_single: library.start_single(primitive),
+                    };
+                    state.append(&segment, params, Some(t));
+                    state
+                }
+                (_, _, how) => {
+                    let trajectories = match how {
+                        Walk::Trajectories(t) => Some(t),
+                        Walk::Tabulated(_) => None,
+                    };
+                    Predictor::start(library.single(primitive), params, trajectories)
+                }
             };
             path.push(primitive);
             states.push(state);
         }
 
         let outcome = states.last().expect("sequence is not empty").outcome();
-        results[index] = Some((outcome, trajectories.clone()));
+        let trajectories = match how {
+            Walk::Trajectories(t) => Some(t.clone()),
+            Walk::Tabulated(_) => None,
+        };
+        results[index] = Some((outcome, trajectories));
     }
 
     results
         .into_iter()
         .map(|r| r.expect("every sequence is visited once in `order`"))
         .collect()
-}
-
-/// A library's segments tabulated for one parameter set, each on first use.
-pub(super) struct LazyTables<'a, L: ?Sized> {
-    library: &'a L,
-    params: &'a Params,
-    tables: HashMap<(usize, usize), SegmentTable>,
-}
-
-impl<'a, L: Library + ?Sized> LazyTables<'a, L> {
-    pub(super) fn new(library: &'a L, params: &'a Params) -> Self {
-        Self {
-            library,
-            params,
-            tables: HashMap::new(),
-        }
-    }
-
-    pub(super) fn library(&self) -> &'a L {
-        self.library
-    }
-
-    /// The table of the segment that `to` adds after `from`.
-    pub(super) fn get(&mut self, from: usize, to: usize) -> &SegmentTable {
-        let (library, params) = (self.library, self.params);
-        self.tables.entry((from, to)).or_insert_with(|| {
-            let segment = Segment {
-                interpolation: library.interpolation(from, to),
-                start_single: library.start_single(to),
-            };
-            SegmentTable::new(&segment, params)
-        })
-    }
 }
 
 /// The state of Algorithm 3 after its first `len` samples. Everything a later sample

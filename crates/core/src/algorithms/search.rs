@@ -9,8 +9,8 @@
 //! rule (the memoised counts of [`count_sequences`](super::count_sequences)) are entered.
 
 use super::generate::{LabelOrder, Memo, START, Space};
-use super::predict::{LazyTables, Predictor};
-use super::{GenerateError, Library, Outcome, Params};
+use super::predict::Predictor;
+use super::{GenerateError, Library, Outcome, Params, SegmentTables};
 use std::cmp::Ordering;
 use std::collections::HashSet;
 
@@ -53,7 +53,9 @@ pub const MAX_AXES: usize = 2;
 
 /// The `k` non-falling candidates of a task (as [`generate_sequences`](super::generate_sequences)
 /// defines them) with the lowest peak |angle|, over one library per watched axis: a candidate
-/// falls when it falls on any of them, and its peak is the largest of theirs.
+/// falls when it falls on any of them, and its peak is the largest of theirs. `tables` holds
+/// each library's segment tables, all for the same parameters; the segments they lack are
+/// tabulated into them.
 ///
 /// # Errors
 ///
@@ -61,29 +63,32 @@ pub const MAX_AXES: usize = 2;
 ///
 /// # Panics
 ///
-/// Unless 1 to [`MAX_AXES`] libraries are given.
+/// Unless 1 to [`MAX_AXES`] libraries are given, each with its tables for one parameter set.
 pub fn search_safest<L: Library + ?Sized>(
     libraries: &[&L],
+    tables: &mut [&mut SegmentTables],
     labels: &[String],
     primitive_labels: &[Vec<String>],
     order: LabelOrder,
-    params: &Params,
     limits: SearchLimits,
 ) -> Result<SearchOutcome, GenerateError> {
     let space = Space::new(labels, primitive_labels, order)?;
     let mut memo = Memo::new();
     let candidates = space.total(&mut memo);
     assert!(
-        (1..=MAX_AXES).contains(&libraries.len()),
-        "1 to {MAX_AXES} libraries"
+        (1..=MAX_AXES).contains(&libraries.len()) && tables.len() == libraries.len(),
+        "1 to {MAX_AXES} libraries, each with its tables"
+    );
+    let params = *tables[0].params();
+    assert!(
+        tables.iter().all(|t| *t.params() == params),
+        "every library's tables are for the same parameters"
     );
     let mut search = Search {
         space: &space,
         memo,
-        tables: libraries
-            .iter()
-            .map(|&library| LazyTables::new(library, params))
-            .collect(),
+        libraries,
+        tables,
         params,
         nodes: Vec::new(),
         frontier: Vec::new(),
@@ -163,12 +168,13 @@ struct Node {
     peak_abs_angle: f64,
 }
 
-struct Search<'a, L: ?Sized> {
+struct Search<'a, 't, L: ?Sized> {
     space: &'a Space,
     memo: Memo,
-    /// Per watched axis.
-    tables: Vec<LazyTables<'a, L>>,
-    params: &'a Params,
+    /// Per watched axis, the library and its tables.
+    libraries: &'a [&'a L],
+    tables: &'a mut [&'t mut SegmentTables],
+    params: Params,
     nodes: Vec<Node>,
     /// A binary min-heap of node ids by [`Search::cmp`].
     frontier: Vec<usize>,
@@ -176,7 +182,7 @@ struct Search<'a, L: ?Sized> {
     scratch: (Vec<usize>, Vec<usize>),
 }
 
-impl<L: Library + ?Sized> Search<'_, L> {
+impl<L: Library + ?Sized> Search<'_, '_, L> {
     /// Predicts every completable, non-falling child of `parent` (the first primitives for
     /// `None`) onto the frontier; `false` once `max_prefixes` stopped it.
     fn expand(&mut self, parent: Option<usize>, explored: &mut u64, max_prefixes: u64) -> bool {
@@ -199,17 +205,20 @@ impl<L: Library + ?Sized> Search<'_, L> {
                 *explored += 1;
                 let primitive = self.space.primitives[next];
                 let mut child = [None; MAX_AXES];
-                for (axis, tables) in self.tables.iter_mut().enumerate() {
+                for (axis, (&library, tables)) in self
+                    .libraries
+                    .iter()
+                    .zip(self.tables.iter_mut())
+                    .enumerate()
+                {
                     child[axis] = Some(match states {
                         Some(states) => {
                             let mut state = states[axis];
-                            let table = tables.get(self.space.primitives[last], primitive);
-                            state.append_tabulated(table, self.params);
+                            let table = tables.get(library, self.space.primitives[last], primitive);
+                            state.append_tabulated(table, &self.params);
                             state
                         }
-                        None => {
-                            Predictor::start(tables.library().single(primitive), self.params, None)
-                        }
+                        None => Predictor::start(library.single(primitive), &self.params, None),
                     });
                 }
                 let watched = || child.iter().flatten().map(Predictor::outcome);

@@ -39,8 +39,11 @@
 //!
 //! Only the outcome is tabulated; trajectories are always computed sample by sample.
 
+use super::predict::Library;
 use super::stitch::{Segment, segment_deltas};
 use super::{Params, increment};
+use std::collections::HashMap;
+use std::sync::Arc;
 
 /// The largest exponent the tabulated path evaluates; `exp` overflows past about 709.78,
 /// and `e^x · P` must stay finite as well.
@@ -186,6 +189,98 @@ impl SegmentTable {
     /// What the samples after the first add to the stitched angle.
     pub(super) fn later_delta(&self) -> f64 {
         self.later_delta
+    }
+
+    /// The bytes the table holds on the heap, for caches that bound their memory.
+    #[must_use]
+    pub fn heap_bytes(&self) -> usize {
+        let vectors = [
+            &self.deltas,
+            &self.switch,
+            &self.free,
+            &self.free_max,
+            &self.free_min,
+            &self.clamped,
+            &self.clamped_max_after,
+            &self.clamped_min_after,
+        ];
+        vectors.iter().map(|v| v.capacity()).sum::<usize>() * size_of::<f64>()
+    }
+}
+
+/// Segment tables by `(from, to)` primitive index.
+pub type TableMap = HashMap<(usize, usize), Arc<SegmentTable>>;
+
+/// One library's segment tables for one parameter set: those a cache already holds
+/// (`shared`, read-only, so many batches can read one copy), and those tabulated since, on
+/// first use (`added`, for the cache to keep).
+#[derive(Debug, Clone)]
+pub struct SegmentTables {
+    params: Params,
+    shared: Arc<TableMap>,
+    added: TableMap,
+}
+
+impl SegmentTables {
+    /// No table yet, for `params`.
+    #[must_use]
+    pub fn new(params: Params) -> Self {
+        Self::with_shared(params, Arc::default())
+    }
+
+    /// Starting from `shared`, which must have been tabulated for `params` over the same
+    /// library.
+    #[must_use]
+    pub fn with_shared(params: Params, shared: Arc<TableMap>) -> Self {
+        Self {
+            params,
+            shared,
+            added: TableMap::new(),
+        }
+    }
+
+    /// The parameters the tables are for.
+    #[must_use]
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The tables tabulated since [`Self::with_shared`].
+    #[must_use]
+    pub fn added(&self) -> &TableMap {
+        &self.added
+    }
+
+    /// The tables tabulated since [`Self::with_shared`], letting go of the shared ones (so
+    /// that a cache holding them can extend them in place).
+    #[must_use]
+    pub fn into_added(self) -> TableMap {
+        self.added
+    }
+
+    /// Keeps the tables `other` added (over the same library and parameters).
+    pub fn absorb(&mut self, other: SegmentTables) {
+        self.added.extend(other.added);
+    }
+
+    /// The table of the segment that `to` adds after `from` in `library`.
+    pub(super) fn get<L: Library + ?Sized>(
+        &mut self,
+        library: &L,
+        from: usize,
+        to: usize,
+    ) -> &SegmentTable {
+        if let Some(table) = self.shared.get(&(from, to)) {
+            return table;
+        }
+        let params = &self.params;
+        self.added.entry((from, to)).or_insert_with(|| {
+            let segment = Segment {
+                interpolation: library.interpolation(from, to),
+                start_single: library.start_single(to),
+            };
+            Arc::new(SegmentTable::new(&segment, params))
+        })
     }
 }
 

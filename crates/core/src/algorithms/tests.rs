@@ -275,6 +275,25 @@ proptest! {
     }
 
     #[test]
+    fn tables_kept_from_one_batch_predict_the_next_exactly(
+        (lib, p, sequences) in long_batch(),
+        split in any::<Index>(),
+    ) {
+        // The first batch tabulates some segments; the second starts from them, as a cache
+        // serves them, and must predict exactly what fresh tables do.
+        let (first, second) = sequences.split_at(split.index(sequences.len() + 1));
+        let mut tables = SegmentTables::new(p);
+        let _ = predict_outcomes(&lib, first, &mut tables);
+        let kept = std::sync::Arc::new(tables.added().clone());
+        let mut from_kept = SegmentTables::with_shared(p, kept.clone());
+        let outcomes = predict_outcomes(&lib, second, &mut from_kept);
+        let fresh = predict_outcomes(&lib, second, &mut SegmentTables::new(p));
+        prop_assert_eq!(&outcomes, &fresh);
+        // Only the segments the first batch lacked were tabulated again.
+        prop_assert!(from_kept.added().keys().all(|segment| !kept.contains_key(segment)));
+    }
+
+    #[test]
     fn batch_with_and_without_trajectories_agree((lib, p, sequences) in batch()) {
         let with = predict_batch(&lib, &sequences, &p, true);
         let without = predict_batch(&lib, &sequences, &p, false);
@@ -545,7 +564,9 @@ proptest! {
         });
         expected.truncate(k);
         let limits = SearchLimits { k, max_prefixes: u64::MAX };
-        let found = search_safest(&libraries, &labels, &primitive_labels, order, &p, limits).unwrap();
+        let mut tables = vec![SegmentTables::new(p); libraries.len()];
+        let mut tables: Vec<&mut SegmentTables> = tables.iter_mut().collect();
+        let found = search_safest(&libraries, &mut tables, &labels, &primitive_labels, order, limits).unwrap();
         prop_assert_eq!(&found.results, &expected);
         prop_assert!(found.exhausted);
         prop_assert_eq!(
@@ -581,7 +602,7 @@ proptest! {
         max_prefixes in 0u64..6,
     ) {
         let limits = SearchLimits { k: 5, max_prefixes };
-        let found = search_safest(&[&lib], &labels, &primitive_labels, order, &p, limits).unwrap();
+        let found = search_safest(&[&lib], &mut [&mut SegmentTables::new(p)], &labels, &primitive_labels, order, limits).unwrap();
         prop_assert!(found.explored <= max_prefixes);
         let all = generate_sequences(&labels, &primitive_labels, order, usize::MAX).unwrap();
         for result in &found.results {

@@ -1,0 +1,476 @@
+//! A robot's library as batches read it: Process (Algorithm 2) of each recording key per
+//! axis, and the segment tables of each parameter set, kept across requests so that a
+//! prediction reads from the database only the recordings this process has not seen yet.
+//!
+//! Every write to a robot's primitives or recordings bumps its `library_version` (a trigger,
+//! on either backend), so a write by any process of the fleet retires what every process
+//! cached of that robot. Entries are keyed by primitive index, which is stable while the
+//! version is. Memory is bounded: past the capacity, the least recently used robots go.
+
+use super::App;
+use super::error::Result;
+use super::sequences::{load_keys, missing_recordings};
+use crate::storage::{self, Connection, primitives::Primitive, robots::Robot};
+use profeasm_core::algorithms::{Params, SegmentTables, TableMap};
+use profeasm_core::batch::{AxisTables, Iterations, Processed, Traces};
+use profeasm_core::domain::{Axis, RecordingKey};
+use std::collections::{BTreeSet, HashMap};
+use std::sync::{Arc, Mutex};
+
+/// [`LibraryCache`]'s capacity by default (`--library-cache-mb`).
+pub const DEFAULT_CAPACITY_BYTES: usize = 256 << 20;
+/// The parameter sets whose tables one robot keeps at most, the least recently used going
+/// first: an evaluation sweeping many multipliers does not push out the robot's traces.
+const TABLE_SETS_PER_ROBOT: usize = 8;
+/// What a cached trace or table costs beyond its samples (map entry, reference counts).
+const ENTRY_OVERHEAD_BYTES: usize = 64;
+
+type Key = RecordingKey<usize>;
+/// A parameter set as a map key: its four numbers' bits.
+type ParamsBits = [u64; 4];
+
+/// Processed traces and segment tables of recently used robots, bounded in bytes.
+#[derive(Debug)]
+pub struct LibraryCache {
+    capacity_bytes: usize,
+    state: Mutex<State>,
+}
+
+#[derive(Debug, Default)]
+struct State {
+    /// Counts uses, for least-recently-used order.
+    clock: u64,
+    bytes: usize,
+    robots: HashMap<i64, RobotLibrary>,
+    served_keys: u64,
+    loaded_keys: u64,
+}
+
+/// One robot's cached library, valid for one library version.
+#[derive(Debug)]
+struct RobotLibrary {
+    version: i64,
+    last_used: u64,
+    bytes: usize,
+    /// Processed traces per key, angle X's then angle Y's.
+    traces: [HashMap<Key, Arc<[f64]>>; 2],
+    /// Per axis (0 for X, 1 for Y) and parameter set.
+    tables: HashMap<(usize, ParamsBits), TableSet>,
+}
+
+#[derive(Debug)]
+struct TableSet {
+    last_used: u64,
+    bytes: usize,
+    tables: Arc<TableMap>,
+}
+
+/// What the cache holds and has served, for the metrics.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CacheStats {
+    /// Bytes held, estimated from the samples and tables.
+    pub bytes: usize,
+    /// Robots with something cached.
+    pub robots: usize,
+    /// Recording keys batches needed whose processed traces the cache had.
+    pub served_keys: u64,
+    /// Recording keys batches needed that were read from the database.
+    pub loaded_keys: u64,
+}
+
+/// The axes `axis` watches, as indices into [`RobotLibrary::traces`].
+fn watched(axis: Axis) -> &'static [usize] {
+    match axis {
+        Axis::X => &[0],
+        Axis::Y => &[1],
+        Axis::Both => &[0, 1],
+    }
+}
+
+fn params_bits(params: &Params) -> ParamsBits {
+    [
+        params.inertial_multiplier.to_bits(),
+        params.fallen_threshold.to_bits(),
+        params.acc_threshold.to_bits(),
+        params.step_multiplier_dec.to_bits(),
+    ]
+}
+
+/// The processed axes of `processed`, by index as [`watched`] gives them.
+fn axes_of(processed: &Processed) -> [Option<&Traces>; 2] {
+    [processed.x.as_ref(), processed.y.as_ref()]
+}
+
+impl LibraryCache {
+    /// An empty cache holding at most about `capacity_bytes` (0: nothing is kept).
+    pub fn new(capacity_bytes: usize) -> Self {
+        Self {
+            capacity_bytes,
+            state: Mutex::default(),
+        }
+    }
+
+    fn state(&self) -> std::sync::MutexGuard<'_, State> {
+        self.state.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// What the cache holds and has served.
+    pub fn stats(&self) -> CacheStats {
+        let state = self.state();
+        CacheStats {
+            bytes: state.bytes,
+            robots: state.robots.len(),
+            served_keys: state.served_keys,
+            loaded_keys: state.loaded_keys,
+        }
+    }
+
+    /// Drops what is cached of a robot (it was deleted).
+    pub fn forget(&self, robot_id: i64) {
+        let mut state = self.state();
+        if let Some(library) = state.robots.remove(&robot_id) {
+            state.bytes -= library.bytes;
+        }
+    }
+
+    /// The cached traces of the `needed` keys on the axes `axis` watches, at `version`, and
+    /// the keys lacking on some watched axis.
+    fn processed(
+        &self,
+        robot_id: i64,
+        version: i64,
+        needed: BTreeSet<Key>,
+        axis: Axis,
+    ) -> (Processed, BTreeSet<Key>) {
+        let mut axes: [Option<Traces>; 2] =
+            [0, 1].map(|i| watched(axis).contains(&i).then(Traces::default));
+        let mut state = self.state();
+        state.clock += 1;
+        let clock = state.clock;
+        let library = state
+            .robots
+            .get_mut(&robot_id)
+            .filter(|library| library.version == version);
+        let uncached: BTreeSet<Key> = match library {
+            Some(library) => {
+                library.last_used = clock;
+                needed
+                    .into_iter()
+                    .filter(|key| {
+                        let cached = watched(axis)
+                            .iter()
+                            .all(|&i| library.traces[i].contains_key(key));
+                        if cached {
+                            for &i in watched(axis) {
+                                let trace = library.traces[i][key].clone();
+                                axes[i].as_mut().expect("watched").0.insert(*key, trace);
+                            }
+                        }
+                        !cached
+                    })
+                    .collect()
+            }
+            None => needed,
+        };
+        let served = axes.iter().flatten().map(|t| t.0.len()).max().unwrap_or(0);
+        state.served_keys += served as u64;
+        state.loaded_keys += uncached.len() as u64;
+        let [x, y] = axes;
+        (Processed { x, y }, uncached)
+    }
+
+    /// The tables for `params` of the axes `axis` watches: those cached at `version`, none
+    /// without one.
+    fn tables(
+        &self,
+        robot_id: i64,
+        version: Option<i64>,
+        axis: Axis,
+        params: Params,
+    ) -> AxisTables {
+        let bits = params_bits(&params);
+        let mut state = self.state();
+        state.clock += 1;
+        let clock = state.clock;
+        let mut library = version.and_then(|version| {
+            state
+                .robots
+                .get_mut(&robot_id)
+                .filter(|library| library.version == version)
+        });
+        let [x, y] = [0, 1].map(|i| {
+            if !watched(axis).contains(&i) {
+                return None;
+            }
+            let shared = library
+                .as_mut()
+                .and_then(|library| library.tables.get_mut(&(i, bits)))
+                .map(|set| {
+                    set.last_used = clock;
+                    set.tables.clone()
+                })
+                .unwrap_or_default();
+            Some(SegmentTables::with_shared(params, shared))
+        });
+        AxisTables { x, y }
+    }
+
+    /// Keeps what a batch at `version` processed and tabulated that the cache lacks, then
+    /// evicts down to the capacity.
+    fn keep(&self, robot_id: i64, version: i64, processed: &Processed, tables: Option<AxisTables>) {
+        if self.capacity_bytes == 0 {
+            return;
+        }
+        let mut state = self.state();
+        state.clock += 1;
+        let clock = state.clock;
+        let State { robots, bytes, .. } = &mut *state;
+        let library = robots.entry(robot_id).or_insert_with(|| RobotLibrary {
+            version,
+            last_used: clock,
+            bytes: 0,
+            traces: Default::default(),
+            tables: HashMap::new(),
+        });
+        if library.version > version {
+            // A newer batch has seen a write this one's data may predate.
+            return;
+        }
+        if library.version < version {
+            *bytes -= library.bytes;
+            *library = RobotLibrary {
+                version,
+                last_used: clock,
+                bytes: 0,
+                traces: Default::default(),
+                tables: HashMap::new(),
+            };
+        }
+        library.last_used = clock;
+        let mut bytes_added = 0;
+        for (i, traces) in axes_of(processed).into_iter().enumerate() {
+            for (key, trace) in traces.iter().flat_map(|t| &t.0) {
+                library.traces[i].entry(*key).or_insert_with(|| {
+                    bytes_added += trace.len() * size_of::<f64>() + ENTRY_OVERHEAD_BYTES;
+                    trace.clone()
+                });
+            }
+        }
+        let sets = tables.map_or([None, None], |t| [t.x, t.y]);
+        for (i, set) in sets.into_iter().enumerate() {
+            let Some(set) = set.filter(|set| !set.added().is_empty()) else {
+                continue;
+            };
+            let bits = params_bits(set.params());
+            // Without its reference to the shared tables, this set's map is extended in
+            // place unless another batch still reads it.
+            let added = set.into_added();
+            let entry = library.tables.entry((i, bits)).or_insert_with(|| TableSet {
+                last_used: clock,
+                bytes: 0,
+                tables: Arc::default(),
+            });
+            entry.last_used = clock;
+            let map = Arc::make_mut(&mut entry.tables);
+            for (segment, table) in added {
+                map.entry(segment).or_insert_with(|| {
+                    let size = table.heap_bytes() + ENTRY_OVERHEAD_BYTES;
+                    entry.bytes += size;
+                    bytes_added += size;
+                    table
+                });
+            }
+        }
+        library.bytes += bytes_added;
+        *bytes += bytes_added;
+        while library.tables.len() > TABLE_SETS_PER_ROBOT {
+            let oldest = *library
+                .tables
+                .iter()
+                .min_by_key(|(_, set)| set.last_used)
+                .map(|(key, _)| key)
+                .expect("more than the limit");
+            let set = library.tables.remove(&oldest).expect("just found");
+            library.bytes -= set.bytes;
+            *bytes -= set.bytes;
+        }
+        while *bytes > self.capacity_bytes {
+            let Some(oldest) = robots
+                .iter()
+                .min_by_key(|(_, library)| library.last_used)
+                .map(|(&id, _)| id)
+            else {
+                break;
+            };
+            let library = robots.remove(&oldest).expect("just found");
+            *bytes -= library.bytes;
+        }
+    }
+}
+
+/// The recordings a batch needs, read at one library version: processed traces from the
+/// cache, the iterations of the other keys from the database, and the keys nobody recorded.
+pub struct Loaded {
+    cache: Arc<LibraryCache>,
+    robot_id: i64,
+    /// `None` when a write came between reading the robot and its primitives: the indices
+    /// may then not be the version's, and nothing is cached or kept.
+    version: Option<i64>,
+    axis: Axis,
+    cached: Processed,
+    fresh: Iterations,
+    missing: Vec<Key>,
+}
+
+/// Loads what a batch over `robot`'s `primitives` (listed after `robot` was read) needs of
+/// the `needed` keys, on the axes `axis` watches.
+pub(super) async fn load(
+    app: &App,
+    conn: &mut Connection,
+    robot: &Robot,
+    primitives: &[Primitive],
+    needed: BTreeSet<Key>,
+    axis: Axis,
+) -> Result<Loaded> {
+    let now = storage::robots::library_version(conn, robot.id).await?;
+    let version = (now == Some(robot.library_version)).then_some(robot.library_version);
+    let cache = &app.library;
+    let (cached, uncached) = match version {
+        Some(version) => cache.processed(robot.id, version, needed, axis),
+        None => (Processed::default(), needed),
+    };
+    let (fresh, missing) = load_keys(conn, robot.id, primitives, uncached, axis).await?;
+    Ok(Loaded {
+        cache: cache.clone(),
+        robot_id: robot.id,
+        version,
+        axis,
+        cached,
+        fresh,
+        missing,
+    })
+}
+
+impl Loaded {
+    /// The needed keys that have no recording.
+    pub fn missing(&self) -> &[Key] {
+        &self.missing
+    }
+
+    /// These recordings, for callers that cannot use a batch with missing ones:
+    /// [`Error::MissingRecordings`](super::error::Error::MissingRecordings) listing all of them.
+    pub fn complete(self, primitives: &[Primitive]) -> Result<Self> {
+        if self.missing.is_empty() {
+            Ok(self)
+        } else {
+            Err(missing_recordings(&self.missing, primitives))
+        }
+    }
+
+    /// The segment tables for `params` that the cache holds, for the watched axes.
+    pub fn tables(&self, params: Params) -> AxisTables {
+        self.cache
+            .tables(self.robot_id, self.version, self.axis, params)
+    }
+
+    /// Process (Algorithm 2) of the keys read from the database, with the cached ones: every
+    /// key the batch needs. CPU work.
+    pub fn process(self) -> Library {
+        let mut processed = self.cached;
+        let fresh = self.fresh.processed(self.axis);
+        for (all, fresh) in [(&mut processed.x, fresh.x), (&mut processed.y, fresh.y)] {
+            if let (Some(all), Some(fresh)) = (all.as_mut(), fresh) {
+                all.0.extend(fresh.0);
+            }
+        }
+        Library {
+            cache: self.cache,
+            robot_id: self.robot_id,
+            version: self.version,
+            processed,
+        }
+    }
+}
+
+/// Every processed trace a batch needs.
+pub struct Library {
+    cache: Arc<LibraryCache>,
+    robot_id: i64,
+    version: Option<i64>,
+    /// The traces, per watched axis.
+    pub processed: Processed,
+}
+
+impl Library {
+    /// Gives the cache what it lacks of these traces and of the `tables` tabulated over them.
+    pub fn keep(&self, tables: Option<AxisTables>) {
+        if let Some(version) = self.version {
+            self.cache
+                .keep(self.robot_id, version, &self.processed, tables);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn processed(keys: &[(Key, usize)]) -> Processed {
+        let traces = Traces(
+            keys.iter()
+                .map(|&(key, samples)| (key, Arc::from(vec![0.5; samples])))
+                .collect(),
+        );
+        Processed {
+            x: None,
+            y: Some(traces),
+        }
+    }
+
+    const A: Key = RecordingKey::Single { primitive: 0 };
+    const B: Key = RecordingKey::Single { primitive: 1 };
+
+    #[test]
+    fn a_newer_version_retires_what_an_older_one_cached() {
+        let cache = LibraryCache::new(1 << 20);
+        cache.keep(1, 3, &processed(&[(A, 10)]), None);
+        let (hit, uncached) = cache.processed(1, 3, [A, B].into(), Axis::Y);
+        assert_eq!(uncached, [B].into());
+        assert_eq!(*hit.y.unwrap().0[&A], [0.5; 10]);
+        // A batch that read version 4 finds nothing, and keeps its own.
+        assert_eq!(cache.processed(1, 4, [A].into(), Axis::Y).1, [A].into());
+        cache.keep(1, 4, &processed(&[(B, 10)]), None);
+        assert_eq!(cache.processed(1, 4, [A, B].into(), Axis::Y).1, [A].into());
+        // A late batch of version 3 keeps nothing over version 4's.
+        cache.keep(1, 3, &processed(&[(A, 10)]), None);
+        assert_eq!(cache.processed(1, 4, [A].into(), Axis::Y).1, [A].into());
+        // Angle X was never cached.
+        assert_eq!(cache.processed(1, 4, [B].into(), Axis::Both).1, [B].into());
+    }
+
+    #[test]
+    fn past_the_capacity_the_least_recently_used_robot_goes() {
+        let per_robot = 100 * size_of::<f64>() + ENTRY_OVERHEAD_BYTES;
+        let cache = LibraryCache::new(2 * per_robot);
+        for robot in [1, 2] {
+            cache.keep(robot, 0, &processed(&[(A, 100)]), None);
+        }
+        // Robot 1 is used, so robot 2 is the least recent when robot 3 comes.
+        let _ = cache.processed(1, 0, [A].into(), Axis::Y);
+        cache.keep(3, 0, &processed(&[(A, 100)]), None);
+        let cached = |robot| cache.processed(robot, 0, [A].into(), Axis::Y).1.is_empty();
+        assert!(cached(1) && !cached(2) && cached(3));
+        assert_eq!(cache.stats().bytes, 2 * per_robot);
+        assert_eq!(cache.stats().robots, 2);
+        cache.forget(1);
+        assert_eq!(cache.stats().bytes, per_robot);
+    }
+
+    #[test]
+    fn a_cache_of_no_capacity_keeps_nothing() {
+        let cache = LibraryCache::new(0);
+        cache.keep(1, 0, &processed(&[(A, 1)]), None);
+        assert_eq!(cache.stats().bytes, 0);
+        assert_eq!(cache.processed(1, 0, [A].into(), Axis::Y).1, [A].into());
+    }
+}
