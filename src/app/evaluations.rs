@@ -10,7 +10,7 @@ use super::sequences::resolve_sequences;
 use super::{App, find_robot, present};
 use crate::storage::Connection;
 use crate::storage::{self, Page};
-use profeasm_core::batch::needed_keys;
+use profeasm_core::batch::keys_needed_by;
 use profeasm_core::domain::{Axis, Name, Source};
 use profeasm_core::scoring::{
     Confusion, PAPER_MULTIPLIERS, Point, Scores, held_out, knife_edge, majority_fell, points,
@@ -301,7 +301,7 @@ pub async fn evaluate(
     drop(conn);
     let slot = app.cpu_slot().await?;
     let mut conn = app.db.acquire().await?;
-    let needed = sequences.iter().flat_map(|s| needed_keys(s)).collect();
+    let needed = keys_needed_by(&sequences, primitives.len());
     let loaded = library::load(app, &mut conn, &robot, &primitives, needed, params.axis)
         .await?
         .complete(&primitives)?;

@@ -17,7 +17,7 @@ use super::simulations::SimulationRequest;
 use super::{App, cores, evaluations, figures, jobs, primitives, robots, simulations, trials};
 use crate::worker::Ran;
 use profeasm_core::algorithms::{LabelOrder, Params, generate_sequences};
-use profeasm_core::batch::needed_keys;
+use profeasm_core::batch::keys_needed_by;
 use profeasm_core::domain::{JobKind, JobStatus, Keyframe, Model, Name, RecordingKey};
 use profeasm_core::nao;
 use profeasm_core::scoring::{Confusion, majority_fell, recommend, runs_to_decide_majority};
@@ -539,10 +539,7 @@ async fn record(
     c: usize,
     condition: Condition,
 ) -> Result<()> {
-    let mut keys: Vec<RecordingKey<usize>> =
-        sequences.iter().flat_map(|s| needed_keys(s)).collect();
-    keys.sort();
-    keys.dedup();
+    let keys = keys_needed_by(sequences, library.len());
     let name = |p: &usize| library[*p].name.clone();
     for (k, key) in keys.iter().enumerate() {
         let mut request = SimulationRequest {

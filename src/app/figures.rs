@@ -7,7 +7,7 @@ use super::sequences::resolve_sequences;
 use super::{App, find_robot};
 use crate::storage;
 use profeasm_core::algorithms::Params;
-use profeasm_core::batch::needed_keys;
+use profeasm_core::batch::keys_needed_by;
 use profeasm_core::domain::{Axis, Name};
 use profeasm_core::figures::{self, AngleFigure, PrPoint};
 
@@ -40,7 +40,7 @@ pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<
     drop(conn);
     let slot = app.cpu_slot().await?;
     let mut conn = app.db.acquire().await?;
-    let needed = needed_keys(&sequences[0]).collect();
+    let needed = keys_needed_by(&sequences, primitives.len());
     let loaded = library::load(app, &mut conn, &robot, &primitives, needed, Axis::Y)
         .await?
         .complete(&primitives)?;

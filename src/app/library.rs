@@ -133,12 +133,12 @@ impl LibraryCache {
         }
     }
 
-    /// The cached traces of the `needed` keys on the axes `axis` watches, at `version`, and
-    /// the keys lacking on some watched axis.
+    /// The cached traces of the `needed` keys on the axes `axis` watches, at `version` (none
+    /// without one), and the keys lacking on some watched axis.
     fn processed(
         &self,
         robot_id: i64,
-        version: i64,
+        version: Option<i64>,
         needed: BTreeSet<Key>,
         axis: Axis,
     ) -> (Processed, BTreeSet<Key>) {
@@ -147,10 +147,12 @@ impl LibraryCache {
         let mut state = self.state();
         state.clock += 1;
         let clock = state.clock;
-        let library = state
-            .robots
-            .get_mut(&robot_id)
-            .filter(|library| library.version == version);
+        let library = version.and_then(|version| {
+            state
+                .robots
+                .get_mut(&robot_id)
+                .filter(|library| library.version == version)
+        });
         let uncached: BTreeSet<Key> = match library {
             Some(library) => {
                 library.last_used = clock;
@@ -335,10 +337,7 @@ pub(super) async fn load(
     let now = storage::robots::library_version(conn, robot.id).await?;
     let version = (now == Some(robot.library_version)).then_some(robot.library_version);
     let cache = &app.library;
-    let (cached, uncached) = match version {
-        Some(version) => cache.processed(robot.id, version, needed, axis),
-        None => (Processed::default(), needed),
-    };
+    let (cached, uncached) = cache.processed(robot.id, version, needed, axis);
     let (fresh, missing) = load_keys(conn, robot.id, primitives, uncached, axis).await?;
     Ok(Loaded {
         cache: cache.clone(),
@@ -434,18 +433,38 @@ mod tests {
     fn a_newer_version_retires_what_an_older_one_cached() {
         let cache = LibraryCache::new(1 << 20);
         cache.keep(1, 3, &processed(&[(A, 10)]), None);
-        let (hit, uncached) = cache.processed(1, 3, [A, B].into(), Axis::Y);
+        let (hit, uncached) = cache.processed(1, Some(3), [A, B].into(), Axis::Y);
         assert_eq!(uncached, [B].into());
         assert_eq!(*hit.y.unwrap().0[&A], [0.5; 10]);
         // A batch that read version 4 finds nothing, and keeps its own.
-        assert_eq!(cache.processed(1, 4, [A].into(), Axis::Y).1, [A].into());
+        assert_eq!(
+            cache.processed(1, Some(4), [A].into(), Axis::Y).1,
+            [A].into()
+        );
         cache.keep(1, 4, &processed(&[(B, 10)]), None);
-        assert_eq!(cache.processed(1, 4, [A, B].into(), Axis::Y).1, [A].into());
+        assert_eq!(
+            cache.processed(1, Some(4), [A, B].into(), Axis::Y).1,
+            [A].into()
+        );
         // A late batch of version 3 keeps nothing over version 4's.
         cache.keep(1, 3, &processed(&[(A, 10)]), None);
-        assert_eq!(cache.processed(1, 4, [A].into(), Axis::Y).1, [A].into());
+        assert_eq!(
+            cache.processed(1, Some(4), [A].into(), Axis::Y).1,
+            [A].into()
+        );
         // Angle X was never cached.
-        assert_eq!(cache.processed(1, 4, [B].into(), Axis::Both).1, [B].into());
+        assert_eq!(
+            cache.processed(1, Some(4), [B].into(), Axis::Both).1,
+            [B].into()
+        );
+        // Without a version nothing is served, but both watched axes are there to fill.
+        let (empty, uncached) = cache.processed(1, None, [B].into(), Axis::Both);
+        assert_eq!(uncached, [B].into());
+        assert!(
+            [empty.x, empty.y]
+                .iter()
+                .all(|t| t.as_ref().unwrap().0.is_empty())
+        );
     }
 
     #[test]
@@ -456,9 +475,14 @@ mod tests {
             cache.keep(robot, 0, &processed(&[(A, 100)]), None);
         }
         // Robot 1 is used, so robot 2 is the least recent when robot 3 comes.
-        let _ = cache.processed(1, 0, [A].into(), Axis::Y);
+        let _ = cache.processed(1, Some(0), [A].into(), Axis::Y);
         cache.keep(3, 0, &processed(&[(A, 100)]), None);
-        let cached = |robot| cache.processed(robot, 0, [A].into(), Axis::Y).1.is_empty();
+        let cached = |robot| {
+            cache
+                .processed(robot, Some(0), [A].into(), Axis::Y)
+                .1
+                .is_empty()
+        };
         assert!(cached(1) && !cached(2) && cached(3));
         assert_eq!(cache.stats().bytes, 2 * per_robot);
         assert_eq!(cache.stats().robots, 2);
@@ -471,6 +495,9 @@ mod tests {
         let cache = LibraryCache::new(0);
         cache.keep(1, 0, &processed(&[(A, 1)]), None);
         assert_eq!(cache.stats().bytes, 0);
-        assert_eq!(cache.processed(1, 0, [A].into(), Axis::Y).1, [A].into());
+        assert_eq!(
+            cache.processed(1, Some(0), [A].into(), Axis::Y).1,
+            [A].into()
+        );
     }
 }

@@ -11,7 +11,7 @@ use super::simulations::{self, QueuedJobs};
 use super::{App, find_robot, present};
 use crate::storage;
 use profeasm_core::algorithms::{self, LabelOrder, Params, Trajectories};
-use profeasm_core::batch::{Processed, needed_keys};
+use profeasm_core::batch::{Processed, keys_needed_by};
 use profeasm_core::domain::{Axis, Name, RecordingKey};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
@@ -257,7 +257,7 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
     };
     let slot = app.cpu_slots(threads).await?;
     let mut conn = app.db.acquire().await?;
-    let needed = sequences.iter().flat_map(|s| needed_keys(s)).collect();
+    let needed = keys_needed_by(&sequences, primitives.len());
     let loaded = library::load(app, &mut conn, &robot, &primitives, needed, params.axis).await?;
     drop(conn);
     if !loaded.missing().is_empty() {

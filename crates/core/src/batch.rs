@@ -18,6 +18,39 @@ pub fn needed_keys(sequence: &[usize]) -> impl Iterator<Item = RecordingKey<usiz
     first.into_iter().chain(rest).flat_map(step_keys)
 }
 
+/// Every recording the sequences (over `primitives` primitives) need, each once: what
+/// [`needed_keys`] gives for each, found by marking first primitives and steps, so that a large
+/// batch costs one pass.
+///
+/// # Panics
+///
+/// If a sequence names a primitive from `primitives` on.
+pub fn keys_needed_by(
+    sequences: &[Vec<usize>],
+    primitives: usize,
+) -> BTreeSet<RecordingKey<usize>> {
+    let mut first = vec![false; primitives];
+    let mut step = vec![false; primitives * primitives];
+    for sequence in sequences {
+        if let Some(&p) = sequence.first() {
+            first[p] = true;
+        }
+        for pair in sequence.windows(2) {
+            assert!(
+                pair[1] < primitives,
+                "primitive {} of {primitives}",
+                pair[1]
+            );
+            step[pair[0] * primitives + pair[1]] = true;
+        }
+    }
+    let firsts = (0..primitives).filter(|&p| first[p]).map(|p| (None, p));
+    let steps = (0..primitives * primitives)
+        .filter(|&i| step[i])
+        .map(|i| (Some(i / primitives), i % primitives));
+    firsts.chain(steps).flat_map(step_keys).collect()
+}
+
 /// The recordings one step of a sequence needs: single of a first primitive, or the
 /// interpolation into a later one and its start_single.
 fn step_keys(
@@ -455,6 +488,13 @@ mod tests {
             vec![0.0, 0.01],
         );
         iterations
+    }
+
+    #[test]
+    fn a_batch_needs_each_key_of_its_sequences_once() {
+        let sequences = [vec![2, 0, 1], vec![2, 0], vec![1], vec![0, 2, 0]];
+        let expected: BTreeSet<_> = sequences.iter().flat_map(|s| needed_keys(s)).collect();
+        assert_eq!(keys_needed_by(&sequences, 3), expected);
     }
 
     #[test]
