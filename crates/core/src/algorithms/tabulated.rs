@@ -55,6 +55,21 @@ pub const MAX_FAST_EXPONENT: f64 = 600.0;
 /// the threshold while every angle stays below it), far inside this band.
 pub const FALL_BAND: f64 = 1e-9;
 
+/// Row `k − 1` of a [`SegmentTable`], for the sample `i = k` (`k = 1 … m`).
+#[derive(Debug, Clone, Copy, Default)]
+struct Row {
+    /// `T_{k−1}`, the switch point: non-decreasing along the rows.
+    switch: f64,
+    /// `P_k`, `max_{j≤k} P_j`, `min_{j≤k} P_j`.
+    free: f64,
+    free_max: f64,
+    free_min: f64,
+    /// `Q_k`, `max_{j≥k} Q_j`, `min_{j≥k} Q_j`.
+    clamped: f64,
+    clamped_max_after: f64,
+    clamped_min_after: f64,
+}
+
 /// One segment (an interpolation and the start_single after it) tabulated for one set of
 /// parameters: what Algorithm 3 does over it, for any incoming state, in O(log n).
 #[derive(Debug, Clone)]
@@ -62,16 +77,9 @@ pub struct SegmentTable {
     /// `d_0 … d_m`, the stitched changes: the first is always pushed, and the linear
     /// fallback pushes the rest.
     deltas: Vec<f64>,
-    /// `T_k` for `k = 0 … m−1`, the switch points, non-decreasing.
-    switch: Vec<f64>,
-    /// `P_i`, `max_{j≤i} P_j`, `min_{j≤i} P_j`, at index `i − 1` for `i = 1 … m`.
-    free: Vec<f64>,
-    free_max: Vec<f64>,
-    free_min: Vec<f64>,
-    /// `Q_i`, `max_{j≥i} Q_j`, `min_{j≥i} Q_j`, at index `i − 1` for `i = 1 … m`.
-    clamped: Vec<f64>,
-    clamped_max_after: Vec<f64>,
-    clamped_min_after: Vec<f64>,
+    /// Per sample after the first, one row: what the effect of a segment reads together
+    /// stays on one or two cache lines.
+    rows: Vec<Row>,
     /// `D_m` and `A_m`: the outgoing stepMultiplier is `max(A_m, x + D_m)`.
     end_offset: f64,
     end_floor: f64,
@@ -89,13 +97,7 @@ impl SegmentTable {
         let deltas: Vec<f64> = segment_deltas(segment).collect();
         let m = deltas.len().saturating_sub(1);
         let mut table = Self {
-            switch: Vec::with_capacity(m),
-            free: Vec::with_capacity(m),
-            free_max: Vec::with_capacity(m),
-            free_min: Vec::with_capacity(m),
-            clamped: Vec::with_capacity(m),
-            clamped_max_after: vec![0.0; m],
-            clamped_min_after: vec![0.0; m],
+            rows: Vec::with_capacity(m),
             end_offset: 0.0,
             end_floor: 0.0,
             max_offset: 0.0,
@@ -105,10 +107,10 @@ impl SegmentTable {
         };
         let (mut offset, mut floor, mut switch) = (0.0f64, 0.0f64, 0.0f64);
         let (mut free, mut clamped) = (0.0, 0.0);
+        let (mut free_max, mut free_min) = (f64::NEG_INFINITY, f64::INFINITY);
         for pair in table.deltas.windows(2) {
             let (previous, delta) = (pair[0], pair[1]);
             // The sample with change `delta` predicts with G before its own update.
-            table.switch.push(switch);
             table.max_offset = table.max_offset.max(offset);
             table.max_floor = table.max_floor.max(floor);
             // As the linear path: no change adds nothing, whatever the factor.
@@ -116,25 +118,27 @@ impl SegmentTable {
                 free += delta * offset.exp();
                 clamped += delta * floor.exp();
             }
-            table.free.push(free);
-            table
-                .free_max
-                .push(table.free_max.last().map_or(free, |&m| m.max(free)));
-            table
-                .free_min
-                .push(table.free_min.last().map_or(free, |&m| m.min(free)));
-            table.clamped.push(clamped);
+            free_max = free_max.max(free);
+            free_min = free_min.min(free);
+            table.rows.push(Row {
+                switch,
+                free,
+                free_max,
+                free_min,
+                clamped,
+                ..Row::default()
+            });
             let increment = increment(delta - previous, params);
             offset += increment;
             floor = (floor + increment).max(0.0);
             switch = switch.max(-offset);
         }
         let (mut max_after, mut min_after) = (f64::NEG_INFINITY, f64::INFINITY);
-        for i in (0..m).rev() {
-            max_after = max_after.max(table.clamped[i]);
-            min_after = min_after.min(table.clamped[i]);
-            table.clamped_max_after[i] = max_after;
-            table.clamped_min_after[i] = min_after;
+        for row in table.rows.iter_mut().rev() {
+            max_after = max_after.max(row.clamped);
+            min_after = min_after.min(row.clamped);
+            row.clamped_max_after = max_after;
+            row.clamped_min_after = min_after;
         }
         table.end_offset = offset;
         table.end_floor = floor;
@@ -150,7 +154,8 @@ impl SegmentTable {
     /// first sample) is `x` and whose angle (at the first sample) is `predicted`; `None` where
     /// `exp` could overflow, which the linear path must then handle.
     pub(super) fn effect(&self, x: f64, predicted: f64) -> Option<Effect> {
-        let m = self.switch.len();
+        let rows = &self.rows;
+        let m = rows.len();
         if m == 0 {
             return Some(Effect {
                 predicted,
@@ -167,16 +172,17 @@ impl SegmentTable {
         }
         let scale = x.exp();
         // Samples 1..=c use the free form; T_0 = 0 ≤ x, so c ≥ 1.
-        let c = self.switch.partition_point(|&t| t <= x).max(1);
-        let at_switch = predicted + scale * self.free[c - 1];
-        let mut highest = predicted.max(predicted + scale * self.free_max[c - 1]);
-        let mut lowest = predicted.min(predicted + scale * self.free_min[c - 1]);
+        let c = rows.partition_point(|row| row.switch <= x).max(1);
+        let last_free = &rows[c - 1];
+        let at_switch = predicted + scale * last_free.free;
+        let mut highest = predicted.max(predicted + scale * last_free.free_max);
+        let mut lowest = predicted.min(predicted + scale * last_free.free_min);
         let mut end = at_switch;
-        if c < m {
-            let base = at_switch - self.clamped[c - 1];
-            highest = highest.max(base + self.clamped_max_after[c]);
-            lowest = lowest.min(base + self.clamped_min_after[c]);
-            end = base + self.clamped[m - 1];
+        if let Some(first_clamped) = rows.get(c) {
+            let base = at_switch - last_free.clamped;
+            highest = highest.max(base + first_clamped.clamped_max_after);
+            lowest = lowest.min(base + first_clamped.clamped_min_after);
+            end = base + rows[m - 1].clamped;
         }
         Some(Effect {
             predicted: end,
@@ -194,17 +200,7 @@ impl SegmentTable {
     /// The bytes the table holds on the heap, for caches that bound their memory.
     #[must_use]
     pub fn heap_bytes(&self) -> usize {
-        let vectors = [
-            &self.deltas,
-            &self.switch,
-            &self.free,
-            &self.free_max,
-            &self.free_min,
-            &self.clamped,
-            &self.clamped_max_after,
-            &self.clamped_min_after,
-        ];
-        vectors.iter().map(|v| v.capacity()).sum::<usize>() * size_of::<f64>()
+        self.deltas.capacity() * size_of::<f64>() + self.rows.capacity() * size_of::<Row>()
     }
 }
 
@@ -392,8 +388,8 @@ mod tests {
         #[test]
         fn switch_points_never_decrease(deltas in deltas(), params in params()) {
             let table = table(&deltas, &params);
-            prop_assert!(table.switch.windows(2).all(|w| w[0] <= w[1]));
-            prop_assert_eq!(table.switch.first().copied().unwrap_or(0.0), 0.0);
+            prop_assert!(table.rows.windows(2).all(|w| w[0].switch <= w[1].switch));
+            prop_assert_eq!(table.rows.first().map_or(0.0, |row| row.switch), 0.0);
         }
     }
 
