@@ -1,7 +1,9 @@
-//! Batch prediction and search throughput, in-process (the ProFeaSM core alone, one core) and
-//! over HTTP (the real service on a loopback port: parsing, loading recordings from SQLite,
-//! Process, JSON), with a plain Python transcription of Algorithm 3 (`benches/algorithm3.py`)
-//! run on the same traces as the denominator of the speed ratios.
+//! Batch prediction and search throughput, in-process (the ProFeaSM core alone, one core; a
+//! first batch that tabulates its segments, and later ones with the tables kept) and over
+//! HTTP (the real service on a loopback port: parsing, the library cache or SQLite and
+//! Process, JSON; the first request and the cached ones, from sending prepared bytes to the
+//! answer's last byte), with a plain Python transcription of Algorithm 3
+//! (`benches/algorithm3.py`) run on the same traces as the denominator of the speed ratios.
 //!
 //! Run with `cargo bench --bench predictions`. Workloads, as in docs/performance.md:
 //! - charades: 6 primitives with 3 labels, the 48 generated sequences, m = 10 iterations;
