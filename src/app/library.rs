@@ -19,8 +19,8 @@ use std::sync::{Arc, Mutex};
 
 /// [`LibraryCache`]'s capacity by default (`--library-cache-mb`).
 pub const DEFAULT_CAPACITY_BYTES: usize = 256 << 20;
-/// The parameter sets whose tables one robot keeps at most, the least recently used going
-/// first: an evaluation sweeping many multipliers does not push out the robot's traces.
+/// The table sets (an axis and a parameter set) one robot keeps at most, the least recently
+/// used going first: a planner sweeping parameters does not push out the robot's traces.
 const TABLE_SETS_PER_ROBOT: usize = 8;
 /// What a cached trace or table costs beyond its samples (map entry, reference counts).
 const ENTRY_OVERHEAD_BYTES: usize = 64;
@@ -249,13 +249,17 @@ impl LibraryCache {
             };
         }
         library.last_used = clock;
-        let mut bytes_added = 0;
+        // One robot's library (a large search's tables, say) may fill at most half the
+        // cache, so it never flushes every other robot; what does not fit is not kept.
+        let room = self.capacity_bytes / 2;
+        let before = library.bytes;
         for (i, traces) in axes_of(processed).into_iter().enumerate() {
             for (key, trace) in traces.iter().flat_map(|t| &t.0) {
-                library.traces[i].entry(*key).or_insert_with(|| {
-                    bytes_added += trace.len() * size_of::<f64>() + ENTRY_OVERHEAD_BYTES;
-                    trace.clone()
-                });
+                let size = trace.len() * size_of::<f64>() + ENTRY_OVERHEAD_BYTES;
+                if library.bytes + size <= room && !library.traces[i].contains_key(key) {
+                    library.traces[i].insert(*key, trace.clone());
+                    library.bytes += size;
+                }
             }
         }
         let sets = tables.map_or([None, None], |t| [t.x, t.y]);
@@ -275,16 +279,15 @@ impl LibraryCache {
             entry.last_used = clock;
             let map = Arc::make_mut(&mut entry.tables);
             for (segment, table) in added {
-                map.entry(segment).or_insert_with(|| {
-                    let size = table.heap_bytes() + ENTRY_OVERHEAD_BYTES;
+                let size = table.heap_bytes() + ENTRY_OVERHEAD_BYTES;
+                if library.bytes + size <= room && !map.contains_key(&segment) {
+                    map.insert(segment, table);
                     entry.bytes += size;
-                    bytes_added += size;
-                    table
-                });
+                    library.bytes += size;
+                }
             }
         }
-        library.bytes += bytes_added;
-        *bytes += bytes_added;
+        *bytes += library.bytes - before;
         while library.tables.len() > TABLE_SETS_PER_ROBOT {
             let oldest = *library
                 .tables
@@ -315,8 +318,8 @@ impl LibraryCache {
 pub struct Loaded {
     cache: Arc<LibraryCache>,
     robot_id: i64,
-    /// `None` when a write came between reading the robot and its primitives: the indices
-    /// may then not be the version's, and nothing is cached or kept.
+    /// `None` when a write came between reading the robot and its recordings: nothing read is
+    /// then kept.
     version: Option<i64>,
     axis: Axis,
     cached: Processed,
@@ -334,11 +337,17 @@ pub(super) async fn load(
     needed: BTreeSet<Key>,
     axis: Axis,
 ) -> Result<Loaded> {
-    let now = storage::robots::library_version(conn, robot.id).await?;
-    let version = (now == Some(robot.library_version)).then_some(robot.library_version);
+    let unchanged = |now: Option<i64>| now == Some(robot.library_version);
+    // The cache may serve this batch only if `primitives` are the version's (their indices
+    // are its keys) ...
+    let listed = storage::robots::library_version(conn, robot.id).await?;
+    let version = unchanged(listed).then_some(robot.library_version);
     let cache = &app.library;
     let (cached, uncached) = cache.processed(robot.id, version, needed, axis);
     let (fresh, missing) = load_keys(conn, robot.id, primitives, uncached, axis).await?;
+    // ... and keep what it read only if the recordings are the version's too.
+    let read = storage::robots::library_version(conn, robot.id).await?;
+    let version = version.filter(|_| unchanged(read));
     Ok(Loaded {
         cache: cache.clone(),
         robot_id: robot.id,
@@ -465,6 +474,24 @@ mod tests {
                 .iter()
                 .all(|t| t.as_ref().unwrap().0.is_empty())
         );
+    }
+
+    #[test]
+    fn one_robot_keeps_at_most_half_the_cache() {
+        let per_key = 100 * size_of::<f64>() + ENTRY_OVERHEAD_BYTES;
+        let cache = LibraryCache::new(4 * per_key);
+        cache.keep(1, 0, &processed(&[(A, 100)]), None);
+        let c = RecordingKey::StartSingle { primitive: 0 };
+        cache.keep(2, 0, &processed(&[(A, 100), (B, 100), (c, 100)]), None);
+        assert!(
+            cache
+                .processed(1, Some(0), [A].into(), Axis::Y)
+                .1
+                .is_empty()
+        );
+        let (_, uncached) = cache.processed(2, Some(0), [A, B, c].into(), Axis::Y);
+        assert_eq!(uncached.len(), 1, "two of the three fit in half the cache");
+        assert_eq!(cache.stats().bytes, 3 * per_key);
     }
 
     #[test]
