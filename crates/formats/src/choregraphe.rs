@@ -39,7 +39,12 @@ struct Token {
 }
 
 fn tokenize(text: &str) -> Result<Vec<Token>, FormatError> {
-    let chars: Vec<char> = text.chars().collect();
+    // `\r\n`, a lone `\r` (classic Mac OS editors) and `\n` each end one line.
+    let chars: Vec<char> = text
+        .replace("\r\n", "\n")
+        .replace('\r', "\n")
+        .chars()
+        .collect();
     let mut tokens = Vec::new();
     let mut line = 1;
     let mut i = 0;
@@ -522,6 +527,24 @@ keys.append([[-1.0, [3, -0.16667, 0.0], [1, 0.33333, 0.2]], [-0.5, [1, -0.33333,
         assert_eq!(joint(&poses, "t=2", "LHand"), None);
         assert_eq!(joint(&poses, "t=2", "HeadYaw"), Some(0.25));
         assert_eq!(poses[1].line, 13);
+    }
+
+    #[test]
+    fn every_line_ending_ends_a_line() {
+        let unix = parse_python(SIMPLIFIED).unwrap();
+        for ending in ["\r\n", "\r"] {
+            let text = SIMPLIFIED.replace('\n', ending);
+            assert_eq!(parse_python(&text).unwrap(), unix, "{ending:?}");
+            // A comment on the first line ends with it; errors count lines the same way.
+            let broken = text.replacen("times.append([", "times.append([\"x\", ", 1);
+            assert_eq!(
+                parse_python(&broken).unwrap_err().to_string(),
+                parse_python(&SIMPLIFIED.replacen("times.append([", "times.append([\"x\", ", 1))
+                    .unwrap_err()
+                    .to_string(),
+                "{ending:?}"
+            );
+        }
     }
 
     #[test]

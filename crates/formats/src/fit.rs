@@ -7,6 +7,11 @@ use profeasm_core::domain::{Keyframe, Model, Name};
 use profeasm_core::nao;
 use serde::Serialize;
 
+/// How far past a joint's limit an angle is still taken as at the limit: set to it without
+/// being listed as a clamp. Files that store the limit itself in degrees, or with fewer
+/// digits than the limit table, land up to about 1.3e-7 rad off it.
+pub const LIMIT_TOLERANCE_RAD: f64 = 1e-6;
+
 /// Why an imported angle was changed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -80,10 +85,10 @@ pub fn fit(model: Model, poses: Vec<Pose>) -> Result<Fitted, Vec<String>> {
                 }
                 (_, Some(limits)) => {
                     let clamped = angle.clamp(limits.lower, limits.upper);
-                    if clamped != *angle {
+                    if (clamped - *angle).abs() > LIMIT_TOLERANCE_RAD {
                         clamp(joint, *angle, clamped, ClampReason::JointLimit);
-                        *angle = clamped;
                     }
+                    *angle = clamped;
                     true
                 }
                 (_, None) if known_to_nao => {
@@ -171,6 +176,24 @@ mod tests {
                 .iter()
                 .all(|c| c.reason == ClampReason::JointLimit)
         );
+    }
+
+    #[test]
+    fn angles_a_rounding_past_a_limit_are_set_to_it_unlisted() {
+        // HeadPitch's upper limit, 29.5°, is 0.514872 rad in the table: 1.3e-7 below 29.5° in rad.
+        let in_degrees = 29.5f64.to_radians();
+        let fitted = fit(
+            Model::NaoH25,
+            vec![pose(
+                "P",
+                &[("HeadPitch", in_degrees), ("HeadYaw", 2.08567 + 2e-6)],
+            )],
+        )
+        .unwrap();
+        assert_eq!(fitted.keyframes[0].joints["HeadPitch"], 0.514872);
+        assert_eq!(fitted.keyframes[0].joints["HeadYaw"], 2.08567);
+        let listed: Vec<&str> = fitted.clamps.iter().map(|c| c.joint.as_str()).collect();
+        assert_eq!(listed, ["HeadYaw"], "2e-6 rad past is a clamp, 1e-7 is not");
     }
 
     #[test]
