@@ -85,7 +85,7 @@ info:
     Every error is an RFC 9457 problem document (`application/problem+json`) with `type`,
     `title`, `status` and `detail`. `type` is `urn:profeasm:problem:<slug>`. For most errors
     the slug is the status's reason phrase in kebab case (for example
-    `urn:profeasm:problem:not-found` or `urn:profeasm:problem:payload-too-large`). Two 422
+    `urn:profeasm:problem:not-found` or `urn:profeasm:problem:payload-too-large`). Three 422
     cases have their own slug and an extension member:
 
     * `urn:profeasm:problem:invalid-input`: the input parsed but breaks a rule. `errors`
@@ -96,6 +96,8 @@ info:
     * `urn:profeasm:problem:missing-recordings`: a prediction (or an evaluation) needs
       recordings the robot does not have (and `missing` is not `simulate`). `missing` lists
       every missing key as a RecordingKey.
+    * `urn:profeasm:problem:several-motions`: an imported file holds several motions and the
+      request did not choose one (`timeline`, `part`). `candidates` describes each.
 
     A JSON body that fails to deserialize gets a 422 with type
     `urn:profeasm:problem:unprocessable-entity` and no `errors` member; its `detail` says
@@ -425,13 +427,21 @@ paths:
           times; the keyframes are at the union of all joints' times, and a joint appears in
           a keyframe when the time is within its own first and last key, valued by its curve
           (piecewise linear for the simplified export, the Bézier curve for the bezier one).
-        * `application/x-choregraphe-xar`: a Choregraphe `behavior.xar` (or `.anim`) timeline
-          with one motion timeline. Frames become seconds by the timeline's `fps` from its
+          `\n`, `\r\n` and a lone `\r` each end a line. A file may hold several exports, each
+          in its own function (`def happy():`) or starting with new lists (a second
+          `names = list()`): `part` chooses one.
+        * `application/x-choregraphe-xar`: a Choregraphe `behavior.xar` (or `.anim`) timeline.
+          The motion is its timeline with unmuted curve keys; where several have them,
+          `timeline` chooses one. Frames become seconds by the timeline's `fps` from its
           `start_frame`; degree curves become radians; keys without tangents get
           Choregraphe's automatic Bézier tangents. Ragged curves merge as above.
 
+        A file with several motions and no `timeline` or `part` (or one that picks none, or
+        several) gets 422 `urn:profeasm:problem:several-motions`, whose `candidates` describe
+        every motion of the file.
+
         A file import fits the file to the robot's model: angles past a joint's limits are
-        set to the limit, and `RHipYawPitch` takes `LHipYawPitch`'s angle when they differ
+        set to the limit (listed unless within 1e-6 rad of it), and `RHipYawPitch` takes `LHipYawPitch`'s angle when they differ
         (one motor). The answer's `import.clamps` lists every such change. Joints of the
         NAO that the model lacks (the H21's wrists and hands) are left out and listed in
         `import.dropped_joints`. A joint no NAO has gets 422 naming it. A file that does not
@@ -462,6 +472,22 @@ paths:
           schema:
             type: string
           example: sad,slow
+        - name: timeline
+          in: query
+          required: false
+          description: 'A `.xar` with several motion timelines only: which one, as its 1-based index in document order, the name of its box, or a path of box names ending at it (`Parent/Child`). An index is read as an index first.'
+          schema:
+            type: string
+            minLength: 1
+          example: Wave
+        - name: part
+          in: query
+          required: false
+          description: 'A Choregraphe Python file with several exports only: which one, as its 1-based index in file order or the name of its function.'
+          schema:
+            type: string
+            minLength: 1
+          example: happy
       requestBody:
         required: true
         content:
@@ -1950,10 +1976,12 @@ components:
             detail: send application/json or text/csv, not text/plain
     UnprocessableEntity:
       description: |
-        The input breaks the rules. This comes in three forms:
+        The input breaks the rules. This comes in these forms:
         * `urn:profeasm:problem:invalid-input` with `errors` that list each offending field;
         * `urn:profeasm:problem:missing-recordings` (predictions and evaluations only) with
           `missing` that lists the recording keys a prediction needs but the robot lacks;
+        * `urn:profeasm:problem:several-motions` (file imports only) with `candidates` that
+          describe every motion of a file that holds several;
         * `urn:profeasm:problem:unprocessable-entity`, when the JSON body does not
           deserialize (an unknown or missing field, a wrong type, an invalid name or enum
           value). It has no extension member.
@@ -1983,6 +2011,15 @@ components:
                 missing:
                   - {kind: single, primitive: wave}
                   - {kind: interpolation, from: wave, to: bow}
+            several-motions:
+              value:
+                type: urn:profeasm:problem:several-motions
+                title: Unprocessable Entity
+                status: 422
+                detail: 2 exports hold motion; choose one with ?part= (see candidates)
+                candidates:
+                  - {index: 1, function: happy, line: 6, joints: [HeadPitch], duration_s: 1.5}
+                  - {index: 2, function: surprised, line: 14, joints: [HeadYaw], duration_s: 2.0}
     UriTooLong:
       description: |
         The request's path and query are longer than 8 KiB. (Past the HTTP parser's own
@@ -3541,3 +3578,64 @@ components:
           description: Only with type `urn:profeasm:problem:missing-recordings`. It lists every recording key the prediction (or evaluation) needs but the robot lacks.
           items:
             $ref: '#/components/schemas/RecordingKey'
+        candidates:
+          type: array
+          description: Only with type `urn:profeasm:problem:several-motions`. It describes every motion of the imported file, for `timeline` or `part` to choose.
+          items:
+            oneOf:
+              - $ref: '#/components/schemas/TimelineCandidate'
+              - $ref: '#/components/schemas/ExportCandidate'
+    TimelineCandidate:
+      type: object
+      additionalProperties: false
+      description: A timeline of a `.xar` file that holds motion.
+      required: [index, box_path, fps, first_frame, last_frame, joints, line]
+      properties:
+        index:
+          type: integer
+          minimum: 1
+          description: Its place in document order, what `timeline` takes.
+        box_path:
+          type: string
+          description: The names of the boxes around it, outermost first, joined by `/`.
+        fps:
+          type: [number, 'null']
+          description: Its frames a second as the file gives them; null when absent (25).
+        first_frame:
+          type: [integer, 'null']
+          description: Its first key frame.
+        last_frame:
+          type: [integer, 'null']
+          description: Its last key frame.
+        joints:
+          type: array
+          items:
+            type: string
+          description: The joints its unmuted curves move.
+        line:
+          type: integer
+          description: Its line in the file.
+    ExportCandidate:
+      type: object
+      additionalProperties: false
+      description: One export of a Choregraphe Python file.
+      required: [index, function, line, joints, duration_s]
+      properties:
+        index:
+          type: integer
+          minimum: 1
+          description: Its place in file order, what `part` takes.
+        function:
+          type: [string, 'null']
+          description: The function it is in, which `part` also takes.
+        line:
+          type: integer
+          description: The line of its first `names.append`.
+        joints:
+          type: array
+          items:
+            type: string
+          description: The joints it names.
+        duration_s:
+          type: number
+          description: Its last key time.

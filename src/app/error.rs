@@ -27,6 +27,15 @@ pub enum Error {
     /// Input that parsed but breaks the rules, field by field.
     #[error("{}", describe_fields(.0))]
     Invalid(Vec<FieldError>),
+    /// A file holds several motions, and the request chose none or not one of them: every
+    /// one is described in `candidates`, for a query parameter (named in `detail`) to pick.
+    #[error("{detail}")]
+    Choose {
+        /// What is wrong, as a sentence.
+        detail: String,
+        /// Every motion of the file, as the format describes them.
+        candidates: serde_json::Value,
+    },
     /// A batch needs recordings the robot does not have, all of them listed.
     #[error("{} recordings are missing", .0.len())]
     MissingRecordings(Vec<RecordingKey>),

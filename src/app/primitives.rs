@@ -8,7 +8,7 @@ use crate::storage::{self, Page, primitives::Primitive};
 use profeasm_core::domain::{Keyframe, Model, Name};
 use profeasm_core::nao;
 use profeasm_formats::fit::{Clamp, fit};
-use profeasm_formats::{FormatError, Pose, choregraphe, webots, xar};
+use profeasm_formats::{FormatError, ImportError, Pose, choregraphe, webots, xar};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -42,6 +42,10 @@ pub struct ImportQuery {
     /// Comma-separated.
     #[serde(default)]
     labels: String,
+    /// Which timeline of a `.xar` with several: a 1-based index, a box name or a box path.
+    timeline: Option<String>,
+    /// Which export of a Python file with several: a 1-based index or a function's name.
+    part: Option<String>,
 }
 
 /// The keyframe files a primitive can be imported from.
@@ -57,18 +61,54 @@ pub enum MotionFormat {
 }
 
 impl MotionFormat {
-    fn parse(self, text: &str) -> std::result::Result<Vec<Pose>, FormatError> {
+    /// The file's poses; `query` chooses among several timelines or exports.
+    fn parse(self, text: &str, query: &ImportQuery) -> Result<Vec<Pose>> {
+        let (timeline, part) = (query.timeline.as_deref(), query.part.as_deref());
         match self {
-            MotionFormat::WebotsMotion => webots::parse(text),
-            MotionFormat::ChoregraphePython => choregraphe::parse_python(text),
-            MotionFormat::ChoregrapheXar => xar::parse(text),
+            MotionFormat::WebotsMotion => webots::parse(text).map_err(invalid_file),
+            MotionFormat::ChoregraphePython => {
+                choregraphe::parse_python(text, part).map_err(refused_import)
+            }
+            MotionFormat::ChoregrapheXar => xar::parse(text, timeline).map_err(refused_import),
         }
+    }
+
+    /// Refuses a selector the format has nothing to choose with.
+    fn check_selectors(self, query: &ImportQuery) -> Result<()> {
+        let mut errors = Vec::new();
+        if query.timeline.is_some() && !matches!(self, MotionFormat::ChoregrapheXar) {
+            errors.push(FieldError {
+                pointer: "/timeline".into(),
+                detail: "only a .xar file has timelines to choose from".into(),
+            });
+        }
+        if query.part.is_some() && !matches!(self, MotionFormat::ChoregraphePython) {
+            errors.push(FieldError {
+                pointer: "/part".into(),
+                detail: "only a Choregraphe Python file has exports to choose from".into(),
+            });
+        }
+        Error::check(errors)
     }
 }
 
 /// A file the parser refused, as the input's problem.
 pub(super) fn invalid_file(error: FormatError) -> Error {
     Error::invalid("", error.to_string())
+}
+
+/// A file with several motions that were not chosen among, or that did not parse.
+fn refused_import<C: Serialize>(error: ImportError<C>) -> Error {
+    match error {
+        ImportError::Format(error) => invalid_file(error),
+        ImportError::Choose(choose) => match serde_json::to_value(&choose.candidates) {
+            Ok(candidates) => Error::Choose {
+                detail: choose.message,
+                candidates,
+            },
+            Err(error) => Error::internal(error),
+        },
+    }
 }
 
 /// What an import read and what it had to change to fit the robot's model.
@@ -230,12 +270,12 @@ pub async fn import<B: AsRef<[u8]> + Send + 'static>(
     format: MotionFormat,
     file: B,
 ) -> Result<PrimitiveView> {
+    format.check_selectors(&query)?;
     // A 16 MiB file takes a while to parse: not on the executor.
-    let poses = app
+    let (poses, query) = app
         .run_cpu(move || {
-            format
-                .parse(file_text(file.as_ref(), "motion file")?)
-                .map_err(invalid_file)
+            let poses = format.parse(file_text(file.as_ref(), "motion file")?, &query);
+            poses.map(|poses| (poses, query))
         })
         .await??;
     let labels = query

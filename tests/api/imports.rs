@@ -468,3 +468,82 @@ async fn choregraphe_timelines_import_in_radians() {
     .await
     .problem(422);
 }
+
+#[tokio::test]
+async fn a_file_with_several_motions_imports_the_one_chosen_and_lists_them_otherwise() {
+    let app = TestApp::new().await;
+    robots(&app).await;
+    let timeline = |joint: &str| {
+        format!(
+            r#"<Timeline fps="25"><ActuatorList><ActuatorCurve actuator="{joint}" unit="0"><Key frame="5" value="10" /><Key frame="30" value="-10" /></ActuatorCurve></ActuatorList></Timeline>"#
+        )
+    };
+    let xar = format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n<ChoregrapheProject xar_version=\"3\">\n<Box name=\"root\">\n\
+         <Box name=\"Nod\">{}</Box>\n<Box name=\"Look\">{}</Box>\n</Box>\n</ChoregrapheProject>\n",
+        timeline("HeadPitch"),
+        timeline("HeadYaw")
+    );
+    let python = "def happy():\n    names = list()\n    times = list()\n    keys = list()\n    names.append(\"HeadPitch\")\n    times.append([0.5, 1.0])\n    keys.append([0.1, 0.2])\n\n\
+                  def surprised():\n    names = list()\n    times = list()\n    keys = list()\n    names.append(\"HeadYaw\")\n    times.append([0.4, 2.0])\n    keys.append([0.3, -0.3])\n";
+    let files = [
+        (
+            "application/x-choregraphe-xar",
+            xar.as_str(),
+            "timeline",
+            "Look",
+        ),
+        ("text/x-choregraphe-python", python, "part", "surprised"),
+    ];
+    for (i, (media_type, file, parameter, choice)) in files.into_iter().enumerate() {
+        let uri = format!("/v1/robots/h25/primitives?name=Unchosen{i}");
+        let problem = app
+            .post_raw(&uri, Some(media_type), file.to_owned())
+            .await
+            .problem(422);
+        assert_eq!(problem["type"], "urn:profeasm:problem:several-motions");
+        let candidates = problem["candidates"].as_array().unwrap();
+        assert_eq!(candidates.len(), 2, "{problem}");
+        assert_eq!(candidates[1]["joints"], json!(["HeadYaw"]));
+        assert!(
+            problem["detail"].as_str().unwrap().contains(parameter),
+            "{problem}"
+        );
+        // By name, and by index.
+        for (k, selector) in [choice, "2"].into_iter().enumerate() {
+            let chosen = import(
+                &app,
+                "h25",
+                &format!("name=Chosen{i}{k}&{parameter}={selector}"),
+                media_type,
+                file,
+            )
+            .await;
+            let joints = &chosen["keyframes"][0]["joints"];
+            assert!(joints.get("HeadYaw").is_some() && joints.get("HeadPitch").is_none());
+        }
+    }
+    // The xar candidates say where each timeline is.
+    let problem = app
+        .post_raw(
+            "/v1/robots/h25/primitives?name=Again",
+            Some("application/x-choregraphe-xar"),
+            xar.clone(),
+        )
+        .await
+        .problem(422);
+    assert_eq!(
+        problem["candidates"][0],
+        json!({"index": 1, "box_path": "root/Nod", "fps": 25.0, "first_frame": 5, "last_frame": 30, "joints": ["HeadPitch"], "line": 4})
+    );
+    // A selector the format has nothing to choose with.
+    let problem = app
+        .post_raw(
+            "/v1/robots/h25/primitives?name=Stand&timeline=1",
+            Some(WEBOTS),
+            fixture("HandWave.motion"),
+        )
+        .await
+        .problem(422);
+    assert_eq!(problem["errors"][0]["pointer"], "/timeline");
+}

@@ -17,7 +17,9 @@
 
 use std::collections::BTreeSet;
 
-use super::{Curve, CurveKey, FormatError, Handle, Pose, merge_curves};
+use serde::Serialize;
+
+use super::{Curve, CurveKey, FormatError, Handle, ImportError, Pose, choose, merge_curves};
 
 /// How deeply lists may nest; the deepest legal key is three levels.
 const MAX_DEPTH: usize = 8;
@@ -30,6 +32,19 @@ enum Tok {
     /// Any other single character: `.`, brackets, `,`, signs, operators.
     Punct(char),
     Newline,
+}
+
+impl Tok {
+    /// The token as a message quotes it.
+    fn describe(&self) -> String {
+        match self {
+            Tok::Ident(name) => format!("\"{name}\""),
+            Tok::Str(_) => "a string".into(),
+            Tok::Num(n) => format!("the number {n}"),
+            Tok::Punct(c) => format!("\"{c}\""),
+            Tok::Newline => "the end of the line".into(),
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -251,7 +266,10 @@ impl<'a> Args<'a> {
             )),
             ref other => Err(FormatError::at(
                 line,
-                format!("unexpected {other:?} in a value"),
+                format!(
+                    "{} where a number was expected: keys and times must be number literals",
+                    other.describe()
+                ),
             )),
         }
     }
@@ -272,8 +290,14 @@ impl<'a> Args<'a> {
             match self.next().map(|t| (&t.tok, t.line)) {
                 Some((Tok::Punct(','), _)) => {}
                 Some((Tok::Punct(']'), _)) => return Ok(Value::List(items, line)),
-                Some((_, at)) => {
-                    return Err(FormatError::at(at, "expected \",\" or \"]\" in a list"));
+                Some((other, at)) => {
+                    return Err(FormatError::at(
+                        at,
+                        format!(
+                            "{} after a number, where \",\" or \"]\" was expected: keys and times must be number literals, not expressions",
+                            other.describe()
+                        ),
+                    ));
                 }
                 None => return Err(unclosed()),
             }
@@ -324,73 +348,197 @@ fn append_call(tokens: &[Token], i: usize) -> Option<(&'static str, usize)> {
     (matches && !after_dot).then_some((list, i + 4))
 }
 
-/// Parses a Choregraphe Python export (simplified or bezier) into poses at the union of the
-/// joints' key times, named `t=<seconds>`; a joint is left out (holds) outside its own
-/// first..last key.
-///
-/// # Errors
-///
-/// The first problem found, naming the line of the offending call or value: no
-/// `names.append` at all, unmatched list counts, a joint given twice, malformed values or keys.
-pub fn parse_python(text: &str) -> Result<Vec<Pose>, FormatError> {
-    let tokens = tokenize(text)?;
-    let (mut names, mut times, mut keys) = (Vec::new(), Vec::new(), Vec::new());
+/// `Some(name)` when a `def name(` starts at token `i`.
+fn function_def(tokens: &[Token], i: usize) -> Option<String> {
+    match tokens.get(i..i + 3)? {
+        [
+            Token {
+                tok: Tok::Ident(def),
+                ..
+            },
+            Token {
+                tok: Tok::Ident(name),
+                ..
+            },
+            Token {
+                tok: Tok::Punct('('),
+                ..
+            },
+        ] if def == "def" => Some(name.clone()),
+        _ => None,
+    }
+}
+
+/// Whether `names = …` (new lists for a new export) starts at token `i`.
+fn names_assigned(tokens: &[Token], i: usize) -> bool {
+    let tok = |j: usize| tokens.get(j).map(|t| &t.tok);
+    tok(i) == Some(&Tok::Ident("names".into()))
+        && (i == 0 || tok(i - 1) != Some(&Tok::Punct('.')))
+        && tok(i + 1) == Some(&Tok::Punct('='))
+        && tok(i + 2) != Some(&Tok::Punct('='))
+}
+
+/// One export of a file: the lists as its calls appended to them.
+#[derive(Default)]
+struct Export {
+    /// The function it is in.
+    function: Option<String>,
+    names: Vec<(String, usize)>,
+    times: Vec<Value>,
+    keys: Vec<Value>,
+}
+
+/// One export of a Choregraphe Python file with several, as a refusal to choose lists it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Part {
+    /// Its place among the file's exports, from 1, in file order.
+    pub index: usize,
+    /// The function it is in (`def happy():`), if any.
+    pub function: Option<String>,
+    /// The line of its first `names.append`.
+    pub line: usize,
+    /// The joints it names, in file order.
+    pub joints: Vec<String>,
+    /// Its last key time, in seconds.
+    pub duration_s: f64,
+}
+
+impl Export {
+    fn is_empty(&self) -> bool {
+        self.names.is_empty() && self.times.is_empty() && self.keys.is_empty()
+    }
+
+    fn describe(&self, index: usize) -> Part {
+        let numbers = |value: &Value| match value {
+            Value::List(items, _) => items
+                .iter()
+                .filter_map(|item| match item {
+                    Value::Num(n, _) => Some(*n),
+                    Value::List(..) => None,
+                })
+                .collect(),
+            Value::Num(n, _) => vec![*n],
+        };
+        Part {
+            index,
+            function: self.function.clone(),
+            line: self.names.first().map_or(0, |(_, line)| *line),
+            joints: self.names.iter().map(|(name, _)| name.clone()).collect(),
+            duration_s: self.times.iter().flat_map(numbers).fold(0.0, f64::max),
+        }
+    }
+
+    /// The export's poses: each joint's curve, merged.
+    fn poses(self) -> Result<Vec<Pose>, FormatError> {
+        let Export {
+            names, times, keys, ..
+        } = self;
+        let joints = names.len().min(times.len()).min(keys.len());
+        if joints != names.len().max(times.len()).max(keys.len()) {
+            let first_unmatched = [
+                names.get(joints).map(|n| n.1),
+                times.get(joints).map(Value::line),
+            ]
+            .into_iter()
+            .chain([keys.get(joints).map(Value::line)])
+            .flatten()
+            .min();
+            return Err(FormatError {
+                line: first_unmatched,
+                message: format!(
+                    "{} names.append, {} times.append and {} keys.append: the counts must match",
+                    names.len(),
+                    times.len(),
+                    keys.len()
+                ),
+            });
+        }
+        let mut curves: Vec<Curve> = Vec::new();
+        let mut seen = BTreeSet::new();
+        for ((name, name_line), (times, keys)) in names.into_iter().zip(times.iter().zip(&keys)) {
+            if !seen.insert(name.clone()) {
+                return Err(FormatError::at(
+                    name_line,
+                    format!("joint {name} is given twice"),
+                ));
+            }
+            curves.push(joint_curve(name, times, keys)?);
+        }
+        merge_curves(&curves)
+    }
+}
+
+/// The exports of a file, split where a new one starts: at a function's `def`, or at a
+/// `names = …` after calls already appended to the lists.
+fn exports(tokens: &[Token]) -> Result<Vec<Export>, FormatError> {
+    let mut exports = Vec::new();
+    let mut current = Export::default();
     let mut i = 0;
     while i < tokens.len() {
-        let Some((list, start)) = append_call(&tokens, i) else {
+        if let Some(function) = function_def(tokens, i) {
+            if !current.is_empty() {
+                exports.push(std::mem::take(&mut current));
+            }
+            current.function = Some(function);
+        } else if names_assigned(tokens, i) && !current.is_empty() {
+            let function = current.function.clone();
+            exports.push(std::mem::take(&mut current));
+            current.function = function;
+        }
+        let Some((list, start)) = append_call(tokens, i) else {
             i += 1;
             continue;
         };
         let mut args = Args {
-            tokens: &tokens,
+            tokens,
             pos: start,
             call_line: tokens[i].line,
         };
         match list {
-            "names" => names.push(args.string()?),
-            "times" => times.push(args.value(0)?),
-            _ => keys.push(args.value(0)?),
+            "names" => current.names.push(args.string()?),
+            "times" => current.times.push(args.value(0)?),
+            _ => current.keys.push(args.value(0)?),
         }
         args.close()?;
         i = args.pos;
     }
-    let joints = names.len().min(times.len()).min(keys.len());
-    if joints != names.len().max(times.len()).max(keys.len()) {
-        let first_unmatched = [
-            names.get(joints).map(|n| n.1),
-            times.get(joints).map(Value::line),
-        ]
-        .into_iter()
-        .chain([keys.get(joints).map(Value::line)])
-        .flatten()
-        .min();
-        return Err(FormatError {
-            line: first_unmatched,
-            message: format!(
-                "{} names.append, {} times.append and {} keys.append: the counts must match",
-                names.len(),
-                times.len(),
-                keys.len()
-            ),
-        });
+    if !current.is_empty() {
+        exports.push(current);
     }
-    if joints == 0 {
-        return Err(FormatError::whole(
-            "no names.append(\"…\") found: not a Choregraphe export",
-        ));
+    Ok(exports)
+}
+
+/// Parses a Choregraphe Python export (simplified or bezier) into poses at the union of the
+/// joints' key times, named `t=<seconds>`; a joint is left out (holds) outside its own
+/// first..last key.
+///
+/// A file may hold several exports, each in its own function (`def happy():`) or starting
+/// with new lists (a second `names = list()`); `part` then chooses one: a 1-based index in
+/// file order, or its function's name.
+///
+/// # Errors
+///
+/// [`ImportError::Choose`] listing every export when there are several and `part` picks
+/// none or not one; otherwise the first problem found, naming the line of the offending call
+/// or value: no `names.append` at all, unmatched list counts, a joint given twice, malformed
+/// values or keys.
+pub fn parse_python(text: &str, part: Option<&str>) -> Result<Vec<Pose>, ImportError<Part>> {
+    let tokens = tokenize(text)?;
+    let mut exports = exports(&tokens)?;
+    if exports.is_empty() {
+        return Err(
+            FormatError::whole("no names.append(\"…\") found: not a Choregraphe export").into(),
+        );
     }
-    let mut curves: Vec<Curve> = Vec::new();
-    let mut seen = BTreeSet::new();
-    for ((name, name_line), (times, keys)) in names.into_iter().zip(times.iter().zip(&keys)) {
-        if !seen.insert(name.clone()) {
-            return Err(FormatError::at(
-                name_line,
-                format!("joint {name} is given twice"),
-            ));
-        }
-        curves.push(joint_curve(name, times, keys)?);
-    }
-    merge_curves(&curves)
+    let candidates = exports
+        .iter()
+        .enumerate()
+        .map(|(i, export)| export.describe(i + 1))
+        .collect();
+    let named = |part: &Part, name: &str| part.function.as_deref() == Some(name);
+    let (chosen, _) =
+        choose(candidates, part, named, ("exports", "part")).map_err(ImportError::Choose)?;
+    Ok(exports.swap_remove(chosen).poses()?)
 }
 
 fn joint_curve(joint: String, times: &Value, keys: &Value) -> Result<Curve, FormatError> {
@@ -516,7 +664,7 @@ keys.append([[-1.0, [3, -0.16667, 0.0], [1, 0.33333, 0.2]], [-0.5, [1, -0.33333,
 
     #[test]
     fn simplified_export_is_piecewise_linear_over_ragged_times() {
-        let poses = parse_python(SIMPLIFIED).unwrap();
+        let poses = parse_python(SIMPLIFIED, None).unwrap();
         let names: Vec<&str> = poses.iter().map(|p| p.name.as_str()).collect();
         assert_eq!(names, ["t=0.4", "t=0.8", "t=1.2", "t=1.6", "t=2"]);
         assert_eq!(poses[0].keyframe.duration_s, 0.4);
@@ -531,17 +679,20 @@ keys.append([[-1.0, [3, -0.16667, 0.0], [1, 0.33333, 0.2]], [-0.5, [1, -0.33333,
 
     #[test]
     fn every_line_ending_ends_a_line() {
-        let unix = parse_python(SIMPLIFIED).unwrap();
+        let unix = parse_python(SIMPLIFIED, None).unwrap();
         for ending in ["\r\n", "\r"] {
             let text = SIMPLIFIED.replace('\n', ending);
-            assert_eq!(parse_python(&text).unwrap(), unix, "{ending:?}");
+            assert_eq!(parse_python(&text, None).unwrap(), unix, "{ending:?}");
             // A comment on the first line ends with it; errors count lines the same way.
             let broken = text.replacen("times.append([", "times.append([\"x\", ", 1);
             assert_eq!(
-                parse_python(&broken).unwrap_err().to_string(),
-                parse_python(&SIMPLIFIED.replacen("times.append([", "times.append([\"x\", ", 1))
-                    .unwrap_err()
-                    .to_string(),
+                parse_python(&broken, None).unwrap_err().to_string(),
+                parse_python(
+                    &SIMPLIFIED.replacen("times.append([", "times.append([\"x\", ", 1),
+                    None
+                )
+                .unwrap_err()
+                .to_string(),
                 "{ending:?}"
             );
         }
@@ -549,7 +700,7 @@ keys.append([[-1.0, [3, -0.16667, 0.0], [1, 0.33333, 0.2]], [-0.5, [1, -0.33333,
 
     #[test]
     fn bezier_export_mid_segment_matches_hand_computation() {
-        let poses = parse_python(BEZIER).unwrap();
+        let poses = parse_python(BEZIER, None).unwrap();
         // HeadPitch from (1, 0) to (4, 0.9): P1 = (2, 0.6), P2 = (3, 0.9). x(s) = 1 + 3s,
         // so at t = 2.5, s = 0.5 and y = 3·0.125·0.6 + 3·0.125·0.9 + 0.125·0.9 = 0.675.
         let mid = joint(&poses, "t=2.5", "HeadPitch").unwrap();
@@ -560,7 +711,7 @@ keys.append([[-1.0, [3, -0.16667, 0.0], [1, 0.33333, 0.2]], [-0.5, [1, -0.33333,
 
     #[test]
     fn linear_and_constant_handles() {
-        let poses = parse_python(BEZIER).unwrap();
+        let poses = parse_python(BEZIER, None).unwrap();
         // LElbowRoll 0.5 → 1.5: both handles LINEAR, so a straight line.
         assert!((joint(&poses, "t=1", "LElbowRoll").unwrap() - -0.75).abs() < 1e-9);
         // 1.5 → 2.5: CONSTANT right handle holds -0.5 until the next key.
@@ -569,7 +720,7 @@ keys.append([[-1.0, [3, -0.16667, 0.0], [1, 0.33333, 0.2]], [-0.5, [1, -0.33333,
     }
 
     fn error(text: &str) -> String {
-        parse_python(text).unwrap_err().to_string()
+        parse_python(text, None).unwrap_err().to_string()
     }
 
     #[test]
@@ -629,10 +780,77 @@ keys.append([[-1.0, [3, -0.16667, 0.0], [1, 0.33333, 0.2]], [-0.5, [1, -0.33333,
     }
 
     #[test]
+    fn several_exports_are_parts_chosen_by_index_or_function() {
+        let export = |joint: &str, last: f64| {
+            format!(
+                "    names = list()\n    times = list()\n    keys = list()\n    names.append(\"{joint}\")\n    times.append([0.5, {last}])\n    keys.append([0.1, 0.2])\n"
+            )
+        };
+        let functions = format!(
+            "from naoqi import ALProxy\ndef happy():\n{}\ndef surprised():\n{}\ndef main():\n    happy()\n",
+            export("HeadPitch", 1.5),
+            export("HeadYaw", 2.0)
+        );
+        let joints = |text: &str, part| {
+            let poses = parse_python(text, Some(part)).unwrap();
+            poses[0].keyframe.joints.keys().cloned().collect::<Vec<_>>()
+        };
+        assert_eq!(joints(&functions, "surprised"), ["HeadYaw"]);
+        assert_eq!(joints(&functions, "1"), ["HeadPitch"]);
+        let Err(ImportError::Choose(choose)) = parse_python(&functions, None) else {
+            panic!("two parts need a choice");
+        };
+        assert_eq!(
+            choose.message,
+            "2 exports hold motion; choose one with ?part= (see candidates)"
+        );
+        assert_eq!(
+            choose.candidates,
+            [
+                Part {
+                    index: 1,
+                    function: Some("happy".into()),
+                    line: 6,
+                    joints: vec!["HeadPitch".into()],
+                    duration_s: 1.5,
+                },
+                Part {
+                    index: 2,
+                    function: Some("surprised".into()),
+                    line: 14,
+                    joints: vec!["HeadYaw".into()],
+                    duration_s: 2.0,
+                },
+            ]
+        );
+        // Two exports one after the other, no functions: a second `names = list()` splits.
+        let flat = format!("{}{}", export("HeadPitch", 1.5), export("HeadPitch", 3.0));
+        let second = parse_python(&flat, Some("2")).unwrap();
+        assert_eq!(second.last().unwrap().name, "t=3");
+        assert!(matches!(
+            parse_python(&flat, Some("happy")),
+            Err(ImportError::Choose(c)) if c.message == "?part=\"happy\" names none of the file's exports"
+        ));
+    }
+
+    #[test]
+    fn keys_that_are_not_number_literals_are_named() {
+        let head = "names.append(\"A\")\ntimes.append([1.0, 2.0])\n";
+        assert_eq!(
+            error(&format!("{head}keys.append([-0.95717 + offset, 1.0])\n")),
+            "line 3: \"+\" after a number, where \",\" or \"]\" was expected: keys and times must be number literals, not expressions"
+        );
+        assert_eq!(
+            error(&format!("{head}keys.append([offset, 1.0])\n")),
+            "line 3: \"offset\" where a number was expected: keys and times must be number literals"
+        );
+    }
+
+    #[test]
     fn other_statements_are_ignored() {
         let text = "import os\nos.system(\"rm\")\nself.names.append(3)\nnames.append(\"A\") ; times.append([1e0])\n\
                     keys.append([+2.5E-1])\nprint(\"\"\"names.append(\"B\")\n\"\"\")\n";
-        let poses = parse_python(text).unwrap();
+        let poses = parse_python(text, None).unwrap();
         assert_eq!(poses.len(), 1);
         assert_eq!(poses[0].keyframe.joints["A"], 0.25);
     }
@@ -640,12 +858,12 @@ keys.append([[-1.0, [3, -0.16667, 0.0], [1, 0.33333, 0.2]], [-0.5, [1, -0.33333,
     proptest! {
         #[test]
         fn arbitrary_text_never_panics(text in "(names|times|keys|\\.append|[\\[\\](),'\"#\n 0-9.eE+-]){0,80}") {
-            let _ = parse_python(&text);
+            let _ = parse_python(&text, None);
         }
 
         #[test]
         fn arbitrary_unicode_never_panics(text in "\\PC{0,100}") {
-            let _ = parse_python(&text);
+            let _ = parse_python(&text, None);
         }
     }
 }

@@ -74,6 +74,95 @@ impl fmt::Display for FormatError {
 
 impl std::error::Error for FormatError {}
 
+/// A file that holds several motions where one is imported: none was chosen, or the choice
+/// names none or several of them. `candidates` describe every motion, for the user to pick.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Choose<C> {
+    /// What is wrong, naming the query parameter that chooses, as a sentence.
+    pub message: String,
+    /// Every motion of the file, in document order (their `index` counts from 1).
+    pub candidates: Vec<C>,
+}
+
+/// Why a file with several motions was not imported.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ImportError<C> {
+    /// The file is malformed.
+    Format(FormatError),
+    /// It holds several motions and none, or not one, was chosen.
+    Choose(Choose<C>),
+}
+
+impl<C> From<FormatError> for ImportError<C> {
+    fn from(error: FormatError) -> Self {
+        ImportError::Format(error)
+    }
+}
+
+impl<C> fmt::Display for ImportError<C> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ImportError::Format(error) => error.fmt(f),
+            ImportError::Choose(choose) => f.write_str(&choose.message),
+        }
+    }
+}
+
+/// Which of `candidates` (`what`, in the plural, chosen by `?parameter=`) `selector` picks: a
+/// 1-based index, or else the one candidate `named` accepts it for; without a selector, the
+/// only one.
+fn choose<C>(
+    candidates: Vec<C>,
+    selector: Option<&str>,
+    named: impl Fn(&C, &str) -> bool,
+    (what, parameter): (&str, &'static str),
+) -> Result<(usize, Vec<C>), Choose<C>> {
+    let count = candidates.len();
+    let refuse = |message: String, candidates| {
+        Err(Choose {
+            message,
+            candidates,
+        })
+    };
+    let Some(selector) = selector else {
+        return match count {
+            1 => Ok((0, candidates)),
+            _ => refuse(
+                format!(
+                    "{count} {what} hold motion; choose one with ?{parameter}= (see candidates)"
+                ),
+                candidates,
+            ),
+        };
+    };
+    if let Ok(index) = selector.parse::<usize>() {
+        return match index {
+            1.. if index <= count => Ok((index - 1, candidates)),
+            _ => refuse(
+                format!("?{parameter}={index}: the file has {count} {what}, numbered from 1"),
+                candidates,
+            ),
+        };
+    }
+    let named_so: Vec<usize> = (0..count)
+        .filter(|&i| named(&candidates[i], selector))
+        .collect();
+    match named_so.as_slice() {
+        [one] => Ok((*one, candidates)),
+        [] => refuse(
+            format!("?{parameter}={selector:?} names none of the file's {what}"),
+            candidates,
+        ),
+        several => refuse(
+            format!(
+                "?{parameter}={selector:?} names {} of the file's {what}; choose by index",
+                several.len()
+            ),
+            candidates,
+        ),
+    }
+}
+
 /// Times closer than this (seconds) are the same instant when curves are merged.
 const SAME_INSTANT_S: f64 = 1e-6;
 

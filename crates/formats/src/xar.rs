@@ -11,12 +11,37 @@ use std::collections::BTreeSet;
 
 use roxmltree::{Document, Node};
 
-use super::{Curve, CurveKey, FormatError, Handle, Pose, merge_curves};
+use serde::Serialize;
+
+use super::{Curve, CurveKey, FormatError, Handle, ImportError, Pose, choose, merge_curves};
 
 /// One degree in radians, for curves in degrees.
 const DEGREE: f64 = std::f64::consts::PI / 180.0;
 
+/// A timeline of a `.xar` that holds motion, as a refusal to choose lists it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Timeline {
+    /// Its place among the file's timelines that hold motion, from 1, in document order.
+    pub index: usize,
+    /// The names of the `Box` elements around it, outermost first, joined by `/`.
+    pub box_path: String,
+    /// Its frames a second, as given (25 by default).
+    pub fps: Option<f64>,
+    /// The first and last key frame of its unmuted curves.
+    pub first_frame: Option<i64>,
+    /// See `first_frame`.
+    pub last_frame: Option<i64>,
+    /// The joints its unmuted curves move, in file order.
+    pub joints: Vec<String>,
+    /// Its line.
+    pub line: usize,
+}
+
 /// Parses a `.xar` or `.anim` document into poses at the union of its curves' key times.
+///
+/// The motion is the one timeline with unmuted curve keys; where there are several,
+/// `timeline` chooses: a 1-based index in document order, or the name of its box, or a path
+/// of box names (`Parent/Child`) ending at it.
 ///
 /// Time = (frame − start_frame) / fps (defaults 25 fps, start_frame 0); keys before
 /// start_frame are dropped. Values are scaled by the curve unit: `0` degrees, `1` as-is,
@@ -28,13 +53,16 @@ const DEGREE: f64 = std::f64::consts::PI / 180.0;
 ///
 /// # Errors
 ///
-/// The first problem found, with its line where there is one: XML that is not well-formed or
-/// nests too deep, no timeline or several with motion, bad numbers, units or tangents.
-pub fn parse(text: &str) -> Result<Vec<Pose>, FormatError> {
+/// [`ImportError::Choose`] listing every timeline when several hold motion and `timeline`
+/// picks none or not one; otherwise the first problem found, with its line where there is
+/// one: XML that is not well-formed or nests too deep, no timeline with motion, bad numbers,
+/// units or tangents.
+pub fn parse(text: &str, timeline: Option<&str>) -> Result<Vec<Pose>, ImportError<Timeline>> {
     if nesting_depth(text.as_bytes()) > MAX_NESTING {
         return Err(FormatError::whole(format!(
             "elements nest more than {MAX_NESTING} deep: not a Choregraphe file"
-        )));
+        ))
+        .into());
     }
     let doc = Document::parse(text)
         .map_err(|e| FormatError::at(e.pos().row as usize, format!("not well-formed XML: {e}")))?;
@@ -45,23 +73,54 @@ pub fn parse(text: &str) -> Result<Vec<Pose>, FormatError> {
         .filter(|n| n.has_tag_name("Timeline") || (*n == root && n.has_tag_name("Animation")))
         .filter(|n| active_curves(*n).next().is_some())
         .collect();
-    let timeline = match motions.as_slice() {
-        [one] => *one,
-        [] => {
-            return Err(FormatError::whole(
-                "no Timeline with unmuted ActuatorCurve keys: the file holds no motion",
-            ));
-        }
-        [_, second, ..] => {
-            return Err(FormatError::at(
-                line(*second),
-                format!(
-                    "{} timelines hold motion curves; expected exactly one",
-                    motions.len()
-                ),
-            ));
-        }
+    if motions.is_empty() {
+        return Err(FormatError::whole(
+            "no Timeline with unmuted ActuatorCurve keys: the file holds no motion",
+        )
+        .into());
+    }
+    let candidates: Vec<Timeline> = motions
+        .iter()
+        .enumerate()
+        .map(|(i, &node)| describe(node, i + 1, line(node)))
+        .collect();
+    let named = |candidate: &Timeline, path: &str| {
+        candidate.box_path == path || candidate.box_path.ends_with(&format!("/{path}"))
     };
+    let (chosen, _) = choose(candidates, timeline, named, ("timelines", "timeline"))
+        .map_err(ImportError::Choose)?;
+    Ok(curves_of(motions[chosen], &line)?)
+}
+
+/// What a refusal to choose says of a timeline with motion.
+fn describe(timeline: Node<'_, '_>, index: usize, line: usize) -> Timeline {
+    let boxes: Vec<&str> = timeline
+        .ancestors()
+        .filter(|n| n.has_tag_name("Box"))
+        .map(|n| n.attribute("name").unwrap_or(""))
+        .collect();
+    let frames: Vec<i64> = active_curves(timeline)
+        .flat_map(|curve| children(curve, "Key"))
+        .filter_map(|key| key.attribute("frame")?.parse().ok())
+        .collect();
+    Timeline {
+        index,
+        box_path: boxes.into_iter().rev().collect::<Vec<_>>().join("/"),
+        fps: timeline.attribute("fps").and_then(|f| f.parse().ok()),
+        first_frame: frames.iter().min().copied(),
+        last_frame: frames.iter().max().copied(),
+        joints: active_curves(timeline)
+            .filter_map(|curve| curve.attribute("actuator").map(str::to_owned))
+            .collect(),
+        line,
+    }
+}
+
+/// The poses of one timeline with motion.
+fn curves_of(
+    timeline: Node<'_, '_>,
+    line: &dyn Fn(Node<'_, '_>) -> usize,
+) -> Result<Vec<Pose>, FormatError> {
     let fps = match timeline.attribute("fps") {
         None => 25.0,
         Some(text) => text
@@ -105,7 +164,7 @@ pub fn parse(text: &str) -> Result<Vec<Pose>, FormatError> {
             start_frame,
             scale,
         };
-        if let Some(curve) = joint_curve(joint, curve, units, &line)? {
+        if let Some(curve) = joint_curve(joint, curve, units, line)? {
             curves.push(curve);
         }
     }
@@ -402,7 +461,7 @@ mod tests {
 
     #[test]
     fn timeline_keys_become_poses() {
-        let poses = parse(&wrap(TIMELINE)).unwrap();
+        let poses = parse(&wrap(TIMELINE), None).unwrap();
         let names: Vec<&str> = poses.iter().map(|p| p.name.as_str()).collect();
         // frame 1 is before start_frame 2 and dropped.
         assert_eq!(names, ["t=0.5", "t=1", "t=1.5", "t=2"]);
@@ -490,7 +549,7 @@ mod tests {
               <ActuatorCurve actuator="HeadYaw" unit="0"><Key frame="0" value="0"/><Key frame="30" value="90"/></ActuatorCurve>
               <ActuatorCurve actuator="HeadPitch" unit="0"><Key frame="10" value="0"/></ActuatorCurve>
             </ActuatorList></Timeline>"#,
-        ))
+        ), None)
         .unwrap();
         // At 1/3 s: s = 1/3, y = 90°·(3·(1/3)²·(2/3) + (1/3)³) = 90°·7/27.
         let value = joint(&poses, "t=0.333333", "HeadYaw").unwrap();
@@ -511,7 +570,7 @@ mod tests {
     <ActuatorCurve name="value" actuator="HeadYaw" unit="0"><Key frame="37" value="1"/><Key frame="38" value="1"/></ActuatorCurve>
   </ActuatorList>
 </Animation>"#;
-        let poses = parse(anim).unwrap();
+        let poses = parse(anim, None).unwrap();
         // P0 = (0, 0°), P1 = (1 s, 60°), P2 = (2 s, 90°), P3 = (3 s, 90°): x(s) = 3s, so at
         // frame 37 (1.48 s, an instant thanks to HeadYaw) s = 1.48/3.
         let value = joint(&poses, "t=1.48", "LElbowRoll").unwrap();
@@ -527,19 +586,87 @@ mod tests {
     }
 
     fn error(text: &str) -> String {
-        parse(text).unwrap_err().to_string()
+        parse(text, None).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn a_timeline_is_chosen_by_index_box_name_or_box_path() {
+        let curve = |joint: &str, frames: [u32; 2]| {
+            format!(
+                r#"<ActuatorList><ActuatorCurve actuator="{joint}" unit="0"><Key frame="{}" value="1"/><Key frame="{}" value="2"/></ActuatorCurve></ActuatorList>"#,
+                frames[0], frames[1]
+            )
+        };
+        let boxes = format!(
+            "<Box name=\"Wave\"><Timeline fps=\"10\">{}</Timeline></Box>\n\
+             <Box name=\"Nod\"><Box name=\"Wave\"><Timeline>{}</Timeline></Box></Box>\n\
+             <Box name=\"Idle\"><Timeline /></Box>",
+            curve("LShoulderPitch", [1, 20]),
+            curve("HeadPitch", [5, 30])
+        );
+        let text = wrap(&boxes);
+        let joints = |selector| {
+            let poses = parse(&text, Some(selector)).unwrap();
+            poses[0].keyframe.joints.keys().cloned().collect::<Vec<_>>()
+        };
+        assert_eq!(joints("1"), ["LShoulderPitch"]);
+        assert_eq!(joints("2"), ["HeadPitch"]);
+        assert_eq!(joints("Nod/Wave"), ["HeadPitch"]);
+        assert_eq!(joints("root/Wave"), ["LShoulderPitch"]);
+        let refusal = |selector| match parse(&text, selector) {
+            Err(ImportError::Choose(choose)) => choose,
+            other => panic!("{selector:?}: {other:?}"),
+        };
+        let without = refusal(None);
+        assert_eq!(
+            without.message,
+            "2 timelines hold motion; choose one with ?timeline= (see candidates)"
+        );
+        assert_eq!(
+            without.candidates,
+            [
+                Timeline {
+                    index: 1,
+                    box_path: "root/Wave".into(),
+                    fps: Some(10.0),
+                    first_frame: Some(1),
+                    last_frame: Some(20),
+                    joints: vec!["LShoulderPitch".into()],
+                    line: 4,
+                },
+                Timeline {
+                    index: 2,
+                    box_path: "root/Nod/Wave".into(),
+                    fps: None,
+                    first_frame: Some(5),
+                    last_frame: Some(30),
+                    joints: vec!["HeadPitch".into()],
+                    line: 5,
+                },
+            ]
+        );
+        assert_eq!(
+            refusal(Some("Wave")).message,
+            "?timeline=\"Wave\" names 2 of the file's timelines; choose by index"
+        );
+        assert_eq!(
+            refusal(Some("Idle")).message,
+            "?timeline=\"Idle\" names none of the file's timelines"
+        );
+        assert_eq!(
+            refusal(Some("3")).message,
+            "?timeline=3: the file has 2 timelines, numbered from 1"
+        );
+        // One timeline needs no choice, and any selector that picks it works.
+        let one = wrap(&format!(
+            "<Timeline>{}</Timeline>",
+            curve("HeadYaw", [1, 2])
+        ));
+        assert!(parse(&one, None).is_ok() && parse(&one, Some("1")).is_ok());
     }
 
     #[test]
     fn refusals() {
-        let curve = r#"<ActuatorList><ActuatorCurve actuator="HeadYaw" unit="0"><Key frame="1" value="1"/></ActuatorCurve></ActuatorList>"#;
-        let two = wrap(&format!(
-            "<Timeline>{curve}</Timeline>\n<Box><Timeline>{curve}</Timeline></Box>"
-        ));
-        assert_eq!(
-            error(&two),
-            "line 5: 2 timelines hold motion curves; expected exactly one"
-        );
         assert_eq!(
             error(&wrap("<Timeline enable=\"0\" />")),
             "no Timeline with unmuted ActuatorCurve keys: the file holds no motion"
@@ -592,7 +719,7 @@ mod tests {
     proptest! {
         #[test]
         fn arbitrary_text_never_panics(text in "\\PC{0,200}") {
-            let _ = parse(&text);
+            let _ = parse(&text, None);
         }
 
         #[test]
@@ -603,7 +730,7 @@ mod tests {
             let keys: String = keys.iter().map(|(f, v)| format!(r#"<Key frame="{f}" value="{v}"/>"#)).collect();
             let _ = parse(&wrap(&format!(
                 r#"<Timeline fps="{fps}" start_frame="3"><ActuatorList><ActuatorCurve actuator="A" unit="1">{keys}</ActuatorCurve></ActuatorList></Timeline>"#
-            )));
+            )), None);
         }
     }
 }

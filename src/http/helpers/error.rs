@@ -69,7 +69,9 @@ impl ApiError {
             Self::Client { status, .. } => *status,
             Self::App(E::NotFound(_)) => StatusCode::NOT_FOUND,
             Self::App(E::Conflict(_)) => StatusCode::CONFLICT,
-            Self::App(E::Invalid(_) | E::MissingRecordings(_)) => StatusCode::UNPROCESSABLE_ENTITY,
+            Self::App(E::Invalid(_) | E::MissingRecordings(_) | E::Choose { .. }) => {
+                StatusCode::UNPROCESSABLE_ENTITY
+            }
             Self::App(E::Internal(_)) => StatusCode::INTERNAL_SERVER_ERROR,
             Self::App(E::InsufficientStorage) => StatusCode::INSUFFICIENT_STORAGE,
             Self::Unauthorized => StatusCode::UNAUTHORIZED,
@@ -78,7 +80,7 @@ impl ApiError {
     }
 }
 
-/// The problem document; `errors` and `missing` are extension members.
+/// The problem document; `errors`, `missing` and `candidates` are extension members.
 #[derive(Serialize)]
 struct Problem<'a> {
     #[serde(rename = "type")]
@@ -90,6 +92,8 @@ struct Problem<'a> {
     errors: Option<&'a [FieldError]>,
     #[serde(skip_serializing_if = "Option::is_none")]
     missing: Option<&'a [RecordingKey]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    candidates: Option<&'a serde_json::Value>,
 }
 
 /// A problem type per status, refined where clients need to tell cases apart.
@@ -97,6 +101,7 @@ fn problem_type(error: &ApiError, status: StatusCode) -> String {
     let slug = match error {
         ApiError::App(app::error::Error::Invalid(_)) => "invalid-input".to_string(),
         ApiError::App(app::error::Error::MissingRecordings(_)) => "missing-recordings".to_string(),
+        ApiError::App(app::error::Error::Choose { .. }) => "several-motions".to_string(),
         _ => status
             .canonical_reason()
             .unwrap_or("error")
@@ -127,6 +132,10 @@ impl IntoResponse for ApiError {
             },
             missing: match &self {
                 Self::App(app::error::Error::MissingRecordings(missing)) => Some(missing),
+                _ => None,
+            },
+            candidates: match &self {
+                Self::App(app::error::Error::Choose { candidates, .. }) => Some(candidates),
                 _ => None,
             },
         };
