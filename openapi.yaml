@@ -720,13 +720,17 @@ paths:
           and angle Y (the same with Y). Other columns (accelerometer, gyroscope…) are
           ignored, and a leading index column (an empty first header cell, `index` or
           `Unnamed: 0`, as pandas writes) is accepted. Every row has as many cells as the
-          header; times strictly increase; blank lines are skipped. Times count from the
+          header; times strictly increase; blank lines are skipped. The file is CSV as
+          spreadsheets write it: an optional UTF-8 byte-order mark, quoted cells and headers,
+          `\n` or `\r\n` line ends, and cells separated by `,`, `;` or a tab (`delimiter`, or
+          else the header's most frequent of them outside quotes); with `;` or a tab, decimals
+          may be written with a comma (`0,25`). Times count from the
           first row. When every step is the robot's sample period (within 1 µs) the rows
           are the samples. Otherwise the log is resampled by linear interpolation at
           k / `sample_rate_hz` for k = 0, 1, … up to the last row's time. A log whose median
           step is over 1 s is refused as probably milliseconds in a seconds column. Errors
-          name the line. The target goes into the query parameters `kind`, `primitive`,
-          `from`, `to` and `sample_rate_hz`. The file must be UTF-8.
+          name the line (and the column). The target goes into the query parameters `kind`,
+          `primitive`, `from`, `to` and `sample_rate_hz`. The file must be UTF-8.
 
         Any other `Content-Type` gets 415. A `single` or `start_single` recording names
         `primitive`; an `interpolation` names `from` and `to`, which must be two different
@@ -771,6 +775,13 @@ paths:
           schema:
             type: number
             exclusiveMinimum: 0
+        - name: delimiter
+          in: query
+          required: false
+          description: 'CSV uploads only: the cells'' separator, `tab` for a tab; without it, the header''s most frequent of `,` `;` and tab (outside quotes) is taken.'
+          schema:
+            type: string
+            enum: [',', ';', tab]
       requestBody:
         required: true
         content:

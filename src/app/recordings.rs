@@ -26,6 +26,32 @@ pub struct Target {
     from: Option<Name>,
     to: Option<Name>,
     sample_rate_hz: Option<f64>,
+    /// A CSV log's separator; sniffed from its header when not given.
+    delimiter: Option<CsvDelimiter>,
+}
+
+/// A CSV log's separator, as `?delimiter=` names it.
+#[derive(Debug, Clone, Copy, Deserialize)]
+pub enum CsvDelimiter {
+    /// `,`
+    #[serde(rename = ",")]
+    Comma,
+    /// `;`, as spreadsheets in locales with decimal commas write.
+    #[serde(rename = ";")]
+    Semicolon,
+    /// A tab, spelt `tab` (or sent as `%09`).
+    #[serde(rename = "tab", alias = "\t")]
+    Tab,
+}
+
+impl CsvDelimiter {
+    fn byte(self) -> u8 {
+        match self {
+            CsvDelimiter::Comma => b',',
+            CsvDelimiter::Semicolon => b';',
+            CsvDelimiter::Tab => b'\t',
+        }
+    }
 }
 
 /// A recording given as JSON: its target and its samples.
@@ -283,6 +309,7 @@ impl JsonUpload {
             from,
             to,
             sample_rate_hz,
+            delimiter: None,
         };
         (target, Samples::Given { angle_x, angle_y })
     }
@@ -297,6 +324,7 @@ pub async fn upload<B: AsRef<[u8]> + Send + 'static>(
     samples: Samples<B>,
 ) -> Result<SummaryView> {
     let given_rate = target.sample_rate_hz;
+    let delimiter = target.delimiter.map(CsvDelimiter::byte);
     let key = target.key()?;
     let (angle_x, angle_y) = match samples {
         Samples::Given { angle_x, angle_y } => (angle_x, angle_y),
@@ -308,7 +336,7 @@ pub async fn upload<B: AsRef<[u8]> + Send + 'static>(
             drop(conn);
             let log = app
                 .run_cpu(move || {
-                    imu_csv::parse(file_text(body.as_ref(), "CSV file")?, rate)
+                    imu_csv::parse(file_text(body.as_ref(), "CSV file")?, rate, delimiter)
                         .map_err(invalid_file)
                 })
                 .await??;

@@ -112,6 +112,22 @@ async fn csv_uploads_match_json_uploads() {
     )
     .await
     .expect(201);
+    // As spreadsheets write it: a byte-order mark, quoted headers, CRLF, semicolons with
+    // decimal commas; or tabs, named in the query.
+    for (query, file) in [
+        (
+            "kind=start_single&primitive=A",
+            "\u{feff}\"t\";\"angle_x\";\"angle_y\"\r\n0;0,01;0,1\r\n0,01;0,02;0,2\r\n0,02;0,03;0,3\r\n",
+        ),
+        (
+            "kind=single&primitive=B&delimiter=tab",
+            "t\tangle_x\tangle_y\n0\t0.01\t0.1\n0.01\t0.02\t0.2\n0.02\t0.03\t0.3\n",
+        ),
+    ] {
+        let stored = app.record_csv("nao", query, file).await;
+        assert_eq!(stored["angle_x"], json!([0.01, 0.02, 0.03]), "{query}");
+        assert_eq!(stored["angle_y"], json!([0.1, 0.2, 0.3]), "{query}");
+    }
 
     for (uri, body, needle) in [
         (
@@ -161,6 +177,16 @@ async fn csv_uploads_match_json_uploads() {
             "unknown field",
         ),
         (
+            "/v1/robots/nao/recordings?kind=single&primitive=A&delimiter=%3B",
+            csv,
+            "line 1: no time",
+        ),
+        (
+            "/v1/robots/nao/recordings?kind=single&primitive=A&delimiter=pipe",
+            csv,
+            "unknown variant",
+        ),
+        (
             "/v1/robots/nao/recordings?kind=single&primitive=bad%20name",
             csv,
             "invalid name",
@@ -174,7 +200,7 @@ async fn csv_uploads_match_json_uploads() {
     }
     assert_eq!(
         count(&app.get("/v1/robots/nao/recordings").await.expect(200)),
-        2,
+        4,
         "nothing else was written"
     );
 }

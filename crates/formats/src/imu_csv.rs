@@ -53,34 +53,131 @@ const RATE_HZ: std::ops::RangeInclusive<f64> = 1.0..=10_000.0;
 /// Time steps within this many seconds of 1/rate count as regular.
 const STEP_TOLERANCE_S: f64 = 1e-6;
 
+/// The separators a log may use; without one given, the header's most frequent one outside
+/// quotes is taken (a comma on a tie).
+pub const DELIMITERS: [u8; 3] = [b',', b';', b'\t'];
+
+/// The separator of `header` (see [`DELIMITERS`]).
+fn sniff(header: &str) -> u8 {
+    let mut counts = [0usize; DELIMITERS.len()];
+    let mut quoted = false;
+    for byte in header.bytes() {
+        match byte {
+            b'"' => quoted = !quoted,
+            _ if quoted => {}
+            _ => {
+                if let Some(i) = DELIMITERS.iter().position(|&d| d == byte) {
+                    counts[i] += 1;
+                }
+            }
+        }
+    }
+    let most = (0..DELIMITERS.len())
+        .rev()
+        .max_by_key(|&i| counts[i])
+        .filter(|&i| counts[i] > 0)
+        .unwrap_or(0);
+    DELIMITERS[most]
+}
+
+/// The 1-based line of the record the reader places at `byte`: the reader's position is
+/// just past the previous record's first terminator character, before any further line
+/// breaks (a CRLF's `\n`, blank lines), so those are skipped first. `\n`, `\r\n` and a
+/// lone `\r` each end a line.
+fn line_at(text: &str, byte: u64) -> usize {
+    let bytes = text.as_bytes();
+    let mut start = usize::try_from(byte)
+        .unwrap_or(bytes.len())
+        .min(bytes.len());
+    while bytes.get(start).is_some_and(|b| matches!(b, b'\r' | b'\n')) {
+        start += 1;
+    }
+    let before = &bytes[..start];
+    let breaks = before
+        .iter()
+        .enumerate()
+        .filter(|&(i, &b)| b == b'\n' || (b == b'\r' && before.get(i + 1) != Some(&b'\n')))
+        .count();
+    breaks + 1
+}
+
+/// A cell as a number: a spreadsheet that separates with `;` or tabs may write decimals with
+/// a comma (`0,25`).
+fn number(text: &str, delimiter: u8) -> Option<f64> {
+    let value = match text.parse::<f64>() {
+        Ok(value) => value,
+        Err(_) if delimiter != b',' && text.contains(',') => {
+            text.replace(',', ".").parse::<f64>().ok()?
+        }
+        Err(_) => return None,
+    };
+    value.is_finite().then_some(value)
+}
+
 /// Reads a trace and brings it to `sample_rate_hz` (the robot's rate; 1 Hz to 10 kHz).
 ///
-/// Columns are found by name (any order; see the module docs for the spellings); other
-/// columns, such as a leading pandas index, are ignored. Times are taken relative to the
-/// first row. If every time step is within 1e-6 s of 1/rate, the rows are the samples.
-/// Otherwise each angle is linearly interpolated between the two rows around
-/// t_k = k/rate, for k = 0..=floor(T·rate) where T is the last row's time. A median step
-/// above 1 s is refused as a time in milliseconds written to a seconds column.
+/// The text is CSV as spreadsheets and logging scripts write it: an optional UTF-8
+/// byte-order mark, cells separated by `delimiter` (`,`, `;` or a tab; sniffed from the
+/// header when `None`), quoted where needed, lines ending in `\n` or `\r\n`, blank lines
+/// skipped; with `;` or tabs, decimals may be written with a comma. Columns are found by name
+/// (any order; see the module docs for the spellings); other columns, such as a leading pandas
+/// index, are ignored. Times are taken relative to the first row. If every time step is within
+/// 1e-6 s of 1/rate, the rows are the samples. Otherwise each angle is linearly interpolated
+/// between the two rows around t_k = k/rate, for k = 0..=floor(T·rate) where T is the last
+/// row's time. A median step above 1 s is refused as a time in milliseconds written to a
+/// seconds column.
 ///
 /// # Errors
 ///
 /// A rate outside 1..10000 Hz, a header without the three columns (or with one twice), a row
-/// with a wrong cell count or a cell that is not a finite number, times that do not increase,
-/// no data row, a median step above 1 s, or more than 1,000,000 samples.
-pub fn parse(text: &str, sample_rate_hz: f64) -> Result<ImuTrace, FormatError> {
+/// with a wrong cell count or a cell that is not a finite number, malformed quoting, times
+/// that do not increase, no data row, a median step above 1 s, or more than 1,000,000
+/// samples: each naming its line (and column) where there is one.
+pub fn parse(
+    text: &str,
+    sample_rate_hz: f64,
+    delimiter: Option<u8>,
+) -> Result<ImuTrace, FormatError> {
     if !RATE_HZ.contains(&sample_rate_hz) {
         return Err(FormatError::whole(format!(
             "sample rate {sample_rate_hz} Hz is outside 1..10000 Hz"
         )));
     }
-    let mut lines = text.lines().zip(1..).filter(|(l, _)| !l.trim().is_empty());
-    let Some((header, header_line)) = lines.next() else {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let delimiter = delimiter.unwrap_or_else(|| {
+        sniff(
+            text.lines()
+                .find(|line| !line.trim().is_empty())
+                .unwrap_or(""),
+        )
+    });
+    let mut records = csv::ReaderBuilder::new()
+        .delimiter(delimiter)
+        .has_headers(false)
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes())
+        .into_records()
+        .filter(|record| !record.as_ref().is_ok_and(|r| r.iter().all(str::is_empty)))
+        .map(|record| {
+            record
+                .map(|r| {
+                    let line = line_at(text, r.position().map_or(0, csv::Position::byte));
+                    (r, line)
+                })
+                .map_err(|e| {
+                    let line = line_at(text, e.position().map_or(0, csv::Position::byte));
+                    FormatError::at(line, format!("not CSV: {e}"))
+                })
+        });
+    let Some(header) = records.next() else {
         return Err(FormatError::whole("the file is empty"));
     };
-    let columns = Columns::from_header(header, header_line)?;
+    let (header, header_line) = header?;
+    let columns = Columns::from_header(&header, header_line)?;
     let (mut times, mut angle_x, mut angle_y) = (Vec::new(), Vec::new(), Vec::new());
-    for (row, line) in lines {
-        let cells: Vec<&str> = row.split(',').map(str::trim).collect();
+    for record in records {
+        let (cells, line) = record?;
         if cells.len() != columns.count {
             return Err(FormatError::at(
                 line,
@@ -88,17 +185,13 @@ pub fn parse(text: &str, sample_rate_hz: f64) -> Result<ImuTrace, FormatError> {
             ));
         }
         let cell = |column: Column<'_>| {
-            let text = cells.get(column.index).copied().unwrap_or("");
-            let value = text
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| {
-                    FormatError::at(
-                        line,
-                        format!("\"{text}\" is not a number in column {}", column.name),
-                    )
-                })?;
+            let text = cells.get(column.index).unwrap_or("");
+            let value = number(text, delimiter).ok_or_else(|| {
+                FormatError::at(
+                    line,
+                    format!("\"{text}\" is not a number in column {}", column.name),
+                )
+            })?;
             Ok::<_, FormatError>(value * column.scale)
         };
         let t = cell(columns.time)?;
@@ -180,8 +273,8 @@ struct Columns<'a> {
 }
 
 impl<'a> Columns<'a> {
-    fn from_header(header: &'a str, line: usize) -> Result<Self, FormatError> {
-        let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    fn from_header(header: &'a csv::StringRecord, line: usize) -> Result<Self, FormatError> {
+        let names: Vec<&str> = header.iter().collect();
         let mut slots: [Option<Column<'_>>; 3] = [None; 3];
         let mut seen = BTreeSet::new();
         for (index, &name) in names.iter().enumerate() {
@@ -245,7 +338,7 @@ mod tests {
     #[test]
     fn regular_trace_is_taken_as_it_is() {
         let text = "t,angle_x,angle_y\n0,0.1,-0.1\n0.01,0.2,-0.2\r\n\n0.02,0.3,-0.3\n";
-        let trace = parse(text, 100.0).unwrap();
+        let trace = parse(text, 100.0, None).unwrap();
         assert_eq!(
             trace,
             ImuTrace {
@@ -265,7 +358,7 @@ mod tests {
                     2,0.019,0.1,0.2,-9.8,0,0,0,0.2,-0.2\n\
                     3,0.031,0.1,0.2,-9.8,0,0,0,0.8,-0.8\n\
                     4,0.04,0.1,0.2,-9.8,0,0,0,1.0,-1.0\n";
-        let trace = parse(text, 100.0).unwrap();
+        let trace = parse(text, 100.0, None).unwrap();
         assert!(trace.resampled);
         assert_eq!(trace.rows, 5);
         // t=0.01: 0.6·(0.01/0.012) = 0.5; t=0.02: 0.2 + 0.6·(1/12) = 0.25;
@@ -283,17 +376,17 @@ mod tests {
         let text = "Device/SubDeviceList/InertialSensor/AngleY/Sensor/Value,DCM/Time,\
                     Device/SubDeviceList/InertialSensor/AngleX/Sensor/Value\n\
                     0.5,123450,0.1\n0.6,123460,0.2\n0.7,123470,0.3\n";
-        let trace = parse(text, 100.0).unwrap();
+        let trace = parse(text, 100.0, None).unwrap();
         assert!(!trace.resampled);
         assert_eq!(trace.angle_x, [0.1, 0.2, 0.3]);
         assert_eq!(trace.angle_y, [0.5, 0.6, 0.7]);
-        let resampled = parse(text, 50.0).unwrap();
+        let resampled = parse(text, 50.0, None).unwrap();
         assert!(resampled.resampled);
         assert!(close(&resampled.angle_x, &[0.1, 0.3]));
     }
 
     fn error(text: &str) -> String {
-        parse(text, 100.0).unwrap_err().to_string()
+        parse(text, 100.0, None).unwrap_err().to_string()
     }
 
     #[test]
@@ -336,20 +429,68 @@ mod tests {
         );
         assert_eq!(error(""), "the file is empty");
         assert_eq!(
-            parse("t,AngX,AngY\n0,1,1\n", 0.5).unwrap_err().to_string(),
+            parse("t,AngX,AngY\n0,1,1\n", 0.5, None)
+                .unwrap_err()
+                .to_string(),
             "sample rate 0.5 Hz is outside 1..10000 Hz"
         );
         assert_eq!(
-            parse("t,AngX,AngY\n0,1,1\n0.5,1,1\n1,1,1\n101,1,1\n", 10_000.0)
-                .unwrap_err()
-                .to_string(),
+            parse(
+                "t,AngX,AngY\n0,1,1\n0.5,1,1\n1,1,1\n101,1,1\n",
+                10_000.0,
+                None
+            )
+            .unwrap_err()
+            .to_string(),
             "1010001 samples is more than 1000000"
         );
     }
 
     #[test]
+    fn spreadsheet_csv_is_read_as_spreadsheets_write_it() {
+        let expected = |x: [f64; 2], y: [f64; 2]| ImuTrace {
+            angle_x: x.to_vec(),
+            angle_y: y.to_vec(),
+            rows: 2,
+            resampled: false,
+        };
+        // A byte-order mark, quoted headers (one with the separator in it), CRLF.
+        let excel = "\u{feff}\"t\",\"AngX\",\"AngY\",\"note, free text\"\r\n0,0.1,0.2,\"a, b\"\r\n0.01,0.3,0.4,\r\n";
+        assert_eq!(
+            parse(excel, 100.0, None).unwrap(),
+            expected([0.1, 0.3], [0.2, 0.4])
+        );
+        // A European spreadsheet: semicolons, decimal commas.
+        let semicolons = "t;AngX;AngY\n0;0,1;-0,2\n0,01;0,3;-0,4\n";
+        assert_eq!(
+            parse(semicolons, 100.0, None).unwrap(),
+            expected([0.1, 0.3], [-0.2, -0.4])
+        );
+        let tabs = "t\tAngX\tAngY\n0\t0.1\t0.2\n0.01\t0.3\t0.4\n";
+        assert_eq!(
+            parse(tabs, 100.0, None).unwrap(),
+            expected([0.1, 0.3], [0.2, 0.4])
+        );
+        // A given separator wins over the sniffed one.
+        assert_eq!(
+            parse("t;AngX;AngY\n0;1;1\n", 100.0, Some(b','))
+                .unwrap_err()
+                .to_string(),
+            "line 1: no time (t, time, Time, timestamp in s; t_ms, DCM/Time in ms) column"
+        );
+        assert_eq!(
+            parse("t;AngX;AngY\r\n0;1;1\r\n0,01;x;1\r\n", 100.0, None)
+                .unwrap_err()
+                .to_string(),
+            "line 3: \"x\" is not a number in column AngX"
+        );
+        assert_eq!(sniff("\"a;b\",c,d"), b',');
+        assert_eq!(sniff("t"), b',');
+    }
+
+    #[test]
     fn single_row_is_one_sample() {
-        let trace = parse("index,t,AngX,AngY\n0,5,0.1,0.2\n", 100.0).unwrap();
+        let trace = parse("index,t,AngX,AngY\n0,5,0.1,0.2\n", 100.0, None).unwrap();
         assert_eq!(
             (trace.angle_x, trace.rows, trace.resampled),
             (vec![0.1], 1, false)
@@ -359,12 +500,12 @@ mod tests {
     proptest! {
         #[test]
         fn arbitrary_text_never_panics(text in "(t,AngX,AngY\n)?[0-9.,eE\n -]{0,200}", rate in 0.0..20_000.0f64) {
-            let _ = parse(&text, rate);
+            let _ = parse(&text, rate, None);
         }
 
         #[test]
         fn arbitrary_unicode_never_panics(text in "\\PC{0,100}") {
-            let _ = parse(&text, 100.0);
+            let _ = parse(&text, 100.0, None);
         }
     }
 }
