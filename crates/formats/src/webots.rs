@@ -45,7 +45,9 @@ pub fn parse(text: &str) -> Result<Vec<Pose>, FormatError> {
         .map(|l| l.strip_suffix('\r').unwrap_or(l))
         .zip(1..);
     let columns = match lines.next() {
-        Some((header, _)) if !header.is_empty() => parse_header(header)?,
+        Some((header, _)) if !header.is_empty() => {
+            parse_header(header).map_err(|error| names_on_the_next_line(error, text))?
+        }
         _ => return Err(FormatError::at(1, "the file is empty")),
     };
     let mut poses: Vec<Pose> = Vec::new();
@@ -96,6 +98,26 @@ pub fn parse(text: &str) -> Result<Vec<Pose>, FormatError> {
     Ok(poses)
 }
 
+/// A header without joints whose next line holds names rather than a time: the names
+/// belong on the first line.
+fn names_on_the_next_line(error: FormatError, text: &str) -> FormatError {
+    let second = text.lines().nth(1).unwrap_or("");
+    let first_cell = second.split(',').next().unwrap_or("").trim();
+    if error.message == NO_JOINT && parse_time(first_cell).is_none() && !first_cell.is_empty() {
+        FormatError::at(
+            2,
+            format!(
+                "the joint names must be on the first line, after #WEBOTS_MOTION,V1.0, (\"{first_cell}\" on line 2 is not a time)"
+            ),
+        )
+    } else {
+        error
+    }
+}
+
+/// What [`parse_header`] says of a header without joints.
+const NO_JOINT: &str = "the header names no joint";
+
 /// The value columns a header names, checked: `#WEBOTS_MOTION,V1.0` first, no empty or
 /// repeated name, and not both a hand and its phalanges.
 fn parse_header(header: &str) -> Result<Vec<Column>, FormatError> {
@@ -136,7 +158,7 @@ fn parse_header(header: &str) -> Result<Vec<Column>, FormatError> {
         });
     }
     if columns.is_empty() {
-        return Err(FormatError::at(1, "the header names no joint"));
+        return Err(FormatError::at(1, NO_JOINT));
     }
     for (hand, (hand_name, prefix)) in HANDS.iter().enumerate() {
         let has_phalanx = columns
@@ -428,6 +450,10 @@ mod tests {
         assert_eq!(
             error("#WEBOTS_MOTION,V1.0\n0,p\n"),
             "line 1: the header names no joint"
+        );
+        assert_eq!(
+            error("#WEBOTS_MOTION,V1.0\nHeadYaw,HeadPitch\n0,p,1,2\n"),
+            "line 2: the joint names must be on the first line, after #WEBOTS_MOTION,V1.0, (\"HeadYaw\" on line 2 is not a time)"
         );
         assert_eq!(
             error("#WEBOTS_MOTION,V1.0,A,A\n"),
