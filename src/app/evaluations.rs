@@ -318,17 +318,15 @@ pub async fn evaluate(
     let axis = params.axis;
     let base = params.core;
     let swept = multipliers.clone();
-    let (predicted, stitch_only, library) = slot
+    let (predicted, stitch_only) = slot
         .run(move || {
-            let library = loaded.process();
+            let processed = loaded.process().processed;
             (
-                predictions(&library.processed, &sequences, &base, &swept),
-                predictions(&library.processed, &sequences, &base, &[0.0]),
-                library,
+                predictions(&processed, &sequences, &base, &swept),
+                predictions(&processed, &sequences, &base, &[0.0]),
             )
         })
         .await?;
-    library.keep(None);
     let all: Vec<usize> = (0..truths.len()).collect();
     let swept_points = points(&multipliers, &predicted, &actual, &all);
     let holdout = request.holdout_folds.map(|k| {

@@ -73,34 +73,30 @@ pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<
                 .join(", ")
         )
     });
-    let (figure, library) = slot
-        .run(move || {
-            let library = loaded.process();
-            let processed = &library.processed;
-            let trajectories = processed
-                .predict(&sequences, &params, true, 1)
-                .remove(0)
-                .trajectories
-                .expect("asked for trajectories");
-            let starts = processed.part_starts(&sequences[0], |i| primitives[i].name.to_string());
-            let boundaries: Vec<(f64, String)> = starts
-                .into_iter()
-                .map(|(i, label)| (i as f64 / rate, label))
-                .collect();
-            let figure = figures::angle_figure(&AngleFigure {
-                title: &title,
-                sample_rate_hz: rate,
-                actual: actual.as_deref(),
-                stitched: &trajectories.stitched,
-                predicted: &trajectories.predicted,
-                fallen_threshold: params.fallen_threshold,
-                boundaries: &boundaries,
-            });
-            (figure, library)
+    slot.run(move || {
+        let processed = &loaded.process().processed;
+        let trajectories = processed
+            .predict(&sequences, &params, true, 1)
+            .remove(0)
+            .trajectories
+            .expect("asked for trajectories");
+        let starts = processed.part_starts(&sequences[0], |i| primitives[i].name.to_string());
+        let boundaries: Vec<(f64, String)> = starts
+            .into_iter()
+            .map(|(i, label)| (i as f64 / rate, label))
+            .collect();
+        figures::angle_figure(&AngleFigure {
+            title: &title,
+            sample_rate_hz: rate,
+            actual: actual.as_deref(),
+            stitched: &trajectories.stitched,
+            predicted: &trajectories.predicted,
+            fallen_threshold: params.fallen_threshold,
+            boundaries: &boundaries,
         })
-        .await?;
-    library.keep(None);
-    figure.map_err(Error::internal)
+    })
+    .await?
+    .map_err(Error::internal)
 }
 
 /// Fig. 3: the precision–recall curve of an evaluation, points labelled with their multiplier

@@ -58,6 +58,31 @@ struct RobotLibrary {
     tables: HashMap<(usize, ParamsBits), TableSet>,
 }
 
+impl State {
+    /// A new use's clock, and the robot's library if it is cached at `version`.
+    fn current(&mut self, robot_id: i64, version: Option<i64>) -> (u64, Option<&mut RobotLibrary>) {
+        self.clock += 1;
+        let library = version.and_then(|version| {
+            self.robots
+                .get_mut(&robot_id)
+                .filter(|library| library.version == version)
+        });
+        (self.clock, library)
+    }
+}
+
+impl RobotLibrary {
+    fn empty(version: i64, clock: u64) -> Self {
+        RobotLibrary {
+            version,
+            last_used: clock,
+            bytes: 0,
+            traces: Default::default(),
+            tables: HashMap::new(),
+        }
+    }
+}
+
 #[derive(Debug)]
 struct TableSet {
     last_used: u64,
@@ -79,12 +104,8 @@ pub struct CacheStats {
 }
 
 /// The axes `axis` watches, as indices into [`RobotLibrary::traces`].
-fn watched(axis: Axis) -> &'static [usize] {
-    match axis {
-        Axis::X => &[0],
-        Axis::Y => &[1],
-        Axis::Both => &[0, 1],
-    }
+fn watched(axis: Axis) -> impl Iterator<Item = usize> {
+    (0..2).filter(move |&i| axis.watches()[i])
 }
 
 fn params_bits(params: &Params) -> ParamsBits {
@@ -142,28 +163,18 @@ impl LibraryCache {
         needed: BTreeSet<Key>,
         axis: Axis,
     ) -> (Processed, BTreeSet<Key>) {
-        let mut axes: [Option<Traces>; 2] =
-            [0, 1].map(|i| watched(axis).contains(&i).then(Traces::default));
+        let mut axes: [Option<Traces>; 2] = axis.watches().map(|w| w.then(Traces::default));
         let mut state = self.state();
-        state.clock += 1;
-        let clock = state.clock;
-        let library = version.and_then(|version| {
-            state
-                .robots
-                .get_mut(&robot_id)
-                .filter(|library| library.version == version)
-        });
+        let (clock, library) = state.current(robot_id, version);
         let uncached: BTreeSet<Key> = match library {
             Some(library) => {
                 library.last_used = clock;
                 needed
                     .into_iter()
                     .filter(|key| {
-                        let cached = watched(axis)
-                            .iter()
-                            .all(|&i| library.traces[i].contains_key(key));
+                        let cached = watched(axis).all(|i| library.traces[i].contains_key(key));
                         if cached {
-                            for &i in watched(axis) {
+                            for i in watched(axis) {
                                 let trace = library.traces[i][key].clone();
                                 axes[i].as_mut().expect("watched").0.insert(*key, trace);
                             }
@@ -192,16 +203,9 @@ impl LibraryCache {
     ) -> AxisTables {
         let bits = params_bits(&params);
         let mut state = self.state();
-        state.clock += 1;
-        let clock = state.clock;
-        let mut library = version.and_then(|version| {
-            state
-                .robots
-                .get_mut(&robot_id)
-                .filter(|library| library.version == version)
-        });
+        let (clock, mut library) = state.current(robot_id, version);
         let [x, y] = [0, 1].map(|i| {
-            if !watched(axis).contains(&i) {
+            if !axis.watches()[i] {
                 return None;
             }
             let shared = library
@@ -219,7 +223,13 @@ impl LibraryCache {
 
     /// Keeps what a batch at `version` processed and tabulated that the cache lacks, then
     /// evicts down to the capacity.
-    fn keep(&self, robot_id: i64, version: i64, processed: &Processed, tables: Option<AxisTables>) {
+    fn keep(
+        &self,
+        robot_id: i64,
+        version: i64,
+        processed: Option<&Processed>,
+        tables: Option<AxisTables>,
+    ) {
         if self.capacity_bytes == 0 {
             return;
         }
@@ -227,33 +237,24 @@ impl LibraryCache {
         state.clock += 1;
         let clock = state.clock;
         let State { robots, bytes, .. } = &mut *state;
-        let library = robots.entry(robot_id).or_insert_with(|| RobotLibrary {
-            version,
-            last_used: clock,
-            bytes: 0,
-            traces: Default::default(),
-            tables: HashMap::new(),
-        });
+        let library = robots
+            .entry(robot_id)
+            .or_insert_with(|| RobotLibrary::empty(version, clock));
         if library.version > version {
             // A newer batch has seen a write this one's data may predate.
             return;
         }
         if library.version < version {
             *bytes -= library.bytes;
-            *library = RobotLibrary {
-                version,
-                last_used: clock,
-                bytes: 0,
-                traces: Default::default(),
-                tables: HashMap::new(),
-            };
+            *library = RobotLibrary::empty(version, clock);
         }
         library.last_used = clock;
         // One robot's library (a large search's tables, say) may fill at most half the
         // cache, so it never flushes every other robot; what does not fit is not kept.
         let room = self.capacity_bytes / 2;
         let before = library.bytes;
-        for (i, traces) in axes_of(processed).into_iter().enumerate() {
+        let traces = processed.map_or([None, None], axes_of);
+        for (i, traces) in traces.into_iter().enumerate() {
             for (key, trace) in traces.iter().flat_map(|t| &t.0) {
                 let size = trace.len() * size_of::<f64>() + ENTRY_OVERHEAD_BYTES;
                 if library.bytes + size <= room && !library.traces[i].contains_key(key) {
@@ -382,7 +383,7 @@ impl Loaded {
     }
 
     /// Process (Algorithm 2) of the keys read from the database, with the cached ones: every
-    /// key the batch needs. CPU work.
+    /// key the batch needs, which the cache then keeps. CPU work.
     pub fn process(self) -> Library {
         let mut processed = self.cached;
         let fresh = self.fresh.processed(self.axis);
@@ -390,6 +391,10 @@ impl Loaded {
             if let (Some(all), Some(fresh)) = (all.as_mut(), fresh) {
                 all.0.extend(fresh.0);
             }
+        }
+        if let Some(version) = self.version {
+            self.cache
+                .keep(self.robot_id, version, Some(&processed), None);
         }
         Library {
             cache: self.cache,
@@ -410,11 +415,10 @@ pub struct Library {
 }
 
 impl Library {
-    /// Gives the cache what it lacks of these traces and of the `tables` tabulated over them.
-    pub fn keep(&self, tables: Option<AxisTables>) {
+    /// Gives the cache what it lacks of the `tables` tabulated over these traces.
+    pub fn keep_tables(&self, tables: AxisTables) {
         if let Some(version) = self.version {
-            self.cache
-                .keep(self.robot_id, version, &self.processed, tables);
+            self.cache.keep(self.robot_id, version, None, Some(tables));
         }
     }
 }
@@ -441,7 +445,7 @@ mod tests {
     #[test]
     fn a_newer_version_retires_what_an_older_one_cached() {
         let cache = LibraryCache::new(1 << 20);
-        cache.keep(1, 3, &processed(&[(A, 10)]), None);
+        cache.keep(1, 3, Some(&processed(&[(A, 10)])), None);
         let (hit, uncached) = cache.processed(1, Some(3), [A, B].into(), Axis::Y);
         assert_eq!(uncached, [B].into());
         assert_eq!(*hit.y.unwrap().0[&A], [0.5; 10]);
@@ -450,13 +454,13 @@ mod tests {
             cache.processed(1, Some(4), [A].into(), Axis::Y).1,
             [A].into()
         );
-        cache.keep(1, 4, &processed(&[(B, 10)]), None);
+        cache.keep(1, 4, Some(&processed(&[(B, 10)])), None);
         assert_eq!(
             cache.processed(1, Some(4), [A, B].into(), Axis::Y).1,
             [A].into()
         );
         // A late batch of version 3 keeps nothing over version 4's.
-        cache.keep(1, 3, &processed(&[(A, 10)]), None);
+        cache.keep(1, 3, Some(&processed(&[(A, 10)])), None);
         assert_eq!(
             cache.processed(1, Some(4), [A].into(), Axis::Y).1,
             [A].into()
@@ -480,9 +484,14 @@ mod tests {
     fn one_robot_keeps_at_most_half_the_cache() {
         let per_key = 100 * size_of::<f64>() + ENTRY_OVERHEAD_BYTES;
         let cache = LibraryCache::new(4 * per_key);
-        cache.keep(1, 0, &processed(&[(A, 100)]), None);
+        cache.keep(1, 0, Some(&processed(&[(A, 100)])), None);
         let c = RecordingKey::StartSingle { primitive: 0 };
-        cache.keep(2, 0, &processed(&[(A, 100), (B, 100), (c, 100)]), None);
+        cache.keep(
+            2,
+            0,
+            Some(&processed(&[(A, 100), (B, 100), (c, 100)])),
+            None,
+        );
         assert!(
             cache
                 .processed(1, Some(0), [A].into(), Axis::Y)
@@ -499,11 +508,11 @@ mod tests {
         let per_robot = 100 * size_of::<f64>() + ENTRY_OVERHEAD_BYTES;
         let cache = LibraryCache::new(2 * per_robot);
         for robot in [1, 2] {
-            cache.keep(robot, 0, &processed(&[(A, 100)]), None);
+            cache.keep(robot, 0, Some(&processed(&[(A, 100)])), None);
         }
         // Robot 1 is used, so robot 2 is the least recent when robot 3 comes.
         let _ = cache.processed(1, Some(0), [A].into(), Axis::Y);
-        cache.keep(3, 0, &processed(&[(A, 100)]), None);
+        cache.keep(3, 0, Some(&processed(&[(A, 100)])), None);
         let cached = |robot| {
             cache
                 .processed(robot, Some(0), [A].into(), Axis::Y)
@@ -520,7 +529,7 @@ mod tests {
     #[test]
     fn a_cache_of_no_capacity_keeps_nothing() {
         let cache = LibraryCache::new(0);
-        cache.keep(1, 0, &processed(&[(A, 1)]), None);
+        cache.keep(1, 0, Some(&processed(&[(A, 1)])), None);
         assert_eq!(cache.stats().bytes, 0);
         assert_eq!(
             cache.processed(1, Some(0), [A].into(), Axis::Y).1,

@@ -280,42 +280,27 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
 
     let with_trajectories = request.include_trajectories;
     let threads = slot.threads();
-    let tables = (!with_trajectories).then(|| loaded.tables(params.core));
-    let (sequences, predicted, library) = slot
+    let mut tables = (!with_trajectories).then(|| loaded.tables(params.core));
+    let (sequences, predictions) = slot
         .run(move || {
             let library = loaded.process();
             let predicted =
                 check_batch_size(&library.processed, &sequences, &params, with_trajectories).map(
-                    |()| match tables {
-                        Some(mut tables) => {
-                            let predictions = library.processed.predict_outcomes(
-                                &sequences,
-                                &mut tables,
-                                threads,
-                            );
-                            (predictions, Some(tables))
-                        }
-                        None => (
-                            library
-                                .processed
-                                .predict(&sequences, &params.core, true, threads),
-                            None,
-                        ),
+                    |()| match tables.as_mut() {
+                        Some(tables) => library
+                            .processed
+                            .predict_outcomes(&sequences, tables, threads),
+                        None => library
+                            .processed
+                            .predict(&sequences, &params.core, true, threads),
                     },
                 );
-            (sequences, predicted, library)
+            if let Some(tables) = tables {
+                library.keep_tables(tables);
+            }
+            predicted.map(|predictions| (sequences, predictions))
         })
-        .await?;
-    let predictions = match predicted {
-        Ok((predictions, tables)) => {
-            library.keep(tables);
-            predictions
-        }
-        Err(refused) => {
-            library.keep(None);
-            return Err(refused);
-        }
-    };
+        .await??;
     let results = sequences
         .iter()
         .zip(predictions)

@@ -131,17 +131,17 @@ pub async fn search(app: &App, robot: &str, request: SearchRequest) -> Result<Se
 
     let SearchRequest { labels, order, .. } = request;
     let mut tables = loaded.tables(params.core);
-    let (found, library, tables) = slot
+    let found = slot
         .run(move || {
             let library = loaded.process();
             let found = library
                 .processed
                 .search(&labels, &labels_of, order, &mut tables, limits)
                 .expect("search_keys accepted the labels");
-            (found, library, tables)
+            library.keep_tables(tables);
+            found
         })
         .await?;
-    library.keep(Some(tables));
     Ok(SearchResponse {
         results: found
             .results

@@ -484,8 +484,8 @@ pub struct Axes {
 impl From<Axis> for Axes {
     fn from(axis: Axis) -> Self {
         Axes {
-            x: matches!(axis, Axis::X | Axis::Both),
-            y: matches!(axis, Axis::Y | Axis::Both),
+            x: axis.watches()[0],
+            y: axis.watches()[1],
         }
     }
 }

@@ -124,8 +124,8 @@ impl Iterations {
     /// once.
     pub fn processed(&self, axis: Axis) -> Processed {
         Processed {
-            x: matches!(axis, Axis::X | Axis::Both).then(|| Iterations::process(&self.x)),
-            y: matches!(axis, Axis::Y | Axis::Both).then(|| Iterations::process(&self.y)),
+            x: axis.watches()[0].then(|| Iterations::process(&self.x)),
+            y: axis.watches()[1].then(|| Iterations::process(&self.y)),
         }
     }
 

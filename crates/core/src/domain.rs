@@ -186,6 +186,17 @@ pub enum Axis {
     Both,
 }
 
+impl Axis {
+    /// Whether angle X, then angle Y, is watched.
+    #[must_use]
+    pub fn watches(self) -> [bool; 2] {
+        [
+            matches!(self, Axis::X | Axis::Both),
+            matches!(self, Axis::Y | Axis::Both),
+        ]
+    }
+}
+
 /// What one recording is a recording of: the primitive for `single`/`start_single`, the
 /// ordered pair for `interpolation`. `P` names a primitive: its [`Name`] on the wire, its row
 /// id in storage.
