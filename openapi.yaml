@@ -96,8 +96,9 @@ info:
     * `urn:profeasm:problem:missing-recordings`: a prediction (or an evaluation) needs
       recordings the robot does not have (and `missing` is not `simulate`). `missing` lists
       every missing key as a RecordingKey.
-    * `urn:profeasm:problem:several-motions`: an imported file holds several motions and the
-      request did not choose one (`timeline`, `part`). `candidates` describes each.
+    * `urn:profeasm:problem:several-motions`: an imported file holds several motions (or a
+      ROS 2 bag several IMU topics) and the request did not choose one (`timeline`, `part`,
+      `topic`). `candidates` describes each.
 
     A JSON body that fails to deserialize gets a 422 with type
     `urn:profeasm:problem:unprocessable-entity` and no `errors` member; its `detail` says
@@ -710,7 +711,7 @@ paths:
         iteration for that key plus 1, starting at 1. The answer is the summary without the
         samples.
 
-        There are two body formats:
+        There are three body formats:
 
         * `application/json`: a RecordingUpload. Query parameters are refused (400).
         * `text/csv`: a body-angle log, such as one polled from the robot's ALMemory. The
@@ -731,6 +732,17 @@ paths:
           step is over 1 s is refused as probably milliseconds in a seconds column. Errors
           name the line (and the column). The target goes into the query parameters `kind`,
           `primitive`, `from`, `to` and `sample_rate_hz`. The file must be UTF-8.
+        * `application/x-mcap`: a ROS 2 bag in MCAP (rosbag2's default storage; zstd, lz4 or
+          uncompressed chunks) with a `sensor_msgs/msg/Imu` topic in CDR, such as
+          naoqi_driver's `/imu/torso`. Each message's orientation (IMU frame to a z-up,
+          gravity-aligned frame) becomes AngleX = atan2(R21, R22) and
+          AngleY = atan2(−R20, √(R21² + R22²)) of its rotation matrix R: roll and pitch, yaw
+          ignored, AngleY > 0 leaning forward. Messages are timed by their header stamps (by
+          their log times when every stamp is zero), sorted, and resampled as CSV logs are.
+          With several IMU topics, `topic` chooses one; without it the answer is 422
+          `urn:profeasm:problem:several-motions` listing them. A message whose orientation is
+          not given (covariance −1), not a unit quaternion or not plain CDR is refused, by
+          its number. The target goes into the query as for CSV.
 
         Any other `Content-Type` gets 415. A `single` or `start_single` recording names
         `primitive`; an `interpolation` names `from` and `to`, which must be two different
@@ -739,7 +751,7 @@ paths:
         robot's rate. `angle_x` and `angle_y` must have equal lengths of 1 to 1000000 finite
         samples. Angles are in radians.
 
-        In CSV uploads the query string plays the JSON body's part, so one that does not
+        In CSV and bag uploads the query string plays the JSON body's part, so one that does not
         deserialize (a missing or unknown `kind`, an invalid name, an unknown parameter)
         gets 422 like a JSON body would.
       parameters:
@@ -747,31 +759,31 @@ paths:
         - name: kind
           in: query
           required: false
-          description: 'CSV uploads only (required there): what kind of recording this is.'
+          description: 'CSV and bag uploads only (required there): what kind of recording this is.'
           schema:
             $ref: '#/components/schemas/RecordingKind'
         - name: primitive
           in: query
           required: false
-          description: 'CSV uploads only: the primitive of a `single` or `start_single` recording.'
+          description: 'CSV and bag uploads only: the primitive of a `single` or `start_single` recording.'
           schema:
             $ref: '#/components/schemas/Name'
         - name: from
           in: query
           required: false
-          description: 'CSV uploads only: the primitive an `interpolation` starts from.'
+          description: 'CSV and bag uploads only: the primitive an `interpolation` starts from.'
           schema:
             $ref: '#/components/schemas/Name'
         - name: to
           in: query
           required: false
-          description: 'CSV uploads only: the primitive an `interpolation` leads into.'
+          description: 'CSV and bag uploads only: the primitive an `interpolation` leads into.'
           schema:
             $ref: '#/components/schemas/Name'
         - name: sample_rate_hz
           in: query
           required: false
-          description: "CSV uploads only: the recording's sample rate. If given, it must equal the robot's."
+          description: "CSV and bag uploads only: the recording's sample rate. If given, it must equal the robot's."
           schema:
             type: number
             exclusiveMinimum: 0
@@ -782,6 +794,13 @@ paths:
           schema:
             type: string
             enum: [',', ';', tab]
+        - name: topic
+          in: query
+          required: false
+          description: 'Bag uploads only: the IMU topic to read when the bag has several, by name or 1-based index.'
+          schema:
+            type: string
+            minLength: 1
       requestBody:
         required: true
         content:
@@ -799,6 +818,11 @@ paths:
               0.00,0.012,-0.031
               0.01,0.013,-0.030
               0.02,0.015,-0.028
+          application/x-mcap:
+            schema:
+              type: string
+              format: binary
+              description: A ROS 2 bag in MCAP with a `sensor_msgs/msg/Imu` topic (see above).
       responses:
         '201':
           description: The recording was stored as the next iteration of its key.
@@ -1506,7 +1530,7 @@ paths:
       security:
         - bearer: []
         - {}
-      description: Gets one trial, with `angle_x` and `angle_y` (null when the trial has no body angles).
+      description: Gets one trial, with `angle_x` and `angle_y` (null when the trial has no body angles). `<id>.mcap` gives the angles as a ROS 2 bag.
       responses:
         '200':
           description: The trial, including `angle_x` and `angle_y`.
@@ -1520,6 +1544,54 @@ paths:
           $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+  /v1/robots/{robot}/trials/{id}.mcap:
+    parameters:
+      - $ref: '#/components/parameters/Robot'
+      - $ref: '#/components/parameters/TrialId'
+    get:
+      tags: [trials]
+      summary: Export a trial's body angles as a ROS 2 bag
+      operationId: exportTrialBag
+      security:
+        - bearer: []
+        - {}
+      description: |
+        Writes the trial's body angles as an MCAP bag (zstd chunks, profile `ros2`) with one
+        `sensor_msgs/msg/Imu` topic, `/imu/torso`, for Foxglove or `ros2 bag play`. Message k
+        is stamped (and logged) at k / `sample_rate_hz` s from 0; its orientation is the roll
+        AngleX and pitch AngleY with no yaw (tf2's `setRPY`), in frame `torso`; angular
+        velocity and linear acceleration are marked not given (covariance −1, REP 145).
+        Uploading the bag as a recording gives the angles back. A trial without body angles
+        gets 409.
+      responses:
+        '200':
+          description: The bag.
+          headers:
+            Content-Disposition:
+              description: '`attachment; filename="<robot>-trial-<id>.mcap"`'
+              schema:
+                type: string
+          content:
+            application/x-mcap:
+              schema:
+                type: string
+                format: binary
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/Conflict'
         '414':
           $ref: '#/components/responses/UriTooLong'
         '431':
@@ -1974,7 +2046,7 @@ components:
     UnsupportedMediaType:
       description: |
         The body's Content-Type is not accepted. JSON endpoints need `application/json`;
-        recording uploads need `application/json` or `text/csv`; primitives take
+        recording uploads need `application/json`, `text/csv` or `application/x-mcap`; primitives take
         `application/json` or one of the keyframe file types.
       content:
         application/problem+json:
@@ -1984,7 +2056,7 @@ components:
             type: urn:profeasm:problem:unsupported-media-type
             title: Unsupported Media Type
             status: 415
-            detail: send application/json or text/csv, not text/plain
+            detail: send one of application/json, text/csv, application/x-mcap, not text/plain
     UnprocessableEntity:
       description: |
         The input breaks the rules. This comes in these forms:
@@ -1992,7 +2064,7 @@ components:
         * `urn:profeasm:problem:missing-recordings` (predictions and evaluations only) with
           `missing` that lists the recording keys a prediction needs but the robot lacks;
         * `urn:profeasm:problem:several-motions` (file imports only) with `candidates` that
-          describe every motion of a file that holds several;
+          describe every motion of a file that holds several, or every IMU topic of a bag;
         * `urn:profeasm:problem:unprocessable-entity`, when the JSON body does not
           deserialize (an unknown or missing field, a wrong type, an invalid name or enum
           value). It has no extension member.
@@ -3591,11 +3663,12 @@ components:
             $ref: '#/components/schemas/RecordingKey'
         candidates:
           type: array
-          description: Only with type `urn:profeasm:problem:several-motions`. It describes every motion of the imported file, for `timeline` or `part` to choose.
+          description: Only with type `urn:profeasm:problem:several-motions`. It describes every motion of the imported file, for `timeline` or `part` to choose, or every IMU topic of a bag, for `topic`.
           items:
             oneOf:
               - $ref: '#/components/schemas/TimelineCandidate'
               - $ref: '#/components/schemas/ExportCandidate'
+              - $ref: '#/components/schemas/TopicCandidate'
     TimelineCandidate:
       type: object
       additionalProperties: false
@@ -3626,6 +3699,30 @@ components:
         line:
           type: integer
           description: Its line in the file.
+    TopicCandidate:
+      type: object
+      additionalProperties: false
+      description: A `sensor_msgs/msg/Imu` topic of a ROS 2 bag.
+      required: [index, topic, messages, duration_s, message_encoding]
+      properties:
+        index:
+          type: integer
+          minimum: 1
+          description: Its place in the order the bag first mentions its topics, which `topic` takes.
+        topic:
+          type: string
+          description: Its name, which `topic` also takes.
+        messages:
+          type: integer
+          minimum: 1
+          description: How many messages it holds.
+        duration_s:
+          type: number
+          minimum: 0
+          description: From its first message to its last, by their log times.
+        message_encoding:
+          type: string
+          description: How its messages are serialised; only `cdr` is read.
     ExportCandidate:
       type: object
       additionalProperties: false

@@ -97,8 +97,9 @@ pub(super) fn invalid_file(error: FormatError) -> Error {
     Error::invalid("", error.to_string())
 }
 
-/// A file with several motions that were not chosen among, or that did not parse.
-fn refused_import<C: Serialize>(error: ImportError<C>) -> Error {
+/// A file with several motions (or IMU topics) that were not chosen among, or that did not
+/// parse.
+pub(super) fn refused_import<C: Serialize>(error: ImportError<C>) -> Error {
     match error {
         ImportError::Format(error) => invalid_file(error),
         ImportError::Choose(choose) => match serde_json::to_value(&choose.candidates) {

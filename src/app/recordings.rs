@@ -1,23 +1,24 @@
 //! Recordings: storing one iteration of a recording (given as JSON or read from a robot's
-//! CSV log), reading, listing and deleting them, and a robot's coverage of what its library
+//! CSV log or ROS 2 bag), reading, listing and deleting them, and a robot's coverage of what its library
 //! needs.
 
 use super::error::{Error, FieldError, Result};
-use super::primitives::invalid_file;
+use super::primitives::{invalid_file, refused_import};
 use super::{App, file_text, find_robot, present};
 use crate::storage::Connection;
 use crate::storage::recordings::{NewRecording, Recording, Summary};
 use crate::storage::robots::Robot;
 use crate::storage::{self, Page};
 use profeasm_core::domain::{Name, RecordingKey, RecordingKind, Source};
-use profeasm_formats::imu_csv;
+use profeasm_formats::imu::ImuTrace;
+use profeasm_formats::{imu_csv, ros_bag};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
 
 /// The most samples one recording may hold (over two hours at 100 Hz).
 pub const MAX_SAMPLES: usize = 1_000_000;
 
-/// What a recording is of, given in the JSON body or, for CSV uploads, as query parameters.
+/// What a recording is of, given in the JSON body or, for log uploads, as query parameters.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Target {
@@ -28,6 +29,8 @@ pub struct Target {
     sample_rate_hz: Option<f64>,
     /// A CSV log's separator; sniffed from its header when not given.
     delimiter: Option<CsvDelimiter>,
+    /// A bag's IMU topic, by name or 1-based index, when it has several.
+    topic: Option<String>,
 }
 
 /// A CSV log's separator, as `?delimiter=` names it.
@@ -278,7 +281,7 @@ impl From<Recording> for RecordingView {
     }
 }
 
-/// The samples of an upload: given in JSON, or a robot's CSV log still to parse.
+/// The samples of an upload: given in JSON, or a robot's log still to parse.
 pub enum Samples<B> {
     /// Angles as given, at the robot's rate.
     Given {
@@ -287,8 +290,60 @@ pub enum Samples<B> {
         /// AngleY, pitch (rad).
         angle_y: Vec<f64>,
     },
-    /// A CSV log with timestamps, resampled to the robot's rate.
-    Log(B),
+    /// A log with timestamps, resampled to the robot's rate.
+    Log {
+        /// What the log is.
+        format: LogFormat,
+        /// Its bytes.
+        body: B,
+    },
+}
+
+/// The timestamped logs a recording can be read from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LogFormat {
+    /// Body angles as CSV (docs/formats.md §CSV body-angle logs).
+    Csv,
+    /// A ROS 2 bag in MCAP with a `sensor_msgs/msg/Imu` topic.
+    RosBag,
+}
+
+impl Target {
+    /// Refuses a query parameter the log's format has no use for.
+    fn check_options(&self, format: LogFormat) -> Result<()> {
+        let mut errors = Vec::new();
+        if self.delimiter.is_some() && format != LogFormat::Csv {
+            errors.push(FieldError {
+                pointer: "/delimiter".into(),
+                detail: "only a CSV log has a separator".into(),
+            });
+        }
+        if self.topic.is_some() && format != LogFormat::RosBag {
+            errors.push(FieldError {
+                pointer: "/topic".into(),
+                detail: "only a ROS 2 bag has topics to choose from".into(),
+            });
+        }
+        Error::check(errors)
+    }
+}
+
+impl LogFormat {
+    /// The trace in `log`, at `rate`; `delimiter` and `topic` as [`Target`] has them.
+    fn parse(
+        self,
+        log: &[u8],
+        rate: f64,
+        delimiter: Option<u8>,
+        topic: Option<&str>,
+    ) -> Result<ImuTrace> {
+        match self {
+            LogFormat::Csv => {
+                imu_csv::parse(file_text(log, "CSV file")?, rate, delimiter).map_err(invalid_file)
+            }
+            LogFormat::RosBag => ros_bag::parse(log, rate, topic).map_err(refused_import),
+        }
+    }
 }
 
 impl JsonUpload {
@@ -310,6 +365,7 @@ impl JsonUpload {
             to,
             sample_rate_hz,
             delimiter: None,
+            topic: None,
         };
         (target, Samples::Given { angle_x, angle_y })
     }
@@ -325,22 +381,24 @@ pub async fn upload<B: AsRef<[u8]> + Send + 'static>(
 ) -> Result<SummaryView> {
     let given_rate = target.sample_rate_hz;
     let delimiter = target.delimiter.map(CsvDelimiter::byte);
+    let topic = target.topic.clone();
+    if let Samples::Log { format, .. } = &samples {
+        target.check_options(*format)?;
+    }
     let key = target.key()?;
     let (angle_x, angle_y) = match samples {
         Samples::Given { angle_x, angle_y } => (angle_x, angle_y),
-        Samples::Log(body) => {
+        Samples::Log { format, body } => {
             // The log is resampled to the robot's rate, so read that first, outside the write
             // transaction; parsing a large log is CPU work, off the executor.
             let mut conn = app.db.acquire().await?;
             let rate = find_robot(&mut conn, robot).await?.sample_rate_hz;
             drop(conn);
             let log = app
-                .run_cpu(move || {
-                    imu_csv::parse(file_text(body.as_ref(), "CSV file")?, rate, delimiter)
-                        .map_err(invalid_file)
-                })
+                .run_cpu(move || format.parse(body.as_ref(), rate, delimiter, topic.as_deref()))
                 .await??;
             tracing::info!(
+                ?format,
                 rows = log.rows,
                 samples = log.angle_x.len(),
                 resampled = log.resampled,

@@ -8,6 +8,7 @@ use super::{App, find_robot, present};
 use crate::storage::trials::{NewAngles, NewTrial, Trial};
 use crate::storage::{self, Page};
 use profeasm_core::domain::{Name, Source};
+use profeasm_formats::ros_bag;
 use serde::{Deserialize, Serialize};
 
 /// A trial as clients see it.
@@ -92,6 +93,44 @@ pub async fn get(app: &App, robot: &str, id: i64) -> Result<TrialWithAngles> {
         trial: trial.into(),
         angle_x,
         angle_y,
+    })
+}
+
+/// A trial's body angles as a ROS 2 bag, to open in Foxglove.
+#[derive(Debug)]
+pub struct TrialBag {
+    /// What to save it as.
+    pub file_name: String,
+    /// The MCAP file.
+    pub bytes: Vec<u8>,
+}
+
+/// A trial's body angles as a bag of `sensor_msgs/msg/Imu` on `/imu/torso`;
+/// [`Error::Conflict`] when it kept none.
+#[tracing::instrument(skip(app))]
+pub async fn export_bag(app: &App, robot: &str, id: i64) -> Result<TrialBag> {
+    // The slot comes first, so at most `cpu_workers` requests hold a trial's angles at once.
+    let slot = app.cpu_slot().await?;
+    let mut conn = app.db.acquire().await?;
+    let robot = find_robot(&mut conn, robot).await?;
+    let (trial, angles) = storage::trials::find(&mut conn, robot.id, id)
+        .await?
+        .ok_or_else(|| Error::NotFound(format!("robot {} has no trial {id}", robot.name)))?;
+    drop(conn);
+    let angles = angles.ok_or_else(|| {
+        Error::Conflict(format!(
+            "trial {} kept no body angles to write as a bag",
+            trial.id
+        ))
+    })?;
+    let bytes = slot
+        .run(move || {
+            ros_bag::write_body_angles(&angles.angle_x, &angles.angle_y, angles.sample_rate_hz)
+        })
+        .await?;
+    Ok(TrialBag {
+        file_name: format!("{}-trial-{}.mcap", robot.name, trial.id),
+        bytes,
     })
 }
 

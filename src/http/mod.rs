@@ -117,7 +117,7 @@ impl Routes {
     }
 
     /// Lists a path that another route's pattern serves: the router cannot match a suffix
-    /// after a parameter, so `{primitive}` also takes `<name>.motion`.
+    /// after a parameter, so `{primitive}` also takes `<name>.motion`, and `{id}` `<id>.mcap`.
     fn served_by_pattern_above(mut self, method: Method, path: &'static str) -> Self {
         self.table.push((method, path));
         self
@@ -158,7 +158,8 @@ fn api_routes() -> Routes {
         .add(M::DELETE, "/v1/jobs/{id}", jobs::cancel)
         .add(M::POST,   "/v1/robots/{robot}/trials", trials::create)
         .add(M::GET,    "/v1/robots/{robot}/trials", trials::list)
-        .add(M::GET,    "/v1/robots/{robot}/trials/{id}", trials::get)
+        .add(M::GET,    helpers::TRIAL_ROUTE, trials::get)
+        .served_by_pattern_above(M::GET, helpers::TRIAL_BAG_ROUTE)
         .add(M::POST,   "/v1/robots/{robot}/evaluations", evaluations::create)
         .add(M::GET,    "/v1/robots/{robot}/evaluations", evaluations::list)
         .add(M::GET,    "/v1/robots/{robot}/evaluations/{id}", evaluations::get)

@@ -477,11 +477,21 @@ impl TestApp {
 
     /// Uploads a CSV recording (the key in `query`) and returns it as stored, samples included.
     pub async fn record_csv(&self, robot: &str, query: &str, csv: impl Into<Body>) -> Value {
+        self.record_file(robot, query, "text/csv", csv).await
+    }
+    /// Uploads a recording file (the target in `query`) and reads the stored recording back.
+    pub async fn record_file(
+        &self,
+        robot: &str,
+        query: &str,
+        content_type: &str,
+        file: impl Into<Body>,
+    ) -> Value {
         let created = self
             .post_raw(
                 &format!("/v1/robots/{robot}/recordings?{query}"),
-                Some("text/csv"),
-                csv,
+                Some(content_type),
+                file,
             )
             .await
             .expect(201);

@@ -1,6 +1,8 @@
-//! Recordings through the API: JSON and CSV uploads, exact samples, filters, coverage.
+//! Recordings through the API: JSON, CSV and ROS 2 bag uploads, exact samples, filters,
+//! coverage.
 
 use crate::helpers::TestApp;
+use profeasm_formats::ros_bag::{ImuTopic, write};
 use serde_json::{Value, json};
 
 async fn library(app: &TestApp) {
@@ -202,6 +204,146 @@ async fn csv_uploads_match_json_uploads() {
         count(&app.get("/v1/robots/nao/recordings").await.expect(200)),
         4,
         "nothing else was written"
+    );
+}
+
+/// The orientation (x, y, z, w) of a torso at yaw, pitch and roll (Z-Y-X, tf2's `setRPY`).
+fn quaternion(roll: f64, pitch: f64, yaw: f64) -> [f64; 4] {
+    let (sr, cr) = (roll / 2.0).sin_cos();
+    let (sp, cp) = (pitch / 2.0).sin_cos();
+    let (sy, cy) = (yaw / 2.0).sin_cos();
+    [
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+        cr * cp * cy + sr * sp * sy,
+    ]
+}
+
+/// A naoqi_driver-style bag: the torso's IMU at 100 Hz, turning as it rocks, and a second IMU.
+#[tokio::test]
+async fn ros_bags_become_recordings_of_their_imu_orientation() {
+    let app = TestApp::new().await;
+    library(&app).await;
+    let rocking: Vec<(f64, f64, f64)> = (0..50)
+        .map(|k| {
+            let t = k as f64 / 100.0;
+            (
+                0.2 * (7.0 * t).sin(),
+                0.4 * (5.0 * t).cos() - 0.1,
+                3.0 * t - 1.5,
+            )
+        })
+        .collect();
+    let torso: Vec<(u64, [f64; 4])> = rocking
+        .iter()
+        .enumerate()
+        .map(|(k, &(r, p, y))| {
+            (
+                1_700_000_000_000_000_000 + k as u64 * 10_000_000,
+                quaternion(r, p, y),
+            )
+        })
+        .collect();
+    let base = [(0, quaternion(0.0, 0.0, 0.0))];
+    let bag = write(&[
+        ImuTopic {
+            topic: "/imu/torso",
+            messages: &torso,
+        },
+        ImuTopic {
+            topic: "/imu/base",
+            messages: &base,
+        },
+    ]);
+    let uri = "/v1/robots/nao/recordings?kind=single&primitive=A";
+    let problem = app
+        .post_raw(uri, Some("application/x-mcap"), bag.clone())
+        .await
+        .problem(422);
+    assert_eq!(problem["type"], "urn:profeasm:problem:several-motions");
+    assert_eq!(
+        problem["candidates"],
+        json!([
+            {"index": 1, "topic": "/imu/torso", "messages": 50, "duration_s": 0.49, "message_encoding": "cdr"},
+            {"index": 2, "topic": "/imu/base", "messages": 1, "duration_s": 0.0, "message_encoding": "cdr"},
+        ]),
+        "{problem}"
+    );
+    let stored = app
+        .record_file(
+            "nao",
+            "kind=single&primitive=A&topic=/imu/torso",
+            "application/x-mcap",
+            bag.clone(),
+        )
+        .await;
+    let (x, y) = (
+        stored["angle_x"].as_array().unwrap(),
+        stored["angle_y"].as_array().unwrap(),
+    );
+    assert_eq!(x.len(), rocking.len(), "{stored}");
+    for (k, &(roll, pitch, _)) in rocking.iter().enumerate() {
+        assert!(
+            (x[k].as_f64().unwrap() - roll).abs() < 1e-9,
+            "{k}: {} vs {roll}",
+            x[k]
+        );
+        assert!(
+            (y[k].as_f64().unwrap() - pitch).abs() < 1e-9,
+            "{k}: {} vs {pitch}",
+            y[k]
+        );
+    }
+
+    for (query, content_type, body, pointer, needle) in [
+        (
+            "&topic=2&delimiter=%3B",
+            "application/x-mcap",
+            bag.clone(),
+            "/delimiter",
+            "separator",
+        ),
+        (
+            "&topic=/imu/torso",
+            "text/csv",
+            b"t,angle_x,angle_y\n0,0,0\n".to_vec(),
+            "/topic",
+            "topics",
+        ),
+        (
+            "&topic=/imu",
+            "application/x-mcap",
+            bag.clone(),
+            "",
+            "names none",
+        ),
+        (
+            "",
+            "application/x-mcap",
+            b"t,angle_x,angle_y\n".to_vec(),
+            "",
+            "not an MCAP file",
+        ),
+    ] {
+        let problem = app
+            .post_raw(&format!("{uri}{query}"), Some(content_type), body)
+            .await
+            .problem(422);
+        let error = problem["errors"].get(0).unwrap_or(&problem);
+        assert_eq!(
+            error["pointer"].as_str().unwrap_or(""),
+            pointer,
+            "{problem}"
+        );
+        assert!(
+            error["detail"].as_str().unwrap().contains(needle),
+            "{problem}"
+        );
+    }
+    assert_eq!(
+        count(&app.get("/v1/robots/nao/recordings").await.expect(200)),
+        1
     );
 }
 

@@ -446,6 +446,63 @@ async fn trials_from_a_real_robot_are_recorded_with_or_without_angles() {
     app.get(&format!("{uri}/999")).await.problem(404);
 }
 
+/// For Foxglove: a trial's angles as a bag, which also uploads back as a recording.
+#[tokio::test]
+async fn a_trials_body_angles_download_as_a_ros_bag() {
+    let app = TestApp::new().await;
+    gentle_library(&app).await;
+    let uri = format!("/v1/robots/{ROBOT}/trials");
+    let angle_x: Vec<f64> = (0..120).map(|k| 0.01 * (k as f64 / 9.0).sin()).collect();
+    let angle_y: Vec<f64> = (0..120).map(|k| -0.2 + 0.004 * k as f64).collect();
+    let with_angles = app
+        .post(&uri, json!({"sequence": ["RaiseRight"], "fell": true, "fall_time_s": 1.1, "angle_x": angle_x, "angle_y": angle_y}))
+        .await
+        .expect(201);
+    let bag_uri = format!("{uri}/{}.mcap", with_angles["id"]);
+    let bag = app.get(&bag_uri).await;
+    assert_eq!(bag.status, 200, "{}", bag.text());
+    assert_eq!(bag.content_type().as_deref(), Some("application/x-mcap"));
+    assert_eq!(
+        bag.headers["content-disposition"],
+        format!(
+            "attachment; filename=\"{ROBOT}-trial-{}.mcap\"",
+            with_angles["id"]
+        )
+    );
+    let stored = app
+        .record_file(
+            ROBOT,
+            "kind=single&primitive=RaiseRight",
+            "application/x-mcap",
+            bag.body.clone(),
+        )
+        .await;
+    for (axis, sent) in [("angle_x", &angle_x), ("angle_y", &angle_y)] {
+        let back = stored[axis].as_array().unwrap();
+        assert_eq!(back.len(), sent.len());
+        for (b, s) in back.iter().zip(sent.iter()) {
+            assert!(
+                (b.as_f64().unwrap() - s).abs() < 1e-12,
+                "{axis}: {b} vs {s}"
+            );
+        }
+    }
+
+    let without = app
+        .post(&uri, json!({"sequence": ["RaiseLeft"], "fell": false}))
+        .await
+        .expect(201);
+    app.get(&format!("{uri}/{}.mcap", without["id"]))
+        .await
+        .problem(409);
+    app.get(&format!("{uri}/999.mcap")).await.problem(404);
+    app.get(&format!("{uri}/one.mcap")).await.problem(400);
+    app.get(&format!("{uri}/1.motion")).await.problem(400);
+    let post = app.post(&bag_uri, json!({})).await;
+    assert_eq!(post.status, 405);
+    assert_eq!(post.headers["allow"], "GET,HEAD");
+}
+
 #[tokio::test]
 async fn a_job_whose_store_fails_is_retried_later_from_where_it_stopped() {
     let app = TestApp::new().await;

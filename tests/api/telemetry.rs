@@ -44,6 +44,7 @@ async fn metrics_count_requests_predictions_and_jobs() {
     app.get("/v1/robots/nao/primitives/A.motion")
         .await
         .expect(200);
+    app.get("/v1/robots/nao/trials/7.mcap").await.problem(404);
     let queued = app
         .post(
             "/v1/robots/nao/simulations",
@@ -86,6 +87,12 @@ async fn metrics_count_requests_predictions_and_jobs() {
         ),
         1.0,
         "exports have their own label though they share the primitive's route"
+    );
+    assert_eq!(
+        count(
+            r#"profeasm_http_requests_total{route="/v1/robots/{robot}/trials/{id}.mcap",method="GET",status="404"}"#
+        ),
+        1.0
     );
     assert_eq!(
         count(

@@ -5,3 +5,6 @@
 project_name_override: profeasm-client
 package_name_override: profeasm_client
 post_hooks: []
+# ROS 2 bags are binary files: the generator knows binary responses as octet-stream (a File).
+content_type_overrides:
+  application/x-mcap: application/octet-stream

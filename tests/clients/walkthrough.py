@@ -12,8 +12,10 @@ code, the content type and the parsed model. Where the generated client cannot d
 the step says so and uses the client's own httpx client (`client.get_httpx_client()`, which
 carries the base URL and the token) instead:
   * non-JSON request bodies: the generator drops them (it only emits the application/json
-    variant), so `text/csv` recordings (upload_csv()) and primitives from Webots and
-    Choregraphe files (import_primitive()) are posted with the httpx client.
+    variant, and binary ones, which openapi-python-client.yaml maps application/x-mcap to),
+    so `text/csv` recordings (upload_csv()) and primitives from Webots and Choregraphe files
+    (import_primitive()) are posted with the httpx client. ROS 2 bags go through the
+    generated client as a File.
   * application/yaml and image/svg+xml responses are not parsed: the steps check the bytes.
 
 Steps run in order, each a function registered with @step; a failing step stops the run
@@ -27,6 +29,7 @@ The last line is "N passed, N failed"; the exit code is 0 only when every step p
 from __future__ import annotations
 
 import argparse
+import io
 import math
 import random
 import secrets
@@ -67,7 +70,7 @@ try:
     )
     from profeasm_client.api.robots import create_robot, delete_robot, get_robot, list_robots
     from profeasm_client.api.simulations import queue_simulations
-    from profeasm_client.api.trials import create_trial, get_trial, list_trials
+    from profeasm_client.api.trials import create_trial, export_trial_bag, get_trial, list_trials
     from profeasm_client.models import (
         Coverage,
         Evaluation,
@@ -108,7 +111,9 @@ try:
         TrialPage,
         TrialWithAngles,
     )
-    from profeasm_client.types import Response
+    from profeasm_client.types import File, Response
+    from mcap_ros2.reader import read_ros2_messages
+    from mcap_ros2.writer import Writer as Ros2BagWriter
 except ImportError as e:  # pragma: no cover - environment problem, not a test failure
     print(f"walkthrough: cannot import the generated client: {e}", file=sys.stderr)
     print("walkthrough: generate it with openapi-python-client and put it on PYTHONPATH", file=sys.stderr)
@@ -631,6 +636,105 @@ def s_files_logs(ctx: Ctx) -> str:
     check("profeasm_predicted_sequences_total" in metrics.parsed, "no profeasm_predicted_sequences_total in /metrics")
     expect(delete_robot.sync_detailed(robot, client=ctx.client), 204, None, None)
     return f"6 logs uploaded; falls {falls}; /metrics {len(metrics.parsed)} bytes"
+
+
+# sensor_msgs/msg/Imu as rosbag2 stores its definition: the type, then each type it uses.
+IMU_MSGDEF = """std_msgs/Header header
+geometry_msgs/Quaternion orientation
+float64[9] orientation_covariance
+geometry_msgs/Vector3 angular_velocity
+float64[9] angular_velocity_covariance
+geometry_msgs/Vector3 linear_acceleration
+float64[9] linear_acceleration_covariance
+================================================================================
+MSG: std_msgs/Header
+builtin_interfaces/Time stamp
+string frame_id
+================================================================================
+MSG: builtin_interfaces/Time
+int32 sec
+uint32 nanosec
+================================================================================
+MSG: geometry_msgs/Quaternion
+float64 x 0
+float64 y 0
+float64 z 0
+float64 w 1
+================================================================================
+MSG: geometry_msgs/Vector3
+float64 x
+float64 y
+float64 z
+"""
+
+
+def rpy_quaternion(roll: float, pitch: float, yaw: float) -> dict[str, float]:
+    """tf2's setRPY, as naoqi_driver turns AngleX, AngleY, AngleZ into the torso's orientation."""
+    sr, cr = math.sin(roll / 2), math.cos(roll / 2)
+    sp, cp = math.sin(pitch / 2), math.cos(pitch / 2)
+    sy, cy = math.sin(yaw / 2), math.cos(yaw / 2)
+    return {"x": sr * cp * cy - cr * sp * sy, "y": cr * sp * cy + sr * cp * sy,
+            "z": cr * cp * sy - sr * sp * cy, "w": cr * cp * cy + sr * sp * sy}
+
+
+def roll_pitch(q: Any) -> tuple[float, float]:
+    """The Euler roll and pitch of an orientation, by the textbook formulas."""
+    roll = math.atan2(2 * (q.w * q.x + q.y * q.z), 1 - 2 * (q.x * q.x + q.y * q.y))
+    pitch = math.asin(max(-1.0, min(1.0, 2 * (q.w * q.y - q.z * q.x))))
+    return roll, pitch
+
+
+@step("files: a ROS 2 bag from mcap-ros2-support, and a trial back as a bag")
+def s_files_bag(ctx: Ctx) -> str:
+    robot = f"bag-nao-{ctx.suffix}"
+    expect(create_robot.sync_detailed(client=ctx.client, body=NewRobot(
+        name=robot, model=Model.NAO_H25, sample_rate_hz=100)), 201, Robot)
+    expect(create_primitive.sync_detailed(robot, client=ctx.client, body=NewPrimitive(name="Lean")), 201, Primitive)
+    # The torso's IMU at 100 Hz, received 2 ms after each measurement, turning as it rocks,
+    # beside a topic the service skips.
+    turns = [(0.15 * math.sin(k / 7), 0.3 * math.cos(k / 11) - 0.1, 0.02 * k) for k in range(80)]
+    buf = io.BytesIO()
+    writer = Ros2BagWriter(buf)
+    imu = writer.register_msgdef("sensor_msgs/msg/Imu", IMU_MSGDEF)
+    chatter = writer.register_msgdef("std_msgs/msg/String", "string data\n")
+    start_ns = 1_766_300_000 * 10**9
+    zero = {"x": 0.0, "y": 0.0, "z": 0.0}
+    for k, (roll, pitch, yaw) in enumerate(turns):
+        stamp = start_ns + k * 10_000_000
+        writer.write_message("/imu/torso", imu, {
+            "header": {"stamp": {"sec": stamp // 10**9, "nanosec": stamp % 10**9}, "frame_id": "base_link"},
+            "orientation": rpy_quaternion(roll, pitch, yaw), "orientation_covariance": [0.0] * 9,
+            "angular_velocity": zero, "angular_velocity_covariance": [0.0] * 9,
+            "linear_acceleration": {"x": 0.0, "y": 0.0, "z": 9.81}, "linear_acceleration_covariance": [0.0] * 9,
+        }, log_time=stamp + 2_000_000, sequence=k)
+        if k % 10 == 0:
+            writer.write_message("/chatter", chatter, {"data": "hello"}, log_time=stamp)
+    writer.finish()
+    buf.seek(0)
+    summary = expect(upload_recording.sync_detailed(
+        robot, client=ctx.client, body=File(payload=buf, mime_type="application/x-mcap"),
+        kind=RecordingKind.SINGLE, primitive="Lean"), 201, RecordingSummary)
+    rec = expect(get_recording.sync_detailed(robot, summary.id, client=ctx.client), 200, Recording)
+    check(len(rec.angle_x) == len(turns), f"{len(turns)} messages became {len(rec.angle_x)} samples")
+    worst = max(max(abs(x - r), abs(y - p)) for x, y, (r, p, _) in zip(rec.angle_x, rec.angle_y, turns))
+    check(worst < 1e-9, f"angles differ from the roll and pitch written by up to {worst}")
+
+    # A trial's angles come back as a bag that mcap-ros2-support reads.
+    sent_x = [0.01 * math.sin(k / 5) for k in range(30)]
+    sent_y = [0.004 * k - 0.05 for k in range(30)]
+    trial = expect(create_trial.sync_detailed(robot, client=ctx.client, body=NewTrial(
+        sequence=["Lean"], fell=False, angle_x=sent_x, angle_y=sent_y)), 201, Trial)
+    bag = expect(export_trial_bag.sync_detailed(robot, trial.id, client=ctx.client), 200, File,
+                 "application/x-mcap")
+    messages = list(read_ros2_messages(bag.payload))
+    check([m.channel.topic for m in messages] == ["/imu/torso"] * 30, "the trial's bag has 30 /imu/torso messages")
+    for k, m in enumerate(messages):
+        roll, pitch = roll_pitch(m.ros_msg.orientation)
+        stamp = m.ros_msg.header.stamp.sec * 10**9 + m.ros_msg.header.stamp.nanosec
+        check(abs(roll - sent_x[k]) < 1e-9 and abs(pitch - sent_y[k]) < 1e-9 and stamp == k * 10_000_000,
+              f"message {k}: roll {roll}, pitch {pitch}, stamp {stamp}; sent {sent_x[k]}, {sent_y[k]}")
+    expect(delete_robot.sync_detailed(robot, client=ctx.client), 204, None, None)
+    return f"{len(turns)} IMU messages within {worst:.1e} rad; the trial's bag read back"
 
 
 @step("clean up: delete a primitive and both robots")

@@ -536,8 +536,8 @@ pub fn parse_python(text: &str, part: Option<&str>) -> Result<Vec<Pose>, ImportE
         .map(|(i, export)| export.describe(i + 1))
         .collect();
     let named = |part: &Part, name: &str| part.function.as_deref() == Some(name);
-    let (chosen, _) =
-        choose(candidates, part, named, ("exports", "part")).map_err(ImportError::Choose)?;
+    let (chosen, _) = choose(candidates, part, named, ("exports", "hold motion", "part"))
+        .map_err(ImportError::Choose)?;
     Ok(exports.swap_remove(chosen).poses()?)
 }
 

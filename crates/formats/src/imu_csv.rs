@@ -2,27 +2,13 @@
 //! header, then one row per sample with a time and the inertial unit's AngleX (roll) and
 //! AngleY (pitch) in rad (signs as in docs/nao-model.md §Inertial unit).
 //!
-//! Real logs come from polling loops on a host clock, so the time steps jitter, headers use
-//! several spellings, pandas adds an index column and other sensors ride along; all of that
-//! is accepted. What the trace is used for needs samples at a fixed rate, so an irregular
-//! trace is resampled.
+//! Headers use several spellings, pandas adds an index column and other sensors ride along;
+//! all of that is accepted. The rows are brought to the robot's rate as [`crate::imu`] says.
 
 use std::collections::BTreeSet;
 
 use super::FormatError;
-
-/// Body angles at a fixed sample rate, starting at the first row's time.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ImuTrace {
-    /// Roll (AngleX), rad, one value per sample.
-    pub angle_x: Vec<f64>,
-    /// Pitch (AngleY), rad, one value per sample.
-    pub angle_y: Vec<f64>,
-    /// How many data rows the file had.
-    pub rows: usize,
-    /// Whether the samples were interpolated rather than taken as they are.
-    pub resampled: bool,
-}
+use super::imu::{self, ImuTrace};
 
 /// The quantities we read, in the order of [`Columns`]' slots: time, angle X, angle Y.
 const TIME: usize = 0;
@@ -45,13 +31,6 @@ fn quantity(name: &str) -> Option<(usize, f64)> {
         _ => None,
     }
 }
-
-/// Most samples a trace may have, before or after resampling.
-const MAX_SAMPLES: usize = 1_000_000;
-/// The robot's sensors run at 1 Hz to 10 kHz; rates outside are a unit mistake.
-const RATE_HZ: std::ops::RangeInclusive<f64> = 1.0..=10_000.0;
-/// Time steps within this many seconds of 1/rate count as regular.
-const STEP_TOLERANCE_S: f64 = 1e-6;
 
 /// The separators a log may use; without one given, the header's most frequent one outside
 /// quotes is taken (a comma on a tie).
@@ -121,10 +100,9 @@ fn number(text: &str, delimiter: u8) -> Option<f64> {
 /// header when `None`), quoted where needed, lines ending in `\n` or `\r\n`, blank lines
 /// skipped; with `;` or tabs, decimals may be written with a comma. Columns are found by name
 /// (any order; see the module docs for the spellings); other columns, such as a leading pandas
-/// index, are ignored. Times are taken relative to the first row. If every time step is within
-/// 1e-6 s of 1/rate, the rows are the samples. Otherwise each angle is linearly interpolated
-/// between the two rows around t_k = k/rate, for k = 0..=floor(T·rate) where T is the last
-/// row's time. A median step above 1 s is refused as a time in milliseconds written to a
+/// index, are ignored. Times are taken relative to the first row, and the rows brought to the
+/// rate as [`crate::imu`] says: taken as they are when every step is 1/rate, interpolated
+/// otherwise. A median step above 1 s is refused as a time in milliseconds written to a
 /// seconds column.
 ///
 /// # Errors
@@ -138,11 +116,7 @@ pub fn parse(
     sample_rate_hz: f64,
     delimiter: Option<u8>,
 ) -> Result<ImuTrace, FormatError> {
-    if !RATE_HZ.contains(&sample_rate_hz) {
-        return Err(FormatError::whole(format!(
-            "sample rate {sample_rate_hz} Hz is outside 1..10000 Hz"
-        )));
-    }
+    imu::check_rate(sample_rate_hz)?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let delimiter = delimiter.unwrap_or_else(|| {
         sniff(
@@ -207,8 +181,7 @@ pub fn parse(
         angle_x.push(cell(columns.angle_x)?);
         angle_y.push(cell(columns.angle_y)?);
     }
-    let rows = times.len();
-    if rows == 0 {
+    if times.is_empty() {
         return Err(FormatError::whole("the file has a header but no data row"));
     }
     let start = times[0];
@@ -223,37 +196,7 @@ pub fn parse(
             columns.time.name
         )));
     }
-    let period = 1.0 / sample_rate_hz;
-    if steps
-        .iter()
-        .all(|dt| (dt - period).abs() <= STEP_TOLERANCE_S)
-    {
-        if rows > MAX_SAMPLES {
-            return Err(too_many(rows));
-        }
-        return Ok(ImuTrace {
-            angle_x,
-            angle_y,
-            rows,
-            resampled: false,
-        });
-    }
-    let samples = (times[rows - 1] * sample_rate_hz + 1e-9).floor() + 1.0;
-    if samples > MAX_SAMPLES as f64 {
-        return Err(too_many(samples as usize));
-    }
-    let samples = samples as usize;
-    Ok(ImuTrace {
-        angle_x: resample(&times, &angle_x, samples, period),
-        angle_y: resample(&times, &angle_y, samples, period),
-        rows,
-        resampled: true,
-    })
-}
-
-/// The error for a trace of `samples` samples, past [`MAX_SAMPLES`].
-fn too_many(samples: usize) -> FormatError {
-    FormatError::whole(format!("{samples} samples is more than {MAX_SAMPLES}"))
+    imu::at_rate(&times, angle_x, angle_y, sample_rate_hz)
 }
 
 /// A column we read: where it is, its header name, and its unit factor.
@@ -308,22 +251,6 @@ impl<'a> Columns<'a> {
                 .ok_or_else(|| missing("angle Y (angle_y, AngleY, AngY or the NAOqi key)"))?,
         })
     }
-}
-
-/// `values` (at increasing `times`, at least two) linearly interpolated at k·period.
-fn resample(times: &[f64], values: &[f64], samples: usize, period: f64) -> Vec<f64> {
-    let mut segment = 0;
-    (0..samples)
-        .map(|k| {
-            let t = k as f64 * period;
-            while segment + 2 < times.len() && times[segment + 1] < t {
-                segment += 1;
-            }
-            let (t0, t1) = (times[segment], times[segment + 1]);
-            let w = ((t - t0) / (t1 - t0)).clamp(0.0, 1.0);
-            values[segment] + (values[segment + 1] - values[segment]) * w
-        })
-        .collect()
 }
 
 #[cfg(test)]

@@ -1,8 +1,8 @@
 //! Importers (and one exporter) for the keyframe-motion and sensor-trace files NAO users
 //! already have: Webots `.motion`, Choregraphe Python exports, Choregraphe `.xar`/`.anim`
-//! timelines and body-angle CSV logs.
+//! timelines, body-angle CSV logs and ROS 2 bags of the inertial unit.
 //!
-//! Every parser is pure and synchronous: text in, our model out, or a [`FormatError`] that
+//! Every parser is pure and synchronous: text (or a bag's bytes) in, our model out, or a [`FormatError`] that
 //! says what is wrong and on which line. None of them executes or trusts the input; they are
 //! stricter than the tools that wrote the files, so that a user learns about a broken file at
 //! import time rather than from a robot that moves oddly.
@@ -21,7 +21,9 @@ use profeasm_core::domain::Keyframe;
 
 pub mod choregraphe;
 pub mod fit;
+pub mod imu;
 pub mod imu_csv;
+pub mod ros_bag;
 pub mod webots;
 pub mod xar;
 
@@ -74,8 +76,9 @@ impl fmt::Display for FormatError {
 
 impl std::error::Error for FormatError {}
 
-/// A file that holds several motions where one is imported: none was chosen, or the choice
-/// names none or several of them. `candidates` describe every motion, for the user to pick.
+/// A file that holds several motions (or IMU topics) where one is imported: none was chosen,
+/// or the choice names none or several of them. `candidates` describe each, for the user to
+/// pick.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Choose<C> {
     /// What is wrong, naming the query parameter that chooses, as a sentence.
@@ -108,14 +111,14 @@ impl<C> fmt::Display for ImportError<C> {
     }
 }
 
-/// Which of `candidates` (`what`, in the plural, chosen by `?parameter=`) `selector` picks: a
-/// 1-based index, or else the one candidate `named` accepts it for; without a selector, the
-/// only one.
+/// Which of `candidates` (`what`, in the plural, which `hold` what is imported; chosen by
+/// `?parameter=`) `selector` picks: a 1-based index, or else the one candidate `named` accepts
+/// it for; without a selector, the only one.
 fn choose<C>(
     candidates: Vec<C>,
     selector: Option<&str>,
     named: impl Fn(&C, &str) -> bool,
-    (what, parameter): (&str, &'static str),
+    (what, hold, parameter): (&str, &str, &'static str),
 ) -> Result<(usize, Vec<C>), Choose<C>> {
     let count = candidates.len();
     let refuse = |message: String, candidates| {
@@ -128,9 +131,7 @@ fn choose<C>(
         return match count {
             1 => Ok((0, candidates)),
             _ => refuse(
-                format!(
-                    "{count} {what} hold motion; choose one with ?{parameter}= (see candidates)"
-                ),
+                format!("{count} {what} {hold}; choose one with ?{parameter}= (see candidates)"),
                 candidates,
             ),
         };

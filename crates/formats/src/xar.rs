@@ -87,8 +87,13 @@ pub fn parse(text: &str, timeline: Option<&str>) -> Result<Vec<Pose>, ImportErro
     let named = |candidate: &Timeline, path: &str| {
         candidate.box_path == path || candidate.box_path.ends_with(&format!("/{path}"))
     };
-    let (chosen, _) = choose(candidates, timeline, named, ("timelines", "timeline"))
-        .map_err(ImportError::Choose)?;
+    let (chosen, _) = choose(
+        candidates,
+        timeline,
+        named,
+        ("timelines", "hold motion", "timeline"),
+    )
+    .map_err(ImportError::Choose)?;
     Ok(curves_of(motions[chosen], &line)?)
 }
 

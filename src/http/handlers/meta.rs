@@ -3,7 +3,7 @@
 use crate::app::{self, App};
 use crate::http::helpers::error::{ApiError, ApiResult};
 use crate::http::helpers::telemetry::Metrics;
-use crate::http::helpers::{MOTION_METHODS, is_motion_export};
+use crate::http::helpers::{MOTION_METHODS, MOTION_ROUTE, export_route};
 use axum::Json;
 use axum::extract::{MatchedPath, State};
 use axum::http::{Method, StatusCode, Uri, header};
@@ -65,7 +65,7 @@ pub async fn method_not_allowed(
     uri: Uri,
 ) -> ApiError {
     // `<name>.motion` shares the primitive's route pattern but serves fewer methods.
-    if matched.is_some_and(|m| is_motion_export(m.as_str(), uri.path())) {
+    if matched.is_some_and(|m| export_route(m.as_str(), uri.path()) == Some(MOTION_ROUTE)) {
         return ApiError::MethodNotAllowed {
             allow: MOTION_METHODS,
         };

@@ -6,10 +6,10 @@ use crate::http::helpers::error::{ApiError, ApiResult};
 use crate::http::helpers::extract::{
     PageBody, PageQuery, Path, Query, RawBody, Upload, json_or_file,
 };
-use crate::http::helpers::{MOTION_METHODS, MOTION_SUFFIX, created};
+use crate::http::helpers::{MOTION_METHODS, MOTION_SUFFIX, attachment, created};
 use axum::Json;
 use axum::extract::State;
-use axum::http::{HeaderMap, StatusCode, Uri, header};
+use axum::http::{HeaderMap, StatusCode, Uri};
 use axum::response::{IntoResponse, Response};
 
 /// The keyframe files a primitive can be imported from, by the media type they are sent as.
@@ -31,21 +31,14 @@ pub async fn create(
     headers: HeaderMap,
     RawBody(body): RawBody,
 ) -> ApiResult<impl IntoResponse> {
-    let file_types = MOTION_FILES.map(|(media_type, _)| media_type);
     let primitive =
-        match json_or_file::<NewPrimitive, ImportQuery>(&uri, &headers, body, &file_types)? {
+        match json_or_file::<NewPrimitive, ImportQuery, _>(&uri, &headers, body, &MOTION_FILES)? {
             Upload::Json(new) => app::primitives::create(&app, &robot, new).await?,
             Upload::File {
-                media_type,
+                format,
                 query,
                 body,
-            } => {
-                let (_, format) = MOTION_FILES
-                    .into_iter()
-                    .find(|(name, _)| *name == media_type)
-                    .expect("json_or_file took only these media types");
-                app::primitives::import(&app, &robot, query, format, body).await?
-            }
+            } => app::primitives::import(&app, &robot, query, format, body).await?,
         };
     let location = format!("/v1/robots/{robot}/primitives/{}", primitive.name);
     Ok(created(location, primitive))
@@ -75,17 +68,11 @@ pub async fn get(
         return Ok(Json(app::primitives::get(&app, &robot, &name).await?).into_response());
     };
     let file = app::primitives::export_motion(&app, &robot, name).await?;
-    Ok((
-        [
-            (header::CONTENT_TYPE, "text/x-webots-motion".to_owned()),
-            (
-                header::CONTENT_DISPOSITION,
-                format!("attachment; filename=\"{}\"", file.file_name),
-            ),
-        ],
+    Ok(attachment(
+        "text/x-webots-motion",
+        &file.file_name,
         file.text,
-    )
-        .into_response())
+    ))
 }
 
 /// Deletes the primitive and every recording that involves it: 204.

@@ -1,7 +1,7 @@
-//! A robot's `/recordings`, as JSON or CSV logs, and its `/coverage`.
+//! A robot's `/recordings`, as JSON, CSV logs or ROS 2 bags, and its `/coverage`.
 
 use crate::app::recordings::{
-    Coverage, JsonUpload, RecordingFilter, RecordingView, Samples, SummaryView, Target,
+    Coverage, JsonUpload, LogFormat, RecordingFilter, RecordingView, Samples, SummaryView, Target,
 };
 use crate::app::{self, App};
 use crate::http::helpers::created;
@@ -16,7 +16,13 @@ use axum::response::IntoResponse;
 use profeasm_core::domain::RecordingKind;
 use serde::Deserialize;
 
-/// Stores one iteration of a recording, from a JSON body or a `text/csv` log with the
+/// The logs a recording can be read from, by the media type they are sent as.
+const LOG_FILES: [(&str, LogFormat); 2] = [
+    ("text/csv", LogFormat::Csv),
+    ("application/x-mcap", LogFormat::RosBag),
+];
+
+/// Stores one iteration of a recording, from a JSON body or a log (CSV, ROS 2 bag) with the
 /// target in the query string: 201 with its location.
 pub async fn create(
     State(app): State<App>,
@@ -26,9 +32,13 @@ pub async fn create(
     RawBody(body): RawBody,
 ) -> ApiResult<impl IntoResponse> {
     let (target, samples) =
-        match json_or_file::<JsonUpload, Target>(&uri, &headers, body, &["text/csv"])? {
+        match json_or_file::<JsonUpload, Target, _>(&uri, &headers, body, &LOG_FILES)? {
             Upload::Json(upload) => upload.into_parts(),
-            Upload::File { query, body, .. } => (query, Samples::Log(body)),
+            Upload::File {
+                format,
+                query,
+                body,
+            } => (query, Samples::Log { format, body }),
         };
     let stored = app::recordings::upload(&app, &robot, target, samples).await?;
     let location = format!("/v1/robots/{robot}/recordings/{}", stored.id);

@@ -2,12 +2,12 @@
 
 use crate::app::trials::{ReportTrial, TrialView, TrialWithAngles};
 use crate::app::{self, App};
-use crate::http::helpers::created;
-use crate::http::helpers::error::ApiResult;
+use crate::http::helpers::error::{ApiError, ApiResult};
 use crate::http::helpers::extract::{JsonBody, PageBody, PageQuery, Path, Query};
+use crate::http::helpers::{BAG_SUFFIX, attachment, created};
 use axum::Json;
 use axum::extract::State;
-use axum::response::IntoResponse;
+use axum::response::{IntoResponse, Response};
 
 /// A page of a robot's trials.
 pub async fn list(
@@ -21,12 +21,28 @@ pub async fn list(
     ))
 }
 
-/// One trial with its body angles.
+/// One trial with its body angles, as JSON; `<id>.mcap` gives them as a ROS 2 bag.
 pub async fn get(
     State(app): State<App>,
-    Path((robot, id)): Path<(String, i64)>,
-) -> ApiResult<Json<TrialWithAngles>> {
-    Ok(Json(app::trials::get(&app, &robot, id).await?))
+    Path((robot, id)): Path<(String, String)>,
+) -> ApiResult<Response> {
+    let (number, bag) = match id.strip_suffix(BAG_SUFFIX) {
+        Some(number) => (number, true),
+        None => (id.as_str(), false),
+    };
+    let id: i64 = number.parse().map_err(|_| {
+        ApiError::bad_request(format!("trial id {id:?} is not an integer (or <id>.mcap)"))
+    })?;
+    if !bag {
+        let trial: TrialWithAngles = app::trials::get(&app, &robot, id).await?;
+        return Ok(Json(trial).into_response());
+    }
+    let file = app::trials::export_bag(&app, &robot, id).await?;
+    Ok(attachment(
+        "application/x-mcap",
+        &file.file_name,
+        file.bytes,
+    ))
 }
 
 /// Records a trial executed on a robot: 201 with its location.

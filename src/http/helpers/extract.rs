@@ -179,13 +179,13 @@ pub fn no_query_with_json(uri: &Uri) -> ApiResult<()> {
 
 /// A body that is either the resource as JSON or a file whose descriptors (a name and
 /// labels, a recording's target) ride in the query string.
-pub enum Upload<J, Q> {
+pub enum Upload<J, Q, F> {
     /// The resource as JSON; no query parameters.
     Json(J),
     /// A file of one of the endpoint's media types.
     File {
-        /// Its media type, lower-cased and without parameters.
-        media_type: String,
+        /// The format its media type stands for.
+        format: F,
         /// The query parameters that describe it.
         query: Q,
         /// The file.
@@ -193,28 +193,36 @@ pub enum Upload<J, Q> {
     },
 }
 
-/// Reads an upload that is JSON or a file of one of `file_types`; any other media type is
-/// 415, naming what the endpoint takes.
-pub fn json_or_file<J: DeserializeOwned, Q: DeserializeOwned>(
+/// Reads an upload that is JSON or a file of one of `file_types` (media type, and the format
+/// it stands for); any other media type is 415, naming what the endpoint takes.
+pub fn json_or_file<J: DeserializeOwned, Q: DeserializeOwned, F: Copy>(
     uri: &Uri,
     headers: &HeaderMap,
     body: axum::body::Bytes,
-    file_types: &[&str],
-) -> ApiResult<Upload<J, Q>> {
-    match media_type(headers) {
-        Some(json) if is_json(&json) => {
+    file_types: &[(&str, F)],
+) -> ApiResult<Upload<J, Q, F>> {
+    let media_type = media_type(headers);
+    let file_format = media_type.as_deref().and_then(|given| {
+        file_types
+            .iter()
+            .find(|(name, _)| *name == given)
+            .map(|&(_, format)| format)
+    });
+    match (media_type, file_format) {
+        (Some(json), _) if is_json(&json) => {
             no_query_with_json(uri)?;
             Ok(Upload::Json(parse_json(&body)?))
         }
-        Some(file) if file_types.contains(&file.as_str()) => Ok(Upload::File {
+        (_, Some(format)) => Ok(Upload::File {
             query: upload_query(uri)?,
-            media_type: file,
+            format,
             body,
         }),
-        other => {
-            let accepted = match file_types {
+        (other, None) => {
+            let names: Vec<&str> = file_types.iter().map(|(name, _)| *name).collect();
+            let accepted = match names.as_slice() {
                 [only] => format!("application/json or {only}"),
-                _ => format!("one of application/json, {}", file_types.join(", ")),
+                _ => format!("one of application/json, {}", names.join(", ")),
             };
             Err(ApiError::unsupported_media_type(format!(
                 "send {accepted}, not {}",

@@ -17,6 +17,19 @@ pub const MOTION_ROUTE: &str = "/v1/robots/{robot}/primitives/{primitive}.motion
 pub const MOTION_SUFFIX: &str = ".motion";
 /// What `<name>.motion` serves, for the Allow header of its 405s.
 pub const MOTION_METHODS: &str = "GET,HEAD";
+/// A trial's route.
+pub const TRIAL_ROUTE: &str = "/v1/robots/{robot}/trials/{id}";
+/// Served by [`TRIAL_ROUTE`]'s pattern: a trial's body angles as a ROS 2 bag.
+pub const TRIAL_BAG_ROUTE: &str = "/v1/robots/{robot}/trials/{id}.mcap";
+/// The last segment of a trial's bag ends in this.
+pub const BAG_SUFFIX: &str = ".mcap";
+
+/// The file exports that another route's pattern serves: (that route, the suffix of the
+/// export's last segment, the export's own route).
+const SUFFIX_EXPORTS: [(&str, &str, &str); 2] = [
+    (PRIMITIVE_ROUTE, MOTION_SUFFIX, MOTION_ROUTE),
+    (TRIAL_ROUTE, BAG_SUFFIX, TRIAL_BAG_ROUTE),
+];
 
 /// A resource just made: 201 with its `Location` and the resource as JSON.
 pub fn created<T: serde::Serialize>(
@@ -34,7 +47,31 @@ pub fn created<T: serde::Serialize>(
     )
 }
 
-/// Whether a request that matched `route` at `path` is for the `.motion` export.
-pub fn is_motion_export(route: &str, path: &str) -> bool {
-    route == PRIMITIVE_ROUTE && path.ends_with(MOTION_SUFFIX)
+/// A file to download: its media type, and `Content-Disposition` naming it.
+pub fn attachment(
+    media_type: &'static str,
+    file_name: &str,
+    file: impl axum::response::IntoResponse,
+) -> axum::response::Response {
+    use axum::http::header;
+    use axum::response::IntoResponse;
+    (
+        [
+            (header::CONTENT_TYPE, media_type.to_owned()),
+            (
+                header::CONTENT_DISPOSITION,
+                format!("attachment; filename=\"{file_name}\""),
+            ),
+        ],
+        file,
+    )
+        .into_response()
+}
+
+/// The export route of a request that matched `route` at `path`, if it is for an export.
+pub fn export_route(route: &str, path: &str) -> Option<&'static str> {
+    SUFFIX_EXPORTS
+        .iter()
+        .find(|(pattern, suffix, _)| *pattern == route && path.ends_with(suffix))
+        .map(|&(_, _, export)| export)
 }

@@ -2,7 +2,7 @@
 //! request is handled, one log line per finished request, and `GET /metrics` in the
 //! Prometheus text format.
 
-use super::{MOTION_ROUTE, is_motion_export};
+use super::export_route;
 use crate::app::library::CacheStats;
 use axum::extract::{MatchedPath, Request, State};
 use axum::http::{HeaderName, HeaderValue};
@@ -198,8 +198,9 @@ pub async fn observe(
     // Unrouted paths share one label so scanners cannot inflate the series.
     let route = match request.extensions().get::<MatchedPath>() {
         None => "unmatched",
-        Some(matched) if is_motion_export(matched.as_str(), request.uri().path()) => MOTION_ROUTE,
-        Some(matched) => matched.as_str(),
+        Some(matched) => {
+            export_route(matched.as_str(), request.uri().path()).unwrap_or(matched.as_str())
+        }
     }
     .to_owned();
     let span = tracing::info_span!(
