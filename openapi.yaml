@@ -72,6 +72,17 @@ info:
     request carries the same id (`request_id`), so a client can quote it when reporting a
     problem.
 
+    ## Compression, caching and browsers
+
+    Answers are compressed (gzip or br) when the request's `Accept-Encoding` allows. A
+    request body may be sent with `Content-Encoding: gzip`; the body limit
+    (`PROFEASM_MAX_BODY_BYTES`) counts it decompressed, so a body that inflates past it gets
+    413, and any other encoding gets 415. `/openapi.yaml` and the `plot.svg` figures carry
+    an `ETag`; sent back in `If-None-Match`, it gets 304 while the body is unchanged.
+    Browser pages may call the API only from the origins the server is started with
+    (`--cors-origin`, `PROFEASM_CORS_ORIGINS`); by default none is allowed. Preflights are
+    answered without a token.
+
     ## Paging
 
     List endpoints take `?limit=N&cursor=C`. `limit` defaults to 100 and may be 1 to 1000.
@@ -201,12 +212,19 @@ paths:
       tags: [meta]
       summary: Get this OpenAPI document
       operationId: getOpenApi
-      description: Serves this document, as compiled into the server. It needs no token.
+      description: Serves this document, as compiled into the server. It needs no token. Its `ETag` lets a client ask again with `If-None-Match` and get 304 while it is unchanged.
+      parameters:
+        - $ref: '#/components/parameters/IfNoneMatch'
       responses:
         '200':
           description: The OpenAPI 3.1 contract of the service (this document).
+          headers:
+            ETag:
+              $ref: '#/components/headers/ETag'
           content:
             application/yaml: {}
+        '304':
+          $ref: '#/components/responses/NotModified'
   /metrics:
     get:
       tags: [meta]
@@ -1352,6 +1370,52 @@ paths:
           $ref: '#/components/responses/InternalServerError'
         '503':
           $ref: '#/components/responses/ServiceUnavailable'
+  /v1/robots/{robot}/jobs/events:
+    parameters:
+      - $ref: '#/components/parameters/Robot'
+    get:
+      tags: [jobs]
+      summary: Follow a robot's jobs as server-sent events
+      operationId: streamJobEvents
+      security:
+        - bearer: []
+        - {}
+      description: |
+        A `text/event-stream` (for a browser's `EventSource`, or any SSE client) of the
+        robot's simulation jobs. It starts with every job that is queued or running, then
+        sends a job each time one is queued, changes status, stores an iteration or fails a
+        store attempt, and once more when it ends. Each event is `event: job`, `id:` the
+        job's id, and `data:` the Job as JSON. Changes are looked for every 0.5 s, so a job
+        that changes several times in between is sent once, as it is then. Comments keep the
+        connection alive every 15 s. The stream ends after 15 minutes (EventSource
+        reconnects by itself), when the robot is deleted, or after `event: error` when the
+        jobs cannot be read.
+      responses:
+        '200':
+          description: The event stream.
+          content:
+            text/event-stream:
+              schema:
+                type: string
+              example: |
+                event: job
+                id: 12
+                data: {"id":12,"robot":"nao","kind":"single","primitives":["Wave"],"iterations":3,"completed":1,"progress":0.3333333333333333,"status":"running","error":null,"attempts":0,"seed":42,"created_at":"2026-12-21T21:00:00.000Z","started_at":"2026-12-21T21:00:00.100Z","finished_at":null}
+
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/jobs/{id}:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -1366,6 +1430,21 @@ paths:
         Gets a job by its id (job ids are unique across robots). `completed` and
         `progress` grow as iterations are stored; `status` says whether it is queued,
         running or has ended.
+
+        With `wait`, the answer comes as soon as the job changes (its status, `completed`,
+        or a failed store attempt), or once `wait` seconds have passed with the job as it
+        is then, or at once for a job that has ended: a long-poll, so a client follows a
+        job by asking again with `wait` until its status is final, without polling. The
+        wait is cut to a second below the server's request timeout.
+      parameters:
+        - name: wait
+          in: query
+          required: false
+          description: Seconds to wait for the job to change, 0 to 60.
+          schema:
+            type: number
+            minimum: 0
+            maximum: 60
       responses:
         '200':
           description: The job.
@@ -1774,14 +1853,22 @@ paths:
       description: |
         The paper's Fig. 3 for this evaluation as SVG: precision against recall, one point
         per inertial multiplier, each labelled with its multiplier. Points whose precision or
-        recall is undefined (nothing predicted to fall, or nothing fell) are left out.
+        recall is undefined (nothing predicted to fall, or nothing fell) are left out. With
+        the `ETag` of a figure it holds in `If-None-Match`, a client gets 304.
+      parameters:
+        - $ref: '#/components/parameters/IfNoneMatch'
       responses:
         '200':
           description: The figure.
+          headers:
+            ETag:
+              $ref: '#/components/headers/ETag'
           content:
             image/svg+xml:
               schema:
                 type: string
+        '304':
+          $ref: '#/components/responses/NotModified'
         '400':
           $ref: '#/components/responses/BadRequest'
         '401':
@@ -1811,8 +1898,10 @@ paths:
         sequence was executed (the robot's latest trial of it that kept body angles, when
         there is one), the stitched trajectory (Algorithm 4) and ProFeaSM's prediction, the
         ±fallen_threshold lines (1.0 rad) and where each primitive and interpolation starts.
-        The other parameters are the paper's defaults.
+        The other parameters are the paper's defaults. With the `ETag` of a figure it holds
+        in `If-None-Match`, a client gets 304 while the robot's data give the same figure.
       parameters:
+        - $ref: '#/components/parameters/IfNoneMatch'
         - name: sequence
           in: query
           required: true
@@ -1831,10 +1920,15 @@ paths:
       responses:
         '200':
           description: The figure.
+          headers:
+            ETag:
+              $ref: '#/components/headers/ETag'
           content:
             image/svg+xml:
               schema:
                 type: string
+        '304':
+          $ref: '#/components/responses/NotModified'
         '400':
           $ref: '#/components/responses/BadRequest'
         '401':
@@ -1860,6 +1954,11 @@ components:
         The token configured with PROFEASM_TOKEN. It is only required when that variable
         is set.
   headers:
+    ETag:
+      description: A weak validator of the body (`W/"<hex>"`), for `If-None-Match`.
+      schema:
+        type: string
+        examples: ['W/"9f2c1e0b7a6d5c4b3a29180716f5e4d3"']
     Location:
       description: The path of the created resource.
       schema:
@@ -1871,6 +1970,13 @@ components:
         type: string
         const: Bearer
   parameters:
+    IfNoneMatch:
+      name: If-None-Match
+      in: header
+      required: false
+      description: ETags the client holds (or `*`); when one is the current body's, the answer is 304 without a body.
+      schema:
+        type: string
     IdempotencyKey:
       name: Idempotency-Key
       in: header
@@ -2103,6 +2209,11 @@ components:
                 candidates:
                   - {index: 1, function: happy, line: 6, joints: [HeadPitch], duration_s: 1.5}
                   - {index: 2, function: surprised, line: 14, joints: [HeadYaw], duration_s: 2.0}
+    NotModified:
+      description: The client's copy (the `If-None-Match` ETag) is current; no body.
+      headers:
+        ETag:
+          $ref: '#/components/headers/ETag'
     UriTooLong:
       description: |
         The request's path and query are longer than 8 KiB. (Past the HTTP parser's own

@@ -241,6 +241,25 @@ pub struct ServeArgs {
     /// requests, least recently used robots evicted first (0: none).
     #[arg(long, env = "PROFEASM_LIBRARY_CACHE_MB", default_value_t = app::library::DEFAULT_CAPACITY_BYTES >> 20)]
     pub library_cache_mb: usize,
+    /// A browser origin (`https://planner.example:8443`) whose pages may call the API; repeat
+    /// it, or separate origins with commas, for several; `*` for any. None by default.
+    #[arg(long = "cors-origin", env = "PROFEASM_CORS_ORIGINS", value_delimiter = ',', value_parser = cors_origin)]
+    pub cors_origins: Vec<axum::http::HeaderValue>,
+}
+
+/// An origin as browsers send it, `scheme://host[:port]` without a path, or `*`.
+fn cors_origin(text: &str) -> Result<axum::http::HeaderValue, String> {
+    let origin = text.trim();
+    let valid = origin == "*"
+        || origin.split_once("://").is_some_and(|(scheme, rest)| {
+            matches!(scheme, "http" | "https") && !rest.is_empty() && !rest.contains('/')
+        });
+    if !valid {
+        return Err(format!(
+            "{origin:?} is not an origin: give scheme://host[:port], such as https://planner.example, or *"
+        ));
+    }
+    axum::http::HeaderValue::from_str(origin).map_err(|e| format!("{origin:?}: {e}"))
 }
 
 pub fn init_tracing(format: LogFormat) {
@@ -303,6 +322,7 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
         max_large_uploads: args
             .max_large_uploads
             .unwrap_or_else(|| ServiceConfig::default().max_large_uploads),
+        cors_origins: args.cors_origins,
         app: app::Config {
             max_iterations_per_key: args.max_iterations_per_key,
             idempotency_retention: std::time::Duration::from_secs(args.idempotency_hours * 3600),
@@ -486,5 +506,28 @@ pub fn healthcheck(url: &str) -> Result<(), Box<dyn std::error::Error>> {
         Ok(())
     } else {
         Err(format!("{url} answered {status}").into())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cors_origins_are_scheme_host_and_port_or_a_star() {
+        for origin in ["https://planner.example", "http://localhost:5173", "*"] {
+            assert_eq!(cors_origin(origin).unwrap(), origin);
+        }
+        for wrong in [
+            "planner.example",
+            "https://planner.example/app",
+            "ftp://x",
+            "https://",
+        ] {
+            assert!(
+                cors_origin(wrong).unwrap_err().contains("not an origin"),
+                "{wrong}"
+            );
+        }
     }
 }

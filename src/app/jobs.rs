@@ -1,10 +1,13 @@
-//! Jobs: reading a simulation job's progress, listing a robot's, and cancelling one.
+//! Jobs: reading a simulation job's progress (or waiting for it to change), listing a
+//! robot's, and cancelling one.
 
 use super::error::{Error, Result};
 use super::{App, find_robot};
+use crate::storage::robots::Robot;
 use crate::storage::{self, Connection, Page, jobs::Job};
 use profeasm_core::domain::{JobKind, JobStatus, Name};
 use serde::Serialize;
+use std::collections::HashMap;
 
 /// A job as clients see it.
 #[derive(Debug, Serialize)]
@@ -72,6 +75,150 @@ pub async fn get(app: &App, id: i64) -> Result<JobView> {
     let mut conn = app.db.acquire().await?;
     let job = find_job(&mut conn, id).await?;
     view(&mut conn, job).await
+}
+
+/// How often a waiting request reads its job again: a job changes in whichever process of the
+/// fleet runs it, so its row is where the change shows.
+const WAIT_POLL: std::time::Duration = std::time::Duration::from_millis(200);
+
+/// What a waiting client sees change: how far the job is, and where in its life.
+fn progress_of(job: &Job) -> (JobStatus, i64, i64, Option<&str>) {
+    (
+        job.status,
+        job.completed,
+        job.attempts,
+        job.error.as_deref(),
+    )
+}
+
+/// The job as soon as it differs from how it was when asked (status, progress, a failed
+/// attempt), or as it is once `wait` has passed; at once when it has ended.
+#[tracing::instrument(skip(app))]
+pub async fn wait(app: &App, id: i64, wait: std::time::Duration) -> Result<JobView> {
+    let deadline = tokio::time::Instant::now() + wait;
+    let mut conn = app.db.acquire().await?;
+    let asked = find_job(&mut conn, id).await?;
+    drop(conn);
+    let mut job = asked.clone();
+    while !job.status.is_final()
+        && progress_of(&job) == progress_of(&asked)
+        && tokio::time::Instant::now() < deadline
+    {
+        tokio::time::sleep_until((tokio::time::Instant::now() + WAIT_POLL).min(deadline)).await;
+        job = find_job(&mut *app.db.acquire().await?, id).await?;
+    }
+    view(&mut *app.db.acquire().await?, job).await
+}
+
+/// How often a robot's job stream looks for changes.
+const WATCH_POLL: std::time::Duration = std::time::Duration::from_millis(500);
+/// How long one stream lasts; clients reconnect (browsers' `EventSource` does by itself), so
+/// no connection outlives a deploy by more than this.
+pub const WATCH_FOR: std::time::Duration = std::time::Duration::from_secs(15 * 60);
+
+/// Follows a robot's jobs: [`JobWatch::changes`] gives its unfinished jobs first, then every
+/// job that is queued, changes or ends, each time it does.
+pub struct JobWatch {
+    app: App,
+    robot: Robot,
+    /// Jobs above this id are new to the watch.
+    seen_up_to: i64,
+    /// How the jobs not yet ended looked when last given.
+    open: HashMap<i64, (JobStatus, i64, i64, Option<String>)>,
+    first: bool,
+    ends_at: tokio::time::Instant,
+}
+
+/// A watch of the robot's jobs from now on.
+#[tracing::instrument(skip(app))]
+pub async fn watch(app: &App, robot: &str) -> Result<JobWatch> {
+    let mut conn = app.db.acquire().await?;
+    let robot = find_robot(&mut conn, robot).await?;
+    let seen_up_to = storage::jobs::last_id(&mut conn, robot.id).await?;
+    Ok(JobWatch {
+        app: app.clone(),
+        robot,
+        seen_up_to,
+        open: HashMap::new(),
+        first: true,
+        ends_at: tokio::time::Instant::now() + WATCH_FOR,
+    })
+}
+
+impl JobWatch {
+    /// The next jobs that changed, waiting until some have; `None` once the watch is over
+    /// (after [`WATCH_FOR`], or when the robot is deleted).
+    pub async fn changes(&mut self) -> Option<Result<Vec<JobView>>> {
+        loop {
+            if tokio::time::Instant::now() >= self.ends_at {
+                return None;
+            }
+            if !std::mem::take(&mut self.first) {
+                tokio::time::sleep(WATCH_POLL).await;
+            }
+            match self.changed().await {
+                Ok(changed) if changed.is_empty() => continue,
+                Ok(changed) => return Some(Ok(changed)),
+                Err(Error::NotFound(_)) => return None,
+                Err(error) => return Some(Err(error)),
+            }
+        }
+    }
+
+    /// The jobs that differ from how they were last given: unfinished ones, new ones, and
+    /// those that ended since.
+    async fn changed(&mut self) -> Result<Vec<JobView>> {
+        let mut conn = self.app.db.acquire().await?;
+        // A deleted robot ends the watch (ids are never reused).
+        if storage::robots::get(&mut conn, self.robot.id)
+            .await?
+            .is_none()
+        {
+            return Err(Error::NotFound(format!(
+                "robot {} was deleted",
+                self.robot.name
+            )));
+        }
+        let mut jobs = storage::jobs::pending(&mut conn, self.robot.id).await?;
+        let mut after = Some(self.seen_up_to);
+        while let Some(from) = after {
+            let page = storage::jobs::list(&mut conn, self.robot.id, from, 1000).await?;
+            self.seen_up_to = page.items.last().map_or(self.seen_up_to, |j| j.id);
+            after = page.next_after;
+            jobs.extend(page.items);
+        }
+        let gone: Vec<i64> = self
+            .open
+            .keys()
+            .copied()
+            .filter(|id| !jobs.iter().any(|j| j.id == *id))
+            .collect();
+        for id in gone {
+            match storage::jobs::get(&mut conn, id).await? {
+                Some(job) => jobs.push(job),
+                None => {
+                    self.open.remove(&id);
+                }
+            }
+        }
+        jobs.sort_by_key(|j| j.id);
+        jobs.dedup_by_key(|j| j.id);
+        let mut changed = Vec::new();
+        for job in jobs {
+            let now = progress_of(&job);
+            let now = (now.0, now.1, now.2, now.3.map(str::to_owned));
+            if self.open.get(&job.id) == Some(&now) {
+                continue;
+            }
+            if job.status.is_final() {
+                self.open.remove(&job.id);
+            } else {
+                self.open.insert(job.id, now);
+            }
+            changed.push(JobView::new(job, &self.robot.name));
+        }
+        Ok(changed)
+    }
 }
 
 /// A page of a robot's jobs, oldest first.

@@ -9,7 +9,7 @@ use crate::app::{self, App, Pool};
 use axum::Router;
 use axum::extract::{DefaultBodyLimit, FromRef};
 use axum::handler::Handler;
-use axum::http::Method;
+use axum::http::{HeaderValue, Method, header};
 use axum::routing::{MethodFilter, on};
 use handlers::{
     evaluations, figures, jobs, meta, predictions, primitives, recordings, robots, searches,
@@ -19,6 +19,9 @@ use helpers::telemetry::Metrics;
 use helpers::{auth, limits, telemetry};
 use std::sync::Arc;
 use tower_http::catch_panic::CatchPanicLayer;
+use tower_http::compression::CompressionLayer;
+use tower_http::cors::{AllowOrigin, CorsLayer};
+use tower_http::decompression::RequestDecompressionLayer;
 
 /// Settings of the HTTP service and of the use cases behind it.
 #[derive(Debug, Clone)]
@@ -32,6 +35,8 @@ pub struct ServiceConfig {
     /// Requests with a body over 1 MiB handled at once (more wait), so concurrent uploads
     /// hold at most this many bodies of up to `max_body_bytes`.
     pub max_large_uploads: usize,
+    /// Browser origins allowed to call the API (CORS); none by default, `*` for any.
+    pub cors_origins: Vec<HeaderValue>,
     /// The use cases' own settings.
     pub app: app::Config,
 }
@@ -49,6 +54,7 @@ impl Default for ServiceConfig {
             max_body_bytes: DEFAULT_MAX_BODY_BYTES,
             request_timeout: DEFAULT_REQUEST_TIMEOUT,
             max_large_uploads: 2 * app::cores(),
+            cors_origins: Vec::new(),
             app: app::Config::default(),
         }
     }
@@ -81,6 +87,12 @@ impl AppState {
 impl FromRef<AppState> for App {
     fn from_ref(state: &AppState) -> Self {
         state.app.clone()
+    }
+}
+
+impl FromRef<AppState> for limits::RequestTimeout {
+    fn from_ref(state: &AppState) -> Self {
+        limits::RequestTimeout(state.config.request_timeout)
     }
 }
 
@@ -154,6 +166,7 @@ fn api_routes() -> Routes {
         .add(M::POST,   "/v1/robots/{robot}/searches", searches::search)
         .add(M::POST,   "/v1/robots/{robot}/simulations", simulations::create)
         .add(M::GET,    "/v1/robots/{robot}/jobs", jobs::list)
+        .add(M::GET,    "/v1/robots/{robot}/jobs/events", jobs::events)
         .add(M::GET,    "/v1/jobs/{id}", jobs::get)
         .add(M::DELETE, "/v1/jobs/{id}", jobs::cancel)
         .add(M::POST,   "/v1/robots/{robot}/trials", trials::create)
@@ -172,8 +185,41 @@ pub fn route_table() -> Vec<(Method, &'static str)> {
     [public_routes().table, api_routes().table].concat()
 }
 
-/// The service's routes, with authentication, body limits, panics as 500s, and telemetry.
+/// What browsers on `origins` may do (preflight answered before authentication); `None`
+/// when no origin is allowed.
+fn cors(origins: &[HeaderValue]) -> Option<CorsLayer> {
+    let allowed = match origins {
+        [] => return None,
+        _ if origins.iter().any(|o| o == "*") => AllowOrigin::any(),
+        _ => AllowOrigin::list(origins.iter().cloned()),
+    };
+    Some(
+        CorsLayer::new()
+            .allow_origin(allowed)
+            .allow_methods([Method::GET, Method::HEAD, Method::POST, Method::DELETE])
+            .allow_headers([
+                header::AUTHORIZATION,
+                header::CONTENT_TYPE,
+                header::CONTENT_ENCODING,
+                header::IF_NONE_MATCH,
+                helpers::idempotency::IDEMPOTENCY_KEY,
+                telemetry::REQUEST_ID,
+            ])
+            .expose_headers([
+                header::LOCATION,
+                header::ETAG,
+                header::CONTENT_DISPOSITION,
+                helpers::idempotency::IDEMPOTENCY_REPLAYED,
+                telemetry::REQUEST_ID,
+            ])
+            .max_age(std::time::Duration::from_secs(600)),
+    )
+}
+
+/// The service's routes, with authentication, body limits, gzip request bodies, compressed
+/// answers, CORS when configured, panics as 500s, and telemetry.
 pub fn router(state: AppState) -> Router {
+    let cors = cors(&state.config.cors_origins);
     let api = api_routes()
         .router
         .route_layer(axum::middleware::from_fn_with_state(
@@ -193,13 +239,18 @@ pub fn router(state: AppState) -> Router {
             state.config.request_timeout,
             limits::time_out,
         ))
+        // The limit applies to the body as handlers read it, decompressed: a gzip bomb is 413.
         .layer(DefaultBodyLimit::max(state.config.max_body_bytes))
+        .layer(RequestDecompressionLayer::new())
+        .layer(axum::middleware::from_fn(limits::check_content_encoding))
         .layer(axum::middleware::from_fn_with_state(
             state.large_uploads.clone(),
             limits::bound_large_bodies,
         ))
+        .layer(CompressionLayer::new())
         .layer(CatchPanicLayer::custom(meta::panic_response))
         .layer(axum::middleware::from_fn(limits::check_head))
+        .layer(tower::util::option_layer(cors))
         .layer(axum::middleware::from_fn_with_state(
             state.metrics.clone(),
             telemetry::observe,

@@ -136,6 +136,14 @@ pub async fn list(
     .await
 }
 
+/// The highest id among the robot's jobs, 0 when it has none.
+pub async fn last_id(conn: &mut Connection, robot_id: i64) -> Result<i64, sqlx::Error> {
+    sqlx::query_scalar("SELECT COALESCE(MAX(id), 0) FROM jobs WHERE robot_id = $1")
+        .bind(robot_id)
+        .fetch_one(conn)
+        .await
+}
+
 /// The jobs of a robot that are still to run or running: what a fill must not queue again.
 pub async fn pending(conn: &mut Connection, robot_id: i64) -> Result<Vec<Job>, sqlx::Error> {
     sqlx::query_as(concat!(

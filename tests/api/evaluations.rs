@@ -280,6 +280,14 @@ async fn figures_are_svg_holding_their_curves() {
             "{label} in {with_trial:?}"
         );
     }
+    // A plot a client holds is 304 while the data are the same.
+    let plot_uri = format!("{uri}?sequence=B,C&inertial_multiplier=90");
+    let plot = app.get(&plot_uri).await;
+    let request = axum::http::Request::get(&plot_uri)
+        .header(axum::http::header::IF_NONE_MATCH, &plot.headers["etag"])
+        .body(axum::body::Body::empty())
+        .unwrap();
+    assert_eq!(app.send(request).await.status, 304);
     app.get(&format!("{uri}?sequence=A,Nope"))
         .await
         .problem(422);

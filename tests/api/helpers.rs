@@ -407,6 +407,24 @@ impl TestApp {
     pub async fn send(&self, request: Request<Body>) -> TestResponse {
         let method = request.method().clone();
         let path = request.uri().path().to_string();
+        let response = self.send_unchecked(request).await;
+        SPEC.check(&method, &path, &response);
+        response
+    }
+
+    /// A GET whose body streams: its head, and the body to read as it comes.
+    pub async fn open_stream(&self, uri: &str) -> axum::http::Response<Body> {
+        let request = Request::get(uri).body(Body::empty()).unwrap();
+        self.router
+            .clone()
+            .oneshot(request)
+            .await
+            .expect("the router answers")
+    }
+
+    /// A request whose answer is not held to the contract: CORS preflights and compressed
+    /// bodies belong to HTTP, not to the API's operations.
+    pub async fn send_unchecked(&self, request: Request<Body>) -> TestResponse {
         let response = self
             .router
             .clone()
@@ -418,13 +436,11 @@ impl TestApp {
             .await
             .expect("body")
             .to_vec();
-        let response = TestResponse {
+        TestResponse {
             status: parts.status,
             headers: parts.headers,
             body,
-        };
-        SPEC.check(&method, &path, &response);
-        response
+        }
     }
 
     pub async fn call(&self, method: Method, uri: &str, body: Option<Value>) -> TestResponse {

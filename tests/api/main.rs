@@ -21,3 +21,4 @@ mod robots;
 mod searches;
 mod simulations;
 mod telemetry;
+mod transport;

@@ -3,6 +3,7 @@
 
 use crate::helpers::TestApp;
 use profeasm::http::ServiceConfig;
+use profeasm::worker::Ran;
 use serde_json::{Value, json};
 
 const ROBOT: &str = "sim-nao";
@@ -29,6 +30,16 @@ async fn queue(app: &TestApp, body: Value) -> Value {
     app.post(&format!("/v1/robots/{ROBOT}/simulations"), body)
         .await
         .expect(202)
+}
+
+/// Queues one `single` job of `primitive`; its id.
+async fn queue_single(app: &TestApp, primitive: &str, iterations: u32) -> Value {
+    let queued = queue(
+        app,
+        json!({"kind": "single", "primitive": primitive, "iterations": iterations}),
+    )
+    .await;
+    jobs_of(&queued)[0]["id"].clone()
 }
 
 fn jobs_of(answer: &Value) -> Vec<Value> {
@@ -266,12 +277,7 @@ async fn simulations_that_cannot_run_are_refused() {
 async fn a_cancelled_job_stops_and_stores_nothing_more() {
     let app = TestApp::new().await;
     gentle_library(&app).await;
-    let queued = queue(
-        &app,
-        json!({"kind": "single", "primitive": "RaiseLeft", "iterations": 3}),
-    )
-    .await;
-    let id = jobs_of(&queued)[0]["id"].clone();
+    let id = queue_single(&app, "RaiseLeft", 3).await;
     let cancelled = app.delete(&format!("/v1/jobs/{id}")).await.expect(200);
     assert_eq!(cancelled["status"], "cancelled");
     app.delete(&format!("/v1/jobs/{id}")).await.expect(200);
@@ -323,6 +329,122 @@ async fn a_cancelled_job_stops_and_stores_nothing_more() {
         .problem(409);
     app.delete("/v1/jobs/999999").await.problem(404);
     app.get("/v1/jobs/999999").await.problem(404);
+}
+
+/// A client follows a job by asking again with `?wait=` until it ends: each answer comes when
+/// the job changes, long before the wait is over.
+#[tokio::test]
+async fn waiting_on_a_job_answers_when_it_changes() {
+    let app = TestApp::new().await;
+    gentle_library(&app).await;
+    let id = queue_single(&app, "RaiseLeft", 3).await;
+    let uri = format!("/v1/jobs/{id}");
+
+    // Nothing runs it: the wait runs out and the job is as it was.
+    let started = std::time::Instant::now();
+    let unchanged = app.get(&format!("{uri}?wait=0.3")).await.expect(200);
+    assert!(started.elapsed() >= std::time::Duration::from_millis(300));
+    assert_eq!(unchanged["status"], "queued");
+
+    let workers = app.workers.clone();
+    let running = tokio::spawn(async move { workers.run_next().await });
+    let started = std::time::Instant::now();
+    let mut seen = vec![];
+    loop {
+        let now = app.get(&format!("{uri}?wait=60")).await.expect(200);
+        seen.push((now["status"].clone(), now["completed"].clone()));
+        if now["status"] == "succeeded" {
+            break;
+        }
+        assert!(seen.len() <= 8, "{seen:?}");
+    }
+    assert!(
+        started.elapsed() < std::time::Duration::from_secs(60),
+        "answered on each change, not at the end of a wait"
+    );
+    assert_eq!(seen.last().unwrap().1, 3);
+    running.await.unwrap().unwrap();
+    // An ended job is answered at once, and a wait out of range is refused.
+    let started = std::time::Instant::now();
+    app.get(&format!("{uri}?wait=60")).await.expect(200);
+    assert!(started.elapsed() < std::time::Duration::from_secs(30));
+    for wait in ["-1", "61", "soon"] {
+        app.get(&format!("{uri}?wait={wait}")).await.problem(400);
+    }
+    app.get("/v1/jobs/999999?wait=1").await.problem(404);
+}
+
+/// The next server-sent event of `body` as (event, data), reading frames as they come.
+async fn next_event(body: &mut axum::body::Body, buffer: &mut String) -> (String, Value) {
+    use http_body_util::BodyExt;
+    loop {
+        if let Some(end) = buffer.find("\n\n") {
+            let block: String = buffer.drain(..end + 2).collect();
+            let field = |name: &str| {
+                block
+                    .lines()
+                    .find_map(|line| line.strip_prefix(name))
+                    .map(|value| value.trim_start().to_owned())
+            };
+            // Keep-alive comments (`:`) carry no event.
+            if let Some(event) = field("event:") {
+                let data = field("data:").unwrap_or_default();
+                return (
+                    event,
+                    serde_json::from_str(&data).unwrap_or(Value::String(data)),
+                );
+            }
+            continue;
+        }
+        let frame = tokio::time::timeout(std::time::Duration::from_secs(30), body.frame())
+            .await
+            .expect("an event within 30 s")
+            .expect("the stream goes on")
+            .expect("a frame");
+        if let Ok(data) = frame.into_data() {
+            buffer.push_str(std::str::from_utf8(&data).unwrap());
+        }
+    }
+}
+
+/// A robot's jobs as server-sent events: the unfinished ones first, then each change.
+#[tokio::test]
+async fn a_robots_jobs_stream_as_server_sent_events() {
+    let app = TestApp::new().await;
+    gentle_library(&app).await;
+    let first = queue_single(&app, "RaiseLeft", 2).await;
+    let stream = app
+        .open_stream(&format!("/v1/robots/{ROBOT}/jobs/events"))
+        .await;
+    assert_eq!(stream.status(), 200);
+    assert_eq!(stream.headers()["content-type"], "text/event-stream");
+    let mut body = stream.into_body();
+    let mut buffer = String::new();
+    let (event, job) = next_event(&mut body, &mut buffer).await;
+    assert_eq!(
+        (event.as_str(), &job["id"], &job["status"]),
+        ("job", &first, &json!("queued"))
+    );
+
+    let second = queue_single(&app, "RaiseRight", 1).await;
+    let (_, job) = next_event(&mut body, &mut buffer).await;
+    assert_eq!((&job["id"], &job["status"]), (&second, &json!("queued")));
+
+    // Both run; the stream tells each one's end.
+    let workers = app.workers.clone();
+    let running =
+        tokio::spawn(async move { while let Ran::Job(_) = workers.run_next().await.unwrap() {} });
+    let mut ended = std::collections::BTreeMap::new();
+    while ended.len() < 2 {
+        let (_, job) = next_event(&mut body, &mut buffer).await;
+        if job["status"] == "succeeded" {
+            ended.insert(job["id"].to_string(), job["completed"].clone());
+        }
+    }
+    running.await.unwrap();
+    assert_eq!(ended[&first.to_string()], 2);
+    assert_eq!(ended[&second.to_string()], 1);
+    app.get("/v1/robots/ghost/jobs/events").await.problem(404);
 }
 
 #[tokio::test]

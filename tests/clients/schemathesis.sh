@@ -27,6 +27,8 @@
 #                             etc.; the 5xx and schema checks still run on those answers
 #   object_level_authorization  there is a single token, no users to keep apart
 #   max_response_time         no latency bound is promised
+# and one operation is left out: streamJobEvents, whose body is an event stream that does not
+# end for minutes (tests/api/simulations.rs follows it).
 # Among those kept: not_a_server_error, status_code_conformance, content_type_conformance,
 # response_schema_conformance, response_headers_conformance, negative_data_rejection,
 # unsupported_method, allow_header_conformance, missing_required_header, ignored_auth,
@@ -61,6 +63,7 @@ common=(
   "${auth_header[@]}"
   --checks all
   --exclude-checks positive_data_acceptance,object_level_authorization
+  --exclude-operation-id streamJobEvents
   --max-examples "$max_examples"
   --workers "$workers"
   "${seed_args[@]}"

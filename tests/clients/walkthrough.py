@@ -221,17 +221,18 @@ def upload_csv(ctx: Ctx, robot: str, csv: str, **query: str) -> RecordingSummary
 
 
 def wait_for_jobs(ctx: Ctx, robot: str) -> list[Job]:
-    """Polls listJobs until no job of `robot` is queued or running."""
+    """Waits until no job of `robot` is queued or running: getJob with `wait` answers each time
+    a job changes, so this asks again only when something happened (no polling)."""
     deadline = time.monotonic() + ctx.sim_timeout
     while True:
         page = expect(list_jobs.sync_detailed(robot, client=ctx.client, limit=1000), 200, JobPage)
-        jobs = page.items
-        if not any(j.status in (JobStatus.QUEUED, JobStatus.RUNNING) for j in jobs):
-            return jobs
+        open_jobs = [j for j in page.items if j.status in (JobStatus.QUEUED, JobStatus.RUNNING)]
+        if not open_jobs:
+            return page.items
         if time.monotonic() > deadline:
             raise Failed(f"jobs of {robot} still not done after {ctx.sim_timeout:.0f} s: "
-                         + ", ".join(f"{j.id}:{j.status}" for j in jobs))
-        time.sleep(0.5)
+                         + ", ".join(f"{j.id}:{j.status}" for j in open_jobs))
+        expect(get_job.sync_detailed(open_jobs[0].id, client=ctx.client, wait=30), 200, Job)
 
 
 @step("health and contract")

@@ -161,6 +161,16 @@ impl From<RecordingKind> for JobKind {
     }
 }
 
+impl JobStatus {
+    /// Whether the job has ended: succeeded, failed or cancelled.
+    pub fn is_final(self) -> bool {
+        matches!(
+            self,
+            JobStatus::Succeeded | JobStatus::Failed | JobStatus::Cancelled
+        )
+    }
+}
+
 impl JobKind {
     /// The recording kind a job of this kind fills; None for whole-sequence trials.
     pub fn recording_kind(self) -> Option<RecordingKind> {

@@ -4,10 +4,11 @@ use crate::app::figures::SequenceFigure;
 use crate::app::predictions::MAX_INERTIAL_MULTIPLIER;
 use crate::app::{self, App};
 use crate::http::helpers::error::{ApiError, ApiResult};
+use crate::http::helpers::etag;
 use crate::http::helpers::extract::{Path, Query};
 use axum::extract::State;
-use axum::http::header;
-use axum::response::IntoResponse;
+use axum::http::HeaderMap;
+use axum::response::Response;
 use profeasm_core::algorithms::Params;
 use profeasm_core::domain::Name;
 use serde::Deserialize;
@@ -24,16 +25,13 @@ pub struct SequencePlot {
     inertial_multiplier: Option<f64>,
 }
 
-fn svg(body: String) -> impl IntoResponse {
-    ([(header::CONTENT_TYPE, SVG)], body)
-}
-
-/// Fig. 2 of a sequence: measured, stitched and predicted body angle Y.
+/// Fig. 2 of a sequence: measured, stitched and predicted body angle Y, with its ETag.
 pub async fn sequence(
     State(app): State<App>,
     Path(robot): Path<String>,
     Query(query): Query<SequencePlot>,
-) -> ApiResult<impl IntoResponse> {
+    headers: HeaderMap,
+) -> ApiResult<Response> {
     let sequence: Vec<Name> = query
         .sequence
         .split(',')
@@ -53,13 +51,16 @@ pub async fn sequence(
         inertial_multiplier,
         title: None,
     };
-    Ok(svg(app::figures::sequence(&app, &robot, figure).await?))
+    let figure = app::figures::sequence(&app, &robot, figure).await?;
+    Ok(etag::tagged(&headers, SVG, figure))
 }
 
-/// Fig. 3 of an evaluation: its precision–recall curve.
+/// Fig. 3 of an evaluation: its precision–recall curve, with its ETag.
 pub async fn evaluation(
     State(app): State<App>,
     Path((robot, id)): Path<(String, i64)>,
-) -> ApiResult<impl IntoResponse> {
-    Ok(svg(app::figures::evaluation(&app, &robot, id, None).await?))
+    headers: HeaderMap,
+) -> ApiResult<Response> {
+    let figure = app::figures::evaluation(&app, &robot, id, None).await?;
+    Ok(etag::tagged(&headers, SVG, figure))
 }

@@ -3,10 +3,10 @@
 use crate::app::{self, App};
 use crate::http::helpers::error::{ApiError, ApiResult};
 use crate::http::helpers::telemetry::Metrics;
-use crate::http::helpers::{MOTION_METHODS, MOTION_ROUTE, export_route};
+use crate::http::helpers::{MOTION_METHODS, MOTION_ROUTE, etag, export_route};
 use axum::Json;
 use axum::extract::{MatchedPath, State};
-use axum::http::{Method, StatusCode, Uri, header};
+use axum::http::{HeaderMap, Method, StatusCode, Uri, header};
 use axum::response::{IntoResponse, Response};
 use std::any::Any;
 use std::sync::Arc;
@@ -32,9 +32,9 @@ pub async fn readyz(State(app): State<App>) -> ApiResult<impl IntoResponse> {
     Ok((status, Json(readiness)))
 }
 
-/// `openapi.yaml`.
-pub async fn openapi() -> impl IntoResponse {
-    ([(header::CONTENT_TYPE, "application/yaml")], OPENAPI_YAML)
+/// `openapi.yaml`, with its ETag.
+pub async fn openapi(headers: HeaderMap) -> Response {
+    etag::tagged(&headers, "application/yaml", OPENAPI_YAML)
 }
 
 /// The Prometheus text exposition of the request counters, the job queue and the library

@@ -46,6 +46,27 @@ pub async fn check_head(request: Request, next: Next) -> Result<Response, ApiErr
     Ok(next.run(request).await)
 }
 
+/// Refuses a request body in an encoding other than gzip (which the router decompresses) with
+/// 415 in our format, before the decompression layer would answer it bare.
+pub async fn check_content_encoding(request: Request, next: Next) -> Result<Response, ApiError> {
+    let encodings: Vec<String> = request
+        .headers()
+        .get_all(axum::http::header::CONTENT_ENCODING)
+        .iter()
+        .flat_map(|value| value.to_str().unwrap_or("?").split(','))
+        .map(|encoding| encoding.trim().to_ascii_lowercase())
+        .filter(|encoding| encoding != "identity")
+        .collect();
+    match encodings.as_slice() {
+        [] => Ok(next.run(request).await),
+        [gzip] if gzip == "gzip" || gzip == "x-gzip" => Ok(next.run(request).await),
+        _ => Err(ApiError::unsupported_media_type(format!(
+            "Content-Encoding {} is not accepted: send the body as it is, or gzip it",
+            encodings.join(", ")
+        ))),
+    }
+}
+
 /// A body declared longer than this (or of undeclared length) is large: it waits for one of
 /// the [`bound_large_bodies`] slots.
 pub const LARGE_BODY_BYTES: u64 = 1024 * 1024;
@@ -73,6 +94,10 @@ pub async fn bound_large_bodies(
     let _slot = slots.acquire_owned().await.map_err(ApiError::internal)?;
     Ok(next.run(request).await)
 }
+
+/// How long a handler may take ([`time_out`]), for handlers that wait on purpose.
+#[derive(Debug, Clone, Copy)]
+pub struct RequestTimeout(pub std::time::Duration);
 
 /// Answers 503 when the handler takes longer than `timeout`. Dropping the handler drops its
 /// open transaction, which rolls back, so nothing is half-written; a write it had committed,

@@ -1,9 +1,10 @@
 //! What the handlers share: the error type and its problem+json answers, extractors that
-//! reject in that format, the bearer-token check, request ids, logs and metrics, and the
+//! reject in that format, the bearer-token check, request ids, logs and metrics, ETags, and the
 //! route patterns more than one piece of the layer needs.
 
 pub mod auth;
 pub mod error;
+pub mod etag;
 pub mod extract;
 pub mod idempotency;
 pub mod limits;
