@@ -8,6 +8,7 @@ COPY migrations ./migrations
 COPY benches ./benches
 COPY examples ./examples
 COPY openapi.yaml ./
+COPY web ./web
 RUN cargo build --release --locked --bin profeasm
 
 FROM debian:bookworm-slim

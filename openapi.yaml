@@ -62,7 +62,7 @@ info:
     If the server is started with `PROFEASM_TOKEN` set, every `/v1` request must carry
     `Authorization: Bearer <token>`. A request without a valid token gets 401 with
     `WWW-Authenticate: Bearer`. If the variable is not set, no authentication is needed.
-    `/healthz`, `/readyz`, `/metrics` and `/openapi.yaml` are always open.
+    `/healthz`, `/readyz`, `/metrics`, `/openapi.yaml` and `/docs` are always open.
 
     ## Request ids
 
@@ -225,6 +225,61 @@ paths:
             application/yaml: {}
         '304':
           $ref: '#/components/responses/NotModified'
+  /docs:
+    get:
+      tags: [meta]
+      summary: Read the API reference in a browser
+      operationId: getDocs
+      description: |
+        This document rendered by Swagger UI, which the server carries (a vendored copy), so
+        the page works offline and fetches nothing from elsewhere. Requests made from the
+        page's "Try it out" need the token when the server has one (Authorize). It needs no
+        token itself.
+      parameters:
+        - $ref: '#/components/parameters/IfNoneMatch'
+      responses:
+        '200':
+          description: The reference page.
+          headers:
+            ETag:
+              $ref: '#/components/headers/ETag'
+          content:
+            text/html:
+              schema:
+                type: string
+        '304':
+          $ref: '#/components/responses/NotModified'
+  /docs/{asset}:
+    get:
+      tags: [meta]
+      summary: Get a file of the API reference page
+      operationId: getDocsAsset
+      description: The Swagger UI files `/docs` loads. Any other name is 404.
+      parameters:
+        - name: asset
+          in: path
+          required: true
+          schema:
+            type: string
+            enum: [swagger-ui-bundle.js, swagger-ui.css]
+        - $ref: '#/components/parameters/IfNoneMatch'
+      responses:
+        '200':
+          description: The file.
+          headers:
+            ETag:
+              $ref: '#/components/headers/ETag'
+          content:
+            text/javascript:
+              schema:
+                type: string
+            text/css:
+              schema:
+                type: string
+        '304':
+          $ref: '#/components/responses/NotModified'
+        '404':
+          $ref: '#/components/responses/NotFound'
   /metrics:
     get:
       tags: [meta]

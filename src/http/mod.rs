@@ -12,7 +12,7 @@ use axum::handler::Handler;
 use axum::http::{HeaderValue, Method, header};
 use axum::routing::{MethodFilter, on};
 use handlers::{
-    evaluations, figures, jobs, meta, predictions, primitives, recordings, robots, searches,
+    docs, evaluations, figures, jobs, meta, predictions, primitives, recordings, robots, searches,
     simulations, trials,
 };
 use helpers::telemetry::Metrics;
@@ -141,6 +141,8 @@ fn public_routes() -> Routes {
         .add(Method::GET, "/healthz", meta::healthz)
         .add(Method::GET, "/readyz", meta::readyz)
         .add(Method::GET, "/openapi.yaml", meta::openapi)
+        .add(Method::GET, "/docs", docs::page)
+        .add(Method::GET, "/docs/{asset}", docs::asset)
         .add(Method::GET, "/metrics", meta::metrics)
 }
 

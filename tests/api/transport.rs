@@ -170,3 +170,41 @@ async fn browsers_on_a_configured_origin_may_call_the_api() {
         None
     );
 }
+
+/// The API reference in a browser: our page, and the Swagger UI files the binary carries.
+#[tokio::test]
+async fn the_reference_page_is_served_with_everything_it_loads() {
+    let app = TestApp::with_config(ServiceConfig {
+        token: Some("secret".into()),
+        ..ServiceConfig::default()
+    })
+    .await;
+    let page = app.get("/docs").await;
+    assert_eq!(page.status, 200, "open without the token");
+    assert_eq!(page.content_type().as_deref(), Some("text/html"));
+    let html = page.text();
+    // Everything it loads is on this server: the contract and the two vendored files.
+    let loaded: Vec<&str> = html
+        .split(['"', '\''])
+        .filter(|part| part.starts_with('/') || part.contains("://"))
+        .collect();
+    assert_eq!(
+        loaded,
+        [
+            "/docs/swagger-ui.css",
+            "/docs/swagger-ui-bundle.js",
+            "/openapi.yaml"
+        ]
+    );
+    for (file, media_type) in [
+        ("swagger-ui-bundle.js", "text/javascript"),
+        ("swagger-ui.css", "text/css"),
+    ] {
+        let asset = app.get(&format!("/docs/{file}")).await;
+        assert_eq!(asset.status, 200);
+        assert_eq!(asset.content_type().as_deref(), Some(media_type));
+        let vendored = std::fs::read(format!("web/vendor/swagger-ui/{file}")).unwrap();
+        assert_eq!(asset.body, vendored, "{file} as vendored");
+    }
+    app.get("/docs/index.html").await.problem(404);
+}

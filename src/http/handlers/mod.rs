@@ -1,6 +1,7 @@
 //! One module per resource. Each handler extracts, calls one use case, and shapes the answer
 //! (status, headers, body); none imports another (`.ci/check-layers.py` checks it).
 
+pub mod docs;
 pub mod evaluations;
 pub mod figures;
 pub mod jobs;
