@@ -7,7 +7,7 @@ use crate::storage::robots::Robot;
 use crate::storage::{self, Connection, Page, jobs::Job};
 use profeasm_core::domain::{JobKind, JobStatus, Name};
 use serde::Serialize;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// A job as clients see it.
 #[derive(Debug, Serialize)]
@@ -81,14 +81,25 @@ pub async fn get(app: &App, id: i64) -> Result<JobView> {
 /// fleet runs it, so its row is where the change shows.
 const WAIT_POLL: std::time::Duration = std::time::Duration::from_millis(200);
 
-/// What a waiting client sees change: how far the job is, and where in its life.
-fn progress_of(job: &Job) -> (JobStatus, i64, i64, Option<&str>) {
-    (
-        job.status,
-        job.completed,
-        job.attempts,
-        job.error.as_deref(),
-    )
+/// What a client following a job sees change: where it is in its life, how far it got, and
+/// its failed store attempts.
+#[derive(Debug, Clone, PartialEq, Eq)]
+struct Progress {
+    status: JobStatus,
+    completed: i64,
+    attempts: i64,
+    error: Option<String>,
+}
+
+impl From<&Job> for Progress {
+    fn from(job: &Job) -> Self {
+        Progress {
+            status: job.status,
+            completed: job.completed,
+            attempts: job.attempts,
+            error: job.error.clone(),
+        }
+    }
 }
 
 /// The job as soon as it differs from how it was when asked (status, progress, a failed
@@ -99,9 +110,10 @@ pub async fn wait(app: &App, id: i64, wait: std::time::Duration) -> Result<JobVi
     let mut conn = app.db.acquire().await?;
     let asked = find_job(&mut conn, id).await?;
     drop(conn);
-    let mut job = asked.clone();
+    let asked_progress = Progress::from(&asked);
+    let mut job = asked;
     while !job.status.is_final()
-        && progress_of(&job) == progress_of(&asked)
+        && Progress::from(&job) == asked_progress
         && tokio::time::Instant::now() < deadline
     {
         tokio::time::sleep_until((tokio::time::Instant::now() + WAIT_POLL).min(deadline)).await;
@@ -124,7 +136,7 @@ pub struct JobWatch {
     /// Jobs above this id are new to the watch.
     seen_up_to: i64,
     /// How the jobs not yet ended looked when last given.
-    open: HashMap<i64, (JobStatus, i64, i64, Option<String>)>,
+    open: HashMap<i64, Progress>,
     first: bool,
     ends_at: tokio::time::Instant,
 }
@@ -187,11 +199,12 @@ impl JobWatch {
             after = page.next_after;
             jobs.extend(page.items);
         }
+        let listed: HashSet<i64> = jobs.iter().map(|j| j.id).collect();
         let gone: Vec<i64> = self
             .open
             .keys()
             .copied()
-            .filter(|id| !jobs.iter().any(|j| j.id == *id))
+            .filter(|id| !listed.contains(id))
             .collect();
         for id in gone {
             match storage::jobs::get(&mut conn, id).await? {
@@ -205,8 +218,7 @@ impl JobWatch {
         jobs.dedup_by_key(|j| j.id);
         let mut changed = Vec::new();
         for job in jobs {
-            let now = progress_of(&job);
-            let now = (now.0, now.1, now.2, now.3.map(str::to_owned));
+            let now = Progress::from(&job);
             if self.open.get(&job.id) == Some(&now) {
                 continue;
             }

@@ -175,11 +175,13 @@ fn imu_topics(bag: &[u8]) -> Result<(Vec<TopicSummary>, BTreeMap<String, String>
         let message = message.map_err(not_mcap)?;
         let channel = &message.channel;
         if !is_imu(channel) {
-            let schema = channel
-                .schema
-                .as_ref()
-                .map_or("no schema", |s| s.name.as_str());
-            others.insert(channel.topic.clone(), schema.to_string());
+            if !others.contains_key(&channel.topic) {
+                let schema = channel
+                    .schema
+                    .as_ref()
+                    .map_or("no schema", |s| s.name.as_str());
+                others.insert(channel.topic.clone(), schema.to_string());
+            }
             continue;
         }
         let summary = match topics
