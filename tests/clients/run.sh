@@ -10,8 +10,11 @@
 #   server        starts the binary on a free port with a temporary database and a token,
 #                 waits for /healthz
 #   contract      the served GET /openapi.yaml equals openapi.yaml (a stale binary fails here)
-#   generate      openapi-python-client generates a client from openapi.yaml into a temp dir
+#   package       clients/python/regenerate.sh --check (the committed generated client is
+#                 current), then pip install ./clients/python into the venv
 #   walkthrough   walkthrough.py drives the documented walk-throughs through that client
+#   pytest        the package's own tests (clients/python/tests) against the same server
+#   readme        the example of clients/python/README.md, run against it
 #   schemathesis  schemathesis.sh against a second, fresh server (seeded by seed.py)
 # The servers are always stopped (trap). Exit status 0 only when every stage passed.
 #
@@ -108,14 +111,29 @@ contract() {
   fi
 }
 
-generate() {
-  "$venv/bin/openapi-python-client" generate --path "$repo/openapi.yaml" --output-path "$work/client" \
-    --overwrite --config "$here/openapi-python-client.yaml" 2>&1 | tee "$work/generate.log"
-  [ "${PIPESTATUS[0]}" -eq 0 ] && [ -d "$work/client/profeasm_client" ]
+package() {  # the committed client is what openapi.yaml generates; then it installs
+  OPENAPI_PYTHON_CLIENT="$venv/bin/openapi-python-client" bash "$repo/clients/python/regenerate.sh" --check
+  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps \
+    "$repo/clients/python"
 }
 
 walkthrough() {
-  PYTHONPATH="$work/client" "$venv/bin/python" "$here/walkthrough.py" "$base_url" --token "$token"
+  "$venv/bin/python" "$here/walkthrough.py" "$base_url" --token "$token"
+}
+
+package_tests() {
+  (cd "$repo" && PROFEASM_URL="$base_url" PROFEASM_TOKEN="$token" \
+    "$venv/bin/python" -m pytest -q -p no:cacheprovider clients/python/tests)
+}
+
+readme_example() {  # the python block of clients/python/README.md, run from the repository's root
+  "$venv/bin/python" - "$repo/clients/python/README.md" > "$work/readme_example.py" <<'PY'
+import re, sys
+blocks = re.findall(r"```python\n(.*?)```", open(sys.argv[1]).read(), re.S)
+assert len(blocks) == 1, f"{len(blocks)} python blocks"
+print(blocks[0])
+PY
+  (cd "$repo" && PROFEASM_URL="$base_url" PROFEASM_TOKEN="$token" "$venv/bin/python" "$work/readme_example.py")
 }
 
 schemathesis() {
@@ -128,8 +146,10 @@ run_all() {
   stage hadolint "$venv/bin/hadolint" "$repo/Dockerfile" || true
   stage server start_server walkthrough || return 1
   stage contract contract || true
-  stage generate generate || return 1
+  stage package package || return 1
   stage walkthrough walkthrough || true
+  stage pytest package_tests || true
+  stage readme readme_example || true
   stage server2 start_server schemathesis || return 1
   stage schemathesis schemathesis || true
 }

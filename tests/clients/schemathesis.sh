@@ -27,8 +27,10 @@
 #                             etc.; the 5xx and schema checks still run on those answers
 #   object_level_authorization  there is a single token, no users to keep apart
 #   max_response_time         no latency bound is promised
-# and one operation is left out: streamJobEvents, whose body is an event stream that does not
-# end for minutes (tests/api/simulations.rs follows it).
+# and some operations are left out: streamJobEvents, whose body is an event stream that does
+# not end for minutes (tests/api/simulations.rs follows it), and /docs with its files, static
+# pages rather than API (tests/api/transport.rs checks them; generating for their path crashed
+# hypothesis once, in CPython 3.11's ast.parse under schemathesis' worker threads).
 # Among those kept: not_a_server_error, status_code_conformance, content_type_conformance,
 # response_schema_conformance, response_headers_conformance, negative_data_rejection,
 # unsupported_method, allow_header_conformance, missing_required_header, ignored_auth,
@@ -64,6 +66,7 @@ common=(
   --checks all
   --exclude-checks positive_data_acceptance,object_level_authorization
   --exclude-operation-id streamJobEvents
+  --exclude-path-regex '^/docs'
   --max-examples "$max_examples"
   --workers "$workers"
   "${seed_args[@]}"

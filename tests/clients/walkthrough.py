@@ -4,15 +4,16 @@
 Usage: walkthrough.py BASE_URL [--token TOKEN] [--suffix S] [--sim-timeout SECONDS]
 
 BASE_URL is the server's root (http://127.0.0.1:8080, without /v1). The generated package
-`profeasm_client` must be importable (run.sh puts the generator's output on PYTHONPATH; see
-openapi-python-client.yaml for its name).
+`profeasm_client` must be importable: `pip install ./clients/python`, as run.sh does (the
+committed generated client, see clients/python/README.md).
 
 Every step goes through the generated, typed `sync_detailed` functions and checks the status
 code, the content type and the parsed model. Where the generated client cannot do something,
 the step says so and uses the client's own httpx client (`client.get_httpx_client()`, which
 carries the base URL and the token) instead:
   * non-JSON request bodies: the generator drops them (it only emits the application/json
-    variant, and binary ones, which openapi-python-client.yaml maps application/x-mcap to),
+    variant, and binary ones, which clients/python/openapi-python-client.yaml maps
+    application/x-mcap to),
     so `text/csv` recordings (upload_csv()) and primitives from Webots and Choregraphe files
     (import_primitive()) are posted with the httpx client. ROS 2 bags go through the
     generated client as a File.
@@ -116,7 +117,7 @@ try:
     from mcap_ros2.writer import Writer as Ros2BagWriter
 except ImportError as e:  # pragma: no cover - environment problem, not a test failure
     print(f"walkthrough: cannot import the generated client: {e}", file=sys.stderr)
-    print("walkthrough: generate it with openapi-python-client and put it on PYTHONPATH", file=sys.stderr)
+    print("walkthrough: install it with pip install ./clients/python", file=sys.stderr)
     sys.exit(2)
 
 

@@ -1,5 +1,5 @@
-# Configuration of `openapi-python-client generate` for tests/clients (see run.sh).
-# A stable package name, so walkthrough.py can `import profeasm_client` whatever the spec's
+# Configuration of `openapi-python-client generate` for the package (regenerate.sh).
+# A stable package name, so the package is `import profeasm_client` whatever the spec's
 # title says, and no post hooks: the default hooks call `ruff` from PATH, which CI's venv
 # need not have on PATH; formatting the generated code is not needed to run it.
 project_name_override: profeasm-client

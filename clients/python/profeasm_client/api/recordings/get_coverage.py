@@ -1,0 +1,245 @@
+from http import HTTPStatus
+from typing import Any, cast
+from urllib.parse import quote
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.coverage import Coverage
+from ...models.problem import Problem
+from typing import cast
+
+
+
+def _get_kwargs(
+    robot: str,
+
+) -> dict[str, Any]:
+    
+
+    
+
+    
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/v1/robots/{robot}/coverage".format(robot=quote(str(robot), safe=""),),
+    }
+
+
+    return _kwargs
+
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Coverage | Problem | None:
+    if response.status_code == 200:
+        response_200 = Coverage.from_dict(response.json())
+
+
+
+        return response_200
+
+    if response.status_code == 400:
+        response_400 = Problem.from_dict(response.json())
+
+
+
+        return response_400
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+
+
+        return response_404
+
+    if response.status_code == 414:
+        response_414 = Problem.from_dict(response.json())
+
+
+
+        return response_414
+
+    if response.status_code == 431:
+        response_431 = Problem.from_dict(response.json())
+
+
+
+        return response_431
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+
+
+        return response_500
+
+    if response.status_code == 503:
+        response_503 = Problem.from_dict(response.json())
+
+
+
+        return response_503
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Coverage | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    robot: str,
+    *,
+    client: AuthenticatedClient,
+
+) -> Response[Coverage | Problem]:
+    """ Count recorded iterations per recording key
+
+     Counts the recorded iterations of every recording key. This covers `single` and
+    `start_single` of every primitive and `interpolation` of every ordered pair of
+    distinct primitives. `missing` lists every key without any recording; `complete` is
+    true when none is missing. The answer is not paged, and `interpolations` grows as
+    n·(n−1) for n primitives.
+
+    Args:
+        robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Coverage | Problem]
+     """
+
+
+    kwargs = _get_kwargs(
+        robot=robot,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    robot: str,
+    *,
+    client: AuthenticatedClient,
+
+) -> Coverage | Problem | None:
+    """ Count recorded iterations per recording key
+
+     Counts the recorded iterations of every recording key. This covers `single` and
+    `start_single` of every primitive and `interpolation` of every ordered pair of
+    distinct primitives. `missing` lists every key without any recording; `complete` is
+    true when none is missing. The answer is not paged, and `interpolations` grows as
+    n·(n−1) for n primitives.
+
+    Args:
+        robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Coverage | Problem
+     """
+
+
+    return sync_detailed(
+        robot=robot,
+client=client,
+
+    ).parsed
+
+async def asyncio_detailed(
+    robot: str,
+    *,
+    client: AuthenticatedClient,
+
+) -> Response[Coverage | Problem]:
+    """ Count recorded iterations per recording key
+
+     Counts the recorded iterations of every recording key. This covers `single` and
+    `start_single` of every primitive and `interpolation` of every ordered pair of
+    distinct primitives. `missing` lists every key without any recording; `complete` is
+    true when none is missing. The answer is not paged, and `interpolations` grows as
+    n·(n−1) for n primitives.
+
+    Args:
+        robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Coverage | Problem]
+     """
+
+
+    kwargs = _get_kwargs(
+        robot=robot,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    robot: str,
+    *,
+    client: AuthenticatedClient,
+
+) -> Coverage | Problem | None:
+    """ Count recorded iterations per recording key
+
+     Counts the recorded iterations of every recording key. This covers `single` and
+    `start_single` of every primitive and `interpolation` of every ordered pair of
+    distinct primitives. `missing` lists every key without any recording; `complete` is
+    true when none is missing. The answer is not paged, and `interpolations` grows as
+    n·(n−1) for n primitives.
+
+    Args:
+        robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Coverage | Problem
+     """
+
+
+    return (await asyncio_detailed(
+        robot=robot,
+client=client,
+
+    )).parsed

@@ -1,0 +1,95 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..models.effective_params_axis import EffectiveParamsAxis
+
+
+
+
+
+
+T = TypeVar("T", bound="EffectiveParams")
+
+
+
+@_attrs_define
+class EffectiveParams:
+    """ The parameters the prediction ran with, with the defaults filled in.
+
+        Attributes:
+            inertial_multiplier (float):
+            fallen_threshold (float):
+            acc_threshold (float):
+            step_multiplier_dec (float):
+            axis (EffectiveParamsAxis):
+     """
+
+    inertial_multiplier: float
+    fallen_threshold: float
+    acc_threshold: float
+    step_multiplier_dec: float
+    axis: EffectiveParamsAxis
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        inertial_multiplier = self.inertial_multiplier
+
+        fallen_threshold = self.fallen_threshold
+
+        acc_threshold = self.acc_threshold
+
+        step_multiplier_dec = self.step_multiplier_dec
+
+        axis = self.axis.value
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "inertial_multiplier": inertial_multiplier,
+            "fallen_threshold": fallen_threshold,
+            "acc_threshold": acc_threshold,
+            "step_multiplier_dec": step_multiplier_dec,
+            "axis": axis,
+        })
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        inertial_multiplier = d.pop("inertial_multiplier")
+
+        fallen_threshold = d.pop("fallen_threshold")
+
+        acc_threshold = d.pop("acc_threshold")
+
+        step_multiplier_dec = d.pop("step_multiplier_dec")
+
+        axis = EffectiveParamsAxis(d.pop("axis"))
+
+
+
+
+        effective_params = cls(
+            inertial_multiplier=inertial_multiplier,
+            fallen_threshold=fallen_threshold,
+            acc_threshold=acc_threshold,
+            step_multiplier_dec=step_multiplier_dec,
+            axis=axis,
+        )
+
+        return effective_params
+

@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+class EffectiveParamsAxis(StrEnum):
+    BOTH = "both"
+    X = "x"
+    Y = "y"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,8 @@
+from enum import StrEnum
+
+class FallAxis(StrEnum):
+    X = "x"
+    Y = "y"
+
+    def __str__(self) -> str:
+        return str(self.value)
