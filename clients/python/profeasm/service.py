@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import gzip
+import json
 import time
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
@@ -59,11 +60,14 @@ class JobFailed(Exception):
 
 
 def _problem(response: httpx.Response | Response[Any]) -> ProblemError:
+    """The answer as a ProblemError: its problem document, or the start of whatever it was."""
     try:
-        body = httpx.Response(200, content=response.content).json()
+        body = json.loads(response.content)
     except ValueError:
+        body = None
+    if not isinstance(body, dict):
         body = {"detail": response.content[:300].decode("utf-8", "replace")}
-    return ProblemError(int(response.status_code), body if isinstance(body, dict) else {"detail": body})
+    return ProblemError(int(response.status_code), body)
 
 
 def _parsed(response: Response[Any], status: int, model: type) -> Any:

@@ -58,6 +58,7 @@ def test_a_folder_of_motions_imports_and_logs_upload_gzipped(service: Service, r
     with pytest.raises(ProblemError) as refused:
         service.upload_log(robot, csv_log(tmp_path / "b.csv", 5, 0.1), kind="single", primitive="Nope")
     assert refused.value.status == 422
+    assert refused.value.problem["type"].startswith("urn:profeasm:problem:"), refused.value.problem
     with pytest.raises(ValueError):
         service.upload_log(robot, tmp_path / "log.txt", kind="single", primitive=first)
 
