@@ -336,6 +336,8 @@ pub fn parse(
     if chosen.messages > imu::MAX_SAMPLES {
         return Err(imu::too_many(chosen.messages).into());
     }
+    // A second pass over the bag: the first only counted, so only the chosen topic is decoded
+    // and held, and a bad message elsewhere cannot refuse it.
     let mut readings = Vec::with_capacity(chosen.messages);
     for message in messages(bag)? {
         let message = message.map_err(not_mcap)?;

@@ -9,32 +9,39 @@ use axum::http::HeaderMap;
 use axum::response::Response;
 
 /// Our page that loads Swagger UI over `/openapi.yaml`.
-const PAGE: &str = include_str!("../../../web/docs.html");
+static PAGE: etag::Fixed = etag::Fixed::new(
+    "text/html; charset=utf-8",
+    include_bytes!("../../../web/docs.html"),
+);
 
 /// The files the page loads, by the name it loads them under.
-const ASSETS: [(&str, &str, &[u8]); 2] = [
+static ASSETS: [(&str, etag::Fixed); 2] = [
     (
         "swagger-ui-bundle.js",
-        "text/javascript; charset=utf-8",
-        include_bytes!("../../../web/vendor/swagger-ui/swagger-ui-bundle.js"),
+        etag::Fixed::new(
+            "text/javascript; charset=utf-8",
+            include_bytes!("../../../web/vendor/swagger-ui/swagger-ui-bundle.js"),
+        ),
     ),
     (
         "swagger-ui.css",
-        "text/css; charset=utf-8",
-        include_bytes!("../../../web/vendor/swagger-ui/swagger-ui.css"),
+        etag::Fixed::new(
+            "text/css; charset=utf-8",
+            include_bytes!("../../../web/vendor/swagger-ui/swagger-ui.css"),
+        ),
     ),
 ];
 
 /// The reference page.
 pub async fn page(headers: HeaderMap) -> Response {
-    etag::tagged(&headers, "text/html; charset=utf-8", PAGE)
+    PAGE.respond(&headers)
 }
 
 /// One of the page's files; 404 for any other name.
 pub async fn asset(Path(name): Path<String>, headers: HeaderMap) -> ApiResult<Response> {
-    let (_, media_type, bytes) = ASSETS
-        .into_iter()
-        .find(|(asset, _, _)| *asset == name)
+    let (_, file) = ASSETS
+        .iter()
+        .find(|(asset, _)| *asset == name)
         .ok_or_else(|| ApiError::not_found(format!("/docs has no file {name}")))?;
-    Ok(etag::tagged(&headers, media_type, bytes))
+    Ok(file.respond(&headers))
 }

@@ -32,9 +32,12 @@ pub async fn readyz(State(app): State<App>) -> ApiResult<impl IntoResponse> {
     Ok((status, Json(readiness)))
 }
 
+/// The contract as served, its ETag worked out once.
+static OPENAPI: etag::Fixed = etag::Fixed::new("application/yaml", OPENAPI_YAML.as_bytes());
+
 /// `openapi.yaml`, with its ETag.
 pub async fn openapi(headers: HeaderMap) -> Response {
-    etag::tagged(&headers, "application/yaml", OPENAPI_YAML)
+    OPENAPI.respond(&headers)
 }
 
 /// The Prometheus text exposition of the request counters, the job queue and the library

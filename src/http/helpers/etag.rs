@@ -7,18 +7,55 @@ use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use sha2::{Digest, Sha256};
 use std::fmt::Write;
+use std::sync::OnceLock;
 
 /// `body` as `media_type` with its ETag, or 304 without a body when the client holds it.
 pub fn tagged(request: &HeaderMap, media_type: &'static str, body: impl Into<Bytes>) -> Response {
     let body = body.into();
-    let digest = Sha256::digest(&body);
+    let tag = tag_of(&body);
+    answer(request, media_type, &tag, body)
+}
+
+/// A body compiled into the binary, whose ETag is worked out on first use only (the Swagger
+/// UI bundle is 1.7 MB).
+pub struct Fixed {
+    media_type: &'static str,
+    body: &'static [u8],
+    tag: OnceLock<String>,
+}
+
+impl Fixed {
+    /// `body`, served as `media_type`.
+    pub const fn new(media_type: &'static str, body: &'static [u8]) -> Self {
+        Fixed {
+            media_type,
+            body,
+            tag: OnceLock::new(),
+        }
+    }
+
+    /// As [`tagged`] answers it.
+    pub fn respond(&self, request: &HeaderMap) -> Response {
+        let tag = self.tag.get_or_init(|| tag_of(self.body));
+        answer(request, self.media_type, tag, Bytes::from_static(self.body))
+    }
+}
+
+/// The weak ETag of `body`: the first 16 bytes of its SHA-256, in hex.
+fn tag_of(body: &[u8]) -> String {
+    let digest = Sha256::digest(body);
     let mut tag = String::from("W/\"");
     for byte in &digest[..16] {
         write!(tag, "{byte:02x}").expect("writing to a String");
     }
     tag.push('"');
-    let etag = HeaderValue::from_str(&tag).expect("hex digits are a header value");
-    if held(request, &tag) {
+    tag
+}
+
+/// `body` with its ETag `tag`, or 304 when the request holds that tag.
+fn answer(request: &HeaderMap, media_type: &'static str, tag: &str, body: Bytes) -> Response {
+    let etag = HeaderValue::from_str(tag).expect("hex digits are a header value");
+    if held(request, tag) {
         return (StatusCode::NOT_MODIFIED, [(header::ETAG, etag)]).into_response();
     }
     (
