@@ -64,6 +64,10 @@ info:
     `WWW-Authenticate: Bearer`. If the variable is not set, no authentication is needed.
     `/healthz`, `/readyz`, `/metrics`, `/openapi.yaml` and `/docs` are always open.
 
+    The web page (`GET /`, tag `web`) asks a browser for the token once (`/login`) and keeps
+    a session cookie for the rest of the browser session. The cookie admits GET and HEAD
+    requests only, to the pages and to `/v1` alike; everything else needs the bearer token.
+
     ## Request ids
 
     Every response carries `X-Request-Id`. A request that brings its own `X-Request-Id`
@@ -151,7 +155,278 @@ tags:
     description: Precision and recall of the predictions against a robot's trials, per inertial multiplier, stored.
   - name: meta
     description: Health, metrics and this contract.
+  - name: web
+    description: The web page for people, server-rendered HTML.
 paths:
+  /:
+    get:
+      tags: [web]
+      summary: See the robots in a browser
+      operationId: getWebRobots
+      description: |
+        The web page's first page: every robot, a page at a time, each a link to its own
+        page. Server-rendered HTML that loads nothing from elsewhere. With a token configured,
+        a browser without the session cookie is sent to `/login` (303); a program may send the
+        bearer token instead.
+      security:
+        - bearer: []
+        - {}
+      parameters:
+        - name: limit
+          in: query
+          schema: {type: integer, minimum: 1, maximum: 1000, default: 100}
+        - name: cursor
+          in: query
+          schema: {type: string}
+      responses:
+        '200':
+          $ref: '#/components/responses/WebPage'
+        '303':
+          $ref: '#/components/responses/ToLogin'
+        '400':
+          $ref: '#/components/responses/WebBadRequest'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '500':
+          $ref: '#/components/responses/WebServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+  /robots/{robot}:
+    get:
+      tags: [web]
+      summary: See one robot in a browser
+      operationId: getWebRobot
+      description: |
+        One robot at a glance: its library; the coverage matrix of the |P|(|P|+1) recordings
+        ProFeaSM needs (the initial pose's row holds each `single_P`, the diagonal each
+        `startSingle_P`, row P and column Q `interpolation_{P,Q}`; each cell recorded with its
+        iterations, queued, or missing); every unfinished job and the latest 20 others; the
+        trials' tally and the latest 20; the latest 20 evaluations and the Fig. 3 curve of one
+        (`evaluation`, by default the latest); and forms to predict a sequence or search.
+        Its script follows `GET /v1/robots/{robot}/jobs/events` and swaps in the sections a
+        change touches, fetched again from this page.
+      security:
+        - bearer: []
+        - {}
+      parameters:
+        - $ref: '#/components/parameters/Robot'
+        - name: evaluation
+          in: query
+          description: The evaluation whose Fig. 3 the page shows.
+          schema: {type: integer}
+      responses:
+        '200':
+          $ref: '#/components/responses/WebPage'
+        '303':
+          $ref: '#/components/responses/ToLogin'
+        '400':
+          $ref: '#/components/responses/WebBadRequest'
+        '404':
+          $ref: '#/components/responses/WebNotFound'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '500':
+          $ref: '#/components/responses/WebServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+  /robots/{robot}/sequence:
+    get:
+      tags: [web]
+      summary: Predict one sequence in a browser
+      operationId: getWebSequence
+      description: |
+        The prediction of one sequence (as `POST /v1/robots/{robot}/predictions` with the
+        paper's parameters, `inertial_multiplier` if given, and missing recordings refused)
+        with its Fig. 2 (`GET /v1/robots/{robot}/predictions/plot.svg`). Without `sequence`,
+        the form alone. What the prediction refuses (unknown primitives, missing recordings,
+        a multiplier out of range) is shown on the page, with the status the API gives it.
+      security:
+        - bearer: []
+        - {}
+      parameters:
+        - $ref: '#/components/parameters/Robot'
+        - name: sequence
+          in: query
+          description: Primitive names, comma-separated.
+          schema: {type: string}
+          example: wave,shrug
+        - name: inertial_multiplier
+          in: query
+          description: Empty or absent for the paper's value.
+          schema: {type: string}
+      responses:
+        '200':
+          $ref: '#/components/responses/WebPage'
+        '303':
+          $ref: '#/components/responses/ToLogin'
+        '400':
+          $ref: '#/components/responses/WebBadRequest'
+        '404':
+          $ref: '#/components/responses/WebNotFound'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '422':
+          $ref: '#/components/responses/WebRefused'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '500':
+          $ref: '#/components/responses/WebServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+  /robots/{robot}/search:
+    get:
+      tags: [web]
+      summary: Search for the safest sequences in a browser
+      operationId: getWebSearch
+      description: |
+        The sequences that stand for a task, lowest peak first (as
+        `POST /v1/robots/{robot}/searches` with the default budget), each a link to its
+        prediction page. Without `labels`, the form alone; what the search refuses is shown
+        on the page, with the status the API gives it.
+      security:
+        - bearer: []
+        - {}
+      parameters:
+        - $ref: '#/components/parameters/Robot'
+        - name: labels
+          in: query
+          description: Labels, comma-separated.
+          schema: {type: string}
+          example: angry,sad,surprised
+        - name: order
+          in: query
+          description: '`fixed` keeps the labels in the given order; anything else is any order.'
+          schema: {type: string}
+        - name: k
+          in: query
+          description: How many sequences; empty or absent for the default.
+          schema: {type: string}
+        - name: inertial_multiplier
+          in: query
+          description: Empty or absent for the paper's value.
+          schema: {type: string}
+      responses:
+        '200':
+          $ref: '#/components/responses/WebPage'
+        '303':
+          $ref: '#/components/responses/ToLogin'
+        '400':
+          $ref: '#/components/responses/WebBadRequest'
+        '404':
+          $ref: '#/components/responses/WebNotFound'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '422':
+          $ref: '#/components/responses/WebRefused'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '500':
+          $ref: '#/components/responses/WebServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+  /login:
+    get:
+      tags: [web]
+      summary: Get the web page's login form
+      operationId: getWebLogin
+      description: |
+        A token field for a server with a token; without one, a link on. `next` is where to
+        go afterwards (a path of this site; anything else is `/`).
+      parameters:
+        - name: next
+          in: query
+          schema: {type: string}
+      responses:
+        '200':
+          $ref: '#/components/responses/WebPage'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    post:
+      tags: [web]
+      summary: Log the browser in with the token
+      operationId: logInWeb
+      description: |
+        The right token gets a session cookie (`profeasm_session`: `HttpOnly`,
+        `SameSite=Strict`, no expiry, so it ends with the browser session; it holds the
+        token's SHA-256, not the token) and a 303 to `next`. The cookie admits the browser's
+        GET and HEAD requests only, to the pages and `/v1` alike, so that the page can load
+        its figures and job stream; anything that changes data still needs the bearer token.
+        A wrong token gets the form again with 401.
+      requestBody:
+        required: true
+        content:
+          application/x-www-form-urlencoded:
+            schema:
+              type: object
+              required: [token]
+              properties:
+                token: {type: string}
+                next: {type: string}
+      responses:
+        '303':
+          description: Logged in (or no token is needed); on to `next`.
+          headers:
+            Location:
+              schema: {type: string}
+            Set-Cookie:
+              schema: {type: string}
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          description: Not this service's token; the form again.
+          content:
+            text/html:
+              schema: {type: string}
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/UnprocessableEntity'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+  /logout:
+    post:
+      tags: [web]
+      summary: End the browser's session
+      operationId: logOutWeb
+      description: Clears the session cookie and sends the browser to `/login`.
+      responses:
+        '303':
+          description: Logged out.
+          headers:
+            Location:
+              schema: {type: string}
+            Set-Cookie:
+              schema: {type: string}
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /healthz:
     get:
       tags: [meta]
@@ -2117,6 +2392,39 @@ components:
       schema:
         type: string
   responses:
+    WebPage:
+      description: The page.
+      content:
+        text/html:
+          schema: {type: string}
+    ToLogin:
+      description: A token is configured and the browser has no session; on to `/login?next=…`.
+      headers:
+        Location:
+          schema: {type: string}
+    WebBadRequest:
+      description: A malformed query, shown as a page (or, when the query cannot be read at all, as a problem).
+      content:
+        text/html:
+          schema: {type: string}
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    WebNotFound:
+      description: No such robot, shown as a page.
+      content:
+        text/html:
+          schema: {type: string}
+    WebRefused:
+      description: What the prediction or search refused (unknown names, missing recordings, values out of range), shown on the page.
+      content:
+        text/html:
+          schema: {type: string}
+    WebServerError:
+      description: The server failed; the page says so and the cause is in its log.
+      content:
+        text/html:
+          schema: {type: string}
     IdempotencyInProgress:
       description: |
         A request with the same `Idempotency-Key` is still being handled; retry once it has

@@ -186,7 +186,8 @@ impl EvaluationReport {
 pub struct EvaluationView {
     /// Its id, in the robot's evaluations.
     pub id: i64,
-    created_at: String,
+    /// When it was stored.
+    pub created_at: String,
     /// What it found.
     #[serde(flatten)]
     pub report: EvaluationReport,

@@ -14,24 +14,32 @@ use std::collections::{HashMap, HashSet};
 pub struct JobView {
     /// Its id.
     pub id: i64,
-    robot: Name,
-    kind: JobKind,
+    /// The robot it simulates.
+    pub robot: Name,
+    /// What it records, or `sequence` for trials.
+    pub kind: JobKind,
     /// `[P]` for single/start_single, `[from, to]` for interpolation, the sequence for sequence.
-    primitives: Vec<Name>,
-    iterations: i64,
-    completed: i64,
+    pub primitives: Vec<Name>,
+    /// How many iterations it runs.
+    pub iterations: i64,
+    /// How many are stored.
+    pub completed: i64,
     /// completed / iterations.
-    progress: f64,
+    pub progress: f64,
     /// Where it is in its life.
     pub status: JobStatus,
     /// Why it failed, or why its last store attempt failed.
     pub error: Option<String>,
     /// Failed store attempts, each followed by a retry.
-    attempts: i64,
-    seed: i64,
-    created_at: String,
-    started_at: Option<String>,
-    finished_at: Option<String>,
+    pub attempts: i64,
+    /// The simulator's seed of its first iteration.
+    pub seed: i64,
+    /// When it was queued.
+    pub created_at: String,
+    /// When a worker first took it.
+    pub started_at: Option<String>,
+    /// When it ended.
+    pub finished_at: Option<String>,
 }
 
 impl JobView {

@@ -12,6 +12,7 @@ pub mod figures;
 pub mod idempotency;
 pub mod jobs;
 pub mod library;
+pub mod overview;
 pub mod predictions;
 pub mod primitives;
 pub mod recordings;

@@ -57,6 +57,14 @@ pub struct EffectiveParams {
 }
 
 impl ParamsInput {
+    /// The paper's parameters, with this inertialMultiplier when one is given.
+    pub fn with_inertial_multiplier(inertial_multiplier: Option<f64>) -> Self {
+        ParamsInput {
+            inertial_multiplier,
+            ..ParamsInput::default()
+        }
+    }
+
     /// Whether the caller set inertialMultiplier (an evaluation sweeps it instead).
     pub(super) fn names_inertial_multiplier(&self) -> bool {
         self.inertial_multiplier.is_some()
@@ -144,6 +152,21 @@ pub struct PredictionRequest {
     iterations: Option<i64>,
 }
 
+impl PredictionRequest {
+    /// Predicts the listed sequences with these parameters, refusing when recordings are
+    /// missing.
+    pub fn listed(sequences: Vec<Vec<Name>>, params: ParamsInput) -> Self {
+        PredictionRequest {
+            sequences: Some(sequences),
+            generate: None,
+            params,
+            include_trajectories: false,
+            missing: MissingPolicy::Fail,
+            iterations: None,
+        }
+    }
+}
+
 /// What a batch with missing recordings does.
 #[derive(Debug, Default, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -158,14 +181,16 @@ pub enum MissingPolicy {
 /// The prediction of one sequence.
 #[derive(Debug, Serialize)]
 pub struct PredictionResult {
-    sequence: Vec<Name>,
-    falls: bool,
+    /// The sequence predicted.
+    pub sequence: Vec<Name>,
+    /// Whether it is predicted to fall.
+    pub falls: bool,
     /// Largest |angle| of the predicted trajectory, its recorded single_{P1} part included.
-    peak_abs_angle: f64,
+    pub peak_abs_angle: f64,
     /// When the predicted part first passes the threshold, from the first sample of single_{P1}.
-    first_fall_time_s: Option<f64>,
+    pub first_fall_time_s: Option<f64>,
     /// Which axis fell first ("x" or "y"); null when the sequence stands.
-    fall_axis: Option<Axis>,
+    pub fall_axis: Option<Axis>,
     #[serde(skip_serializing_if = "Option::is_none")]
     predicted: Option<Vec<f64>>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -182,7 +207,8 @@ pub struct PredictionResult {
 pub struct PredictionResponse {
     /// One result per sequence.
     pub results: Vec<PredictionResult>,
-    params: EffectiveParams,
+    /// The parameters it ran with.
+    pub params: EffectiveParams,
 }
 
 /// What a prediction request came to.

@@ -126,7 +126,8 @@ struct ImportReport {
 pub struct PrimitiveView {
     /// Its name.
     pub name: Name,
-    labels: Vec<String>,
+    /// What it expresses.
+    pub labels: Vec<String>,
     keyframes: Option<Vec<Keyframe>>,
     created_at: String,
     /// Only in the answer to a file import.

@@ -6,6 +6,7 @@ use super::error::{Error, FieldError, Result};
 use super::primitives::{invalid_file, refused_import};
 use super::{App, file_text, find_robot, present};
 use crate::storage::Connection;
+use crate::storage::primitives::Primitive;
 use crate::storage::recordings::{NewRecording, Recording, Summary};
 use crate::storage::robots::Robot;
 use crate::storage::{self, Page};
@@ -498,27 +499,36 @@ pub async fn delete(app: &App, robot: &str, id: i64) -> Result<()> {
 /// How many iterations a primitive's own recordings have.
 #[derive(Debug, Serialize)]
 pub struct PrimitiveCoverage {
-    name: Name,
-    single: i64,
-    start_single: i64,
+    /// The primitive.
+    pub name: Name,
+    /// Iterations of single_P.
+    pub single: i64,
+    /// Iterations of start_single_P.
+    pub start_single: i64,
 }
 
 /// How many iterations an ordered pair's interpolation has.
 #[derive(Debug, Serialize)]
 pub struct PairCoverage {
-    from: Name,
-    to: Name,
-    interpolation: i64,
+    /// The primitive interpolated from.
+    pub from: Name,
+    /// The primitive interpolated to.
+    pub to: Name,
+    /// Iterations of the interpolation.
+    pub interpolation: i64,
 }
 
 /// What a robot has recorded of everything its library could need.
 #[derive(Debug, Serialize)]
 pub struct Coverage {
-    primitives: Vec<PrimitiveCoverage>,
-    interpolations: Vec<PairCoverage>,
+    /// Per primitive, in the library's order.
+    pub primitives: Vec<PrimitiveCoverage>,
+    /// Per ordered pair of distinct primitives, by their first and then second primitive.
+    pub interpolations: Vec<PairCoverage>,
     /// Every key without a single recording.
-    missing: Vec<RecordingKey>,
-    complete: bool,
+    pub missing: Vec<RecordingKey>,
+    /// Whether nothing is missing.
+    pub complete: bool,
 }
 
 /// Iteration counts per recording key, over every primitive and ordered pair of distinct primitives.
@@ -527,7 +537,16 @@ pub async fn coverage(app: &App, robot: &str) -> Result<Coverage> {
     let mut conn = app.db.acquire().await?;
     let robot = find_robot(&mut conn, robot).await?;
     let primitives = storage::primitives::all(&mut conn, robot.id).await?;
-    let counts: BTreeMap<RecordingKey<i64>, i64> = storage::recordings::counts(&mut conn, robot.id)
+    coverage_of(&mut conn, robot.id, &primitives).await
+}
+
+/// [`coverage`] of the robot with this id and these primitives.
+pub(super) async fn coverage_of(
+    conn: &mut Connection,
+    robot_id: i64,
+    primitives: &[Primitive],
+) -> Result<Coverage> {
+    let counts: BTreeMap<RecordingKey<i64>, i64> = storage::recordings::counts(conn, robot_id)
         .await?
         .into_iter()
         .collect();
@@ -540,7 +559,7 @@ pub async fn coverage(app: &App, robot: &str) -> Result<Coverage> {
         }
     };
     let mut per_primitive = Vec::new();
-    for p in &primitives {
+    for p in primitives {
         let single = count(RecordingKey::Single { primitive: p.id });
         let start_single = count(RecordingKey::StartSingle { primitive: p.id });
         note_missing(RecordingKey::Single { primitive: p.id }, single);
@@ -552,7 +571,7 @@ pub async fn coverage(app: &App, robot: &str) -> Result<Coverage> {
         });
     }
     let mut pairs = Vec::new();
-    for from in &primitives {
+    for from in primitives {
         for to in primitives.iter().filter(|to| to.id != from.id) {
             let key = RecordingKey::Interpolation {
                 from: from.id,

@@ -41,13 +41,18 @@ pub struct RegisterRobot {
 pub struct RobotView {
     /// Its name.
     pub name: Name,
-    model: Model,
-    sample_rate_hz: f64,
+    /// The NAO it is.
+    pub model: Model,
+    /// The rate its recordings are resampled to.
+    pub sample_rate_hz: f64,
     /// null: StandInit.
-    initial_pose: Option<BTreeMap<String, f64>>,
-    velocity_fraction: f64,
-    interpolation: InterpolationProfile,
-    created_at: String,
+    pub initial_pose: Option<BTreeMap<String, f64>>,
+    /// Share of each joint's maximum velocity its motions run at.
+    pub velocity_fraction: f64,
+    /// How its interpolations between primitives move.
+    pub interpolation: InterpolationProfile,
+    /// When it was registered.
+    pub created_at: String,
 }
 
 impl From<Robot> for RobotView {

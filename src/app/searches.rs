@@ -41,13 +41,35 @@ pub struct SearchRequest {
     max_prefixes: Option<i64>,
 }
 
+impl SearchRequest {
+    /// The `k` safest sequences (or the default number) of a task, predicted with these
+    /// parameters, within the default budget.
+    pub fn for_labels(
+        labels: Vec<String>,
+        order: LabelOrder,
+        k: Option<i64>,
+        params: ParamsInput,
+    ) -> Self {
+        SearchRequest {
+            labels,
+            order,
+            k,
+            params,
+            exclude_primitives: Vec::new(),
+            max_prefixes: None,
+        }
+    }
+}
+
 /// One sequence a search found: it does not fall.
 #[derive(Debug, Serialize)]
 pub struct SearchResult {
-    sequence: Vec<Name>,
+    /// The sequence.
+    pub sequence: Vec<Name>,
     /// Largest |angle| of its predicted trajectories, over the watched axes.
-    peak_abs_angle: f64,
-    falls: bool,
+    pub peak_abs_angle: f64,
+    /// Always false: a search answers only sequences predicted to stand.
+    pub falls: bool,
 }
 
 /// What a search found.
@@ -56,14 +78,15 @@ pub struct SearchResponse {
     /// Best first: lowest peak, then the robot's primitive order position by position.
     pub results: Vec<SearchResult>,
     /// How many candidates the task has (saturating at 2^64 − 1).
-    candidates: u64,
+    pub candidates: u64,
     /// How many prefixes the search predicted.
-    explored: u64,
+    pub explored: u64,
     /// Whether the search finished, so that the results are exact; `false` when
     /// `max_prefixes` stopped it first, the results then being the best it met.
-    exhausted: bool,
+    pub exhausted: bool,
     max_prefixes: u64,
-    params: EffectiveParams,
+    /// The parameters it predicted with.
+    pub params: EffectiveParams,
 }
 
 /// `k` and `max_prefixes` as given or by default, each checked against its range.

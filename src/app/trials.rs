@@ -20,15 +20,20 @@ pub struct TrialView {
     pub sequence: Vec<Name>,
     /// Whether it fell.
     pub fell: bool,
-    fall_time_s: Option<f64>,
-    source: Source,
+    /// When it fell, seconds into the sequence, if known.
+    pub fall_time_s: Option<f64>,
+    /// Simulated or reported.
+    pub source: Source,
     /// The simulator's seed of a simulated trial.
     pub seed: Option<i64>,
-    job_id: Option<i64>,
+    /// The job that simulated it.
+    pub job_id: Option<i64>,
     /// Body angles kept with the trial, if any.
-    samples: Option<i64>,
-    sample_rate_hz: Option<f64>,
-    created_at: String,
+    pub samples: Option<i64>,
+    /// Their rate.
+    pub sample_rate_hz: Option<f64>,
+    /// When it was stored.
+    pub created_at: String,
 }
 
 impl From<Trial> for TrialView {

@@ -13,7 +13,7 @@ use axum::http::{HeaderValue, Method, header};
 use axum::routing::{MethodFilter, on};
 use handlers::{
     docs, evaluations, figures, jobs, meta, predictions, primitives, recordings, robots, searches,
-    simulations, trials,
+    simulations, trials, web,
 };
 use helpers::telemetry::Metrics;
 use helpers::{auth, limits, telemetry};
@@ -96,6 +96,12 @@ impl FromRef<AppState> for limits::RequestTimeout {
     }
 }
 
+impl FromRef<AppState> for auth::Access {
+    fn from_ref(state: &AppState) -> Self {
+        auth::Access::new(state.config.clone())
+    }
+}
+
 impl FromRef<AppState> for Arc<Metrics> {
     fn from_ref(state: &AppState) -> Self {
         state.metrics.clone()
@@ -138,12 +144,24 @@ impl Routes {
 
 fn public_routes() -> Routes {
     Routes::new()
+        .add(Method::GET, "/login", web::login_form)
+        .add(Method::POST, "/login", web::login)
+        .add(Method::POST, "/logout", web::logout)
         .add(Method::GET, "/healthz", meta::healthz)
         .add(Method::GET, "/readyz", meta::readyz)
         .add(Method::GET, "/openapi.yaml", meta::openapi)
         .add(Method::GET, "/docs", docs::page)
         .add(Method::GET, "/docs/{asset}", docs::asset)
         .add(Method::GET, "/metrics", meta::metrics)
+}
+
+/// The web page's pages, which send a browser without the token to `/login`.
+fn page_routes() -> Routes {
+    Routes::new()
+        .add(Method::GET, "/", web::robots)
+        .add(Method::GET, "/robots/{robot}", web::robot)
+        .add(Method::GET, "/robots/{robot}/sequence", web::sequence)
+        .add(Method::GET, "/robots/{robot}/search", web::search)
 }
 
 #[rustfmt::skip] // one route a line reads as the table it is
@@ -184,7 +202,12 @@ fn api_routes() -> Routes {
 
 /// Every (method, path template) the service routes.
 pub fn route_table() -> Vec<(Method, &'static str)> {
-    [public_routes().table, api_routes().table].concat()
+    [
+        public_routes().table,
+        page_routes().table,
+        api_routes().table,
+    ]
+    .concat()
 }
 
 /// What browsers on `origins` may do (preflight answered before authentication); `None`
@@ -229,11 +252,18 @@ pub fn router(state: AppState) -> Router {
             helpers::idempotency::replay,
         ))
         .route_layer(axum::middleware::from_fn_with_state(
-            state.config.clone(),
+            auth::Access::from_ref(&state),
             auth::require_token,
+        ));
+    let pages = page_routes()
+        .router
+        .route_layer(axum::middleware::from_fn_with_state(
+            auth::Access::from_ref(&state),
+            auth::require_session,
         ));
     Router::new()
         .merge(public_routes().router)
+        .merge(pages)
         .merge(api)
         .fallback(meta::not_found)
         .method_not_allowed_fallback(meta::method_not_allowed)

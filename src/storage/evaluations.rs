@@ -76,3 +76,22 @@ pub async fn list(
     )
     .await
 }
+
+/// The robot's `limit` latest reports, newest first.
+pub async fn latest(
+    conn: &mut Connection,
+    robot_id: i64,
+    limit: u32,
+) -> Result<Vec<Evaluation>, sqlx::Error> {
+    super::robot_latest(
+        conn,
+        concat!(
+            "SELECT ",
+            columns!(),
+            " FROM evaluations WHERE robot_id = $1 ORDER BY id DESC LIMIT $2"
+        ),
+        robot_id,
+        limit,
+    )
+    .await
+}

@@ -136,6 +136,25 @@ pub async fn list(
     .await
 }
 
+/// The robot's `limit` latest jobs, newest first.
+pub async fn latest(
+    conn: &mut Connection,
+    robot_id: i64,
+    limit: u32,
+) -> Result<Vec<Job>, sqlx::Error> {
+    super::robot_latest(
+        conn,
+        concat!(
+            "SELECT ",
+            columns!(),
+            " FROM jobs WHERE robot_id = $1 ORDER BY id DESC LIMIT $2"
+        ),
+        robot_id,
+        limit,
+    )
+    .await
+}
+
 /// The highest id among the robot's jobs, 0 when it has none.
 pub async fn last_id(conn: &mut Connection, robot_id: i64) -> Result<i64, sqlx::Error> {
     sqlx::query_scalar("SELECT COALESCE(MAX(id), 0) FROM jobs WHERE robot_id = $1")

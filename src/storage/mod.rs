@@ -556,6 +556,24 @@ where
     fetch_page(conn, query, limit, id).await
 }
 
+/// The robot's latest rows, newest first: `sql` selects them by robot id (`$1`) in
+/// descending id order, and ends in `LIMIT $2`.
+async fn robot_latest<T>(
+    conn: &mut Connection,
+    sql: &'static str,
+    robot_id: i64,
+    limit: u32,
+) -> Result<Vec<T>, sqlx::Error>
+where
+    T: for<'r> FromRow<'r, AnyRow> + Send + Unpin,
+{
+    sqlx::query_as(sql)
+        .bind(robot_id)
+        .bind(i64::from(limit))
+        .fetch_all(conn)
+        .await
+}
+
 /// Body angles as stored: one BLOB of little-endian f64s per angle.
 pub(crate) fn encode_samples(samples: &[f64]) -> Vec<u8> {
     samples.iter().flat_map(|s| s.to_le_bytes()).collect()

@@ -175,6 +175,35 @@ pub async fn list(
     .await
 }
 
+/// The robot's `limit` latest trials (without body angles), newest first.
+pub async fn latest(
+    conn: &mut Connection,
+    robot_id: i64,
+    limit: u32,
+) -> Result<Vec<Trial>, sqlx::Error> {
+    super::robot_latest(
+        conn,
+        concat!(
+            "SELECT ",
+            columns!(),
+            " FROM trials WHERE robot_id = $1 ORDER BY id DESC LIMIT $2"
+        ),
+        robot_id,
+        limit,
+    )
+    .await
+}
+
+/// How many trials the robot has, and how many of them fell.
+pub async fn tally(conn: &mut Connection, robot_id: i64) -> Result<(i64, i64), sqlx::Error> {
+    sqlx::query_as(
+        "SELECT COUNT(*), COUNT(CASE WHEN fell = 1 THEN 1 END) FROM trials WHERE robot_id = $1",
+    )
+    .bind(robot_id)
+    .fetch_one(conn)
+    .await
+}
+
 /// Every trial of the robot (without body angles), in creation order.
 pub async fn all(conn: &mut Connection, robot_id: i64) -> Result<Vec<Trial>, sqlx::Error> {
     Ok(list(conn, robot_id, 0, u32::MAX - 1).await?.items)

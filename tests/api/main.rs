@@ -22,3 +22,4 @@ mod searches;
 mod simulations;
 mod telemetry;
 mod transport;
+mod web;

@@ -15,6 +15,8 @@
 #   walkthrough   walkthrough.py drives the documented walk-throughs through that client
 #   pytest        the package's own tests (clients/python/tests) against the same server
 #   readme        the example of clients/python/README.md, run against it
+#   browser       browser.py: the web page and /docs in headless Chromium (Selenium and
+#                 Debian's chromium-driver), screenshots kept in $SCREENSHOTS
 #   schemathesis  schemathesis.sh against a second, fresh server (seeded by seed.py)
 # The servers are always stopped (trap). Exit status 0 only when every stage passed.
 #
@@ -24,6 +26,8 @@
 #                  on success)
 #   ST_MAX_EXAMPLES, ST_SEED, ST_WORKERS  passed on to schemathesis.sh
 #   PYTHON         the interpreter that creates the venv (default: python3, 3.11 or newer)
+#   SCREENSHOTS    where the browser stage's screenshots go, kept pass or fail (default:
+#                  target/ci-artifacts/browser)
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -136,6 +140,11 @@ PY
   (cd "$repo" && PROFEASM_URL="$base_url" PROFEASM_TOKEN="$token" "$venv/bin/python" "$work/readme_example.py")
 }
 
+browser_test() {
+  "$venv/bin/python" "$here/browser.py" "$base_url" --token "$token" \
+    --screenshots "${SCREENSHOTS:-$repo/target/ci-artifacts/browser}"
+}
+
 schemathesis() {
   SCHEMATHESIS="$venv/bin/schemathesis" PYTHON="$venv/bin/python" PROFEASM_TOKEN="$token" \
     bash "$here/schemathesis.sh" "$base_url" "$work/schemathesis"
@@ -150,6 +159,7 @@ run_all() {
   stage walkthrough walkthrough || true
   stage pytest package_tests || true
   stage readme readme_example || true
+  stage browser browser_test || true
   stage server2 start_server schemathesis || return 1
   stage schemathesis schemathesis || true
 }

@@ -12,7 +12,9 @@
 #   PROFEASM_TOKEN the server's token, if it has one
 #   ST_MAX_EXAMPLES  examples per operation and phase (default 100: about a minute on 2 cores)
 #   ST_SEED        hypothesis seed (default 1; "random" for a new one each run)
-#   ST_WORKERS     concurrent workers (default 2)
+#   ST_WORKERS     concurrent workers (default 1: under worker threads, hypothesis's
+#                  ast.parse hits CPython 3.11.7's "AST constructor recursion depth
+#                  mismatch", gh-106905, and the run errors)
 #
 # The server is first seeded (seed.py) with a robot that has primitives, recordings, trials,
 # an evaluation and a job, and the config seed.py writes makes generated robot, primitive, id
@@ -29,8 +31,7 @@
 #   max_response_time         no latency bound is promised
 # and some operations are left out: streamJobEvents, whose body is an event stream that does
 # not end for minutes (tests/api/simulations.rs follows it), and /docs with its files, static
-# pages rather than API (tests/api/transport.rs checks them; generating for their path crashed
-# hypothesis once, in CPython 3.11's ast.parse under schemathesis' worker threads).
+# pages rather than API (tests/api/transport.rs checks them, browser.py renders them).
 # Among those kept: not_a_server_error, status_code_conformance, content_type_conformance,
 # response_schema_conformance, response_headers_conformance, negative_data_rejection,
 # unsupported_method, allow_header_conformance, missing_required_header, ignored_auth,
@@ -44,7 +45,7 @@ st=${SCHEMATHESIS:-schemathesis}
 py=${PYTHON:-python3}
 max_examples=${ST_MAX_EXAMPLES:-100}
 seed=${ST_SEED:-1}
-workers=${ST_WORKERS:-2}
+workers=${ST_WORKERS:-1}
 mkdir -p "$work"
 cd "$work"   # hypothesis keeps its state in the current folder
 

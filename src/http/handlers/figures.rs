@@ -6,11 +6,11 @@ use crate::app::{self, App};
 use crate::http::helpers::error::{ApiError, ApiResult};
 use crate::http::helpers::etag;
 use crate::http::helpers::extract::{Path, Query};
+use crate::http::helpers::parse_sequence;
 use axum::extract::State;
 use axum::http::HeaderMap;
 use axum::response::Response;
 use profeasm_core::algorithms::Params;
-use profeasm_core::domain::Name;
 use serde::Deserialize;
 
 /// The media type of the figures.
@@ -32,12 +32,7 @@ pub async fn sequence(
     Query(query): Query<SequencePlot>,
     headers: HeaderMap,
 ) -> ApiResult<Response> {
-    let sequence: Vec<Name> = query
-        .sequence
-        .split(',')
-        .map(|n| Name::try_from(n.trim().to_string()))
-        .collect::<Result<_, _>>()
-        .map_err(|e| ApiError::bad_request(format!("sequence: {e}")))?;
+    let sequence = parse_sequence(&query.sequence)?;
     let inertial_multiplier = query
         .inertial_multiplier
         .unwrap_or(Params::default().inertial_multiplier);

@@ -13,3 +13,4 @@ pub mod robots;
 pub mod searches;
 pub mod simulations;
 pub mod trials;
+pub mod web;

@@ -3,7 +3,9 @@
 //! 500 says nothing about its cause, which goes to the log instead.
 
 use crate::app::{self, error::FieldError};
-use axum::extract::rejection::{BytesRejection, JsonRejection, PathRejection, QueryRejection};
+use axum::extract::rejection::{
+    BytesRejection, FormRejection, JsonRejection, PathRejection, QueryRejection,
+};
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use profeasm_core::domain::RecordingKey;
@@ -62,6 +64,18 @@ impl ApiError {
         Self::App(app::error::Error::internal(error))
     }
 
+    /// What the client is told: the error's sentence, except that a server failure's cause
+    /// goes to the log (logged here) and the client reads only that there was one.
+    pub fn public_detail(&self) -> String {
+        match self {
+            Self::App(app::error::Error::Internal(source)) => {
+                tracing::error!(error = %error_chain(source.as_ref()), "request failed");
+                "the server failed to answer; the cause is in its log".to_string()
+            }
+            other => other.to_string(),
+        }
+    }
+
     /// The status it answers with.
     pub fn status(&self) -> StatusCode {
         use app::error::Error as E;
@@ -114,13 +128,7 @@ fn problem_type(error: &ApiError, status: StatusCode) -> String {
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
         let status = self.status();
-        let detail = match &self {
-            Self::App(app::error::Error::Internal(source)) => {
-                tracing::error!(error = %error_chain(source.as_ref()), "request failed");
-                "the server failed to answer; the cause is in its log".to_string()
-            }
-            other => other.to_string(),
-        };
+        let detail = self.public_detail();
         let problem = Problem {
             type_: problem_type(&self, status),
             title: status.canonical_reason().unwrap_or("Error"),
@@ -190,4 +198,10 @@ macro_rules! from_rejection {
     };
 }
 
-from_rejection!(JsonRejection, QueryRejection, PathRejection, BytesRejection);
+from_rejection!(
+    JsonRejection,
+    QueryRejection,
+    PathRejection,
+    BytesRejection,
+    FormRejection
+);

@@ -1,6 +1,6 @@
 //! What the handlers share: the error type and its problem+json answers, extractors that
-//! reject in that format, the bearer-token check, request ids, logs and metrics, ETags, and the
-//! route patterns more than one piece of the layer needs.
+//! reject in that format, the bearer-token check and sessions, request ids, logs and metrics,
+//! ETags, the web page's layout, and the route patterns more than one piece of the layer needs.
 
 pub mod auth;
 pub mod error;
@@ -8,6 +8,7 @@ pub mod etag;
 pub mod extract;
 pub mod idempotency;
 pub mod limits;
+pub mod page;
 pub mod telemetry;
 
 /// A primitive's route.
@@ -75,4 +76,13 @@ pub fn export_route(route: &str, path: &str) -> Option<&'static str> {
         .iter()
         .find(|(pattern, suffix, _)| *pattern == route && path.ends_with(suffix))
         .map(|&(_, _, export)| export)
+}
+
+/// A sequence written as comma-separated primitive names, as figure URLs and the web page's
+/// form take it (spaces around names are ignored).
+pub fn parse_sequence(text: &str) -> error::ApiResult<Vec<profeasm_core::domain::Name>> {
+    text.split(',')
+        .map(|n| profeasm_core::domain::Name::try_from(n.trim().to_string()))
+        .collect::<Result<_, _>>()
+        .map_err(|e| error::ApiError::bad_request(format!("sequence: {e}")))
 }

@@ -34,6 +34,7 @@ from .job_page import JobPage
 from .job_status import JobStatus
 from .keyframe import Keyframe
 from .keyframe_joints import KeyframeJoints
+from .log_in_web_body import LogInWebBody
 from .model import Model
 from .new_primitive import NewPrimitive
 from .new_robot import NewRobot
@@ -111,6 +112,7 @@ __all__ = (
     "JobStatus",
     "Keyframe",
     "KeyframeJoints",
+    "LogInWebBody",
     "Model",
     "NewPrimitive",
     "NewRobot",

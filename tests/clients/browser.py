@@ -1,0 +1,213 @@
+#!/usr/bin/env python3
+"""The web page and /docs in a real browser: Debian's Chromium, headless, driven through
+its chromedriver by Selenium.
+
+Usage: browser.py BASE_URL --token TOKEN --screenshots DIR
+
+It seeds a robot of its own through the API (two gentle primitives, every recording
+simulated once, two simulated trials, an evaluation), then, in the browser:
+  1. the robots page sends it to the login form; the token logs it in;
+  2. the robot's page shows the coverage matrix, cell for cell what GET .../coverage says;
+     its Fig. 3 image has loaded; its script follows the job stream;
+  3. a job queued through the API after the page loaded appears on the page and is seen to
+     finish, without a reload;
+  4. the prediction form gives what POST .../predictions says, with its Fig. 2 loaded;
+  5. /docs renders the contract (Swagger UI lists every operation), fetching nothing from
+     elsewhere.
+Screenshots of the robot page, the prediction and /docs go to DIR (a CI artifact).
+
+Chromium and chromedriver come from Debian (`apt-get install chromium chromium-driver`);
+CHROMIUM and CHROMEDRIVER override their paths.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import httpx
+from selenium import webdriver
+from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.by import By
+from selenium.webdriver.support.ui import WebDriverWait
+
+ROBOT = "browser-nao"
+PRIMITIVES = {
+    "RaiseLeft": {"LShoulderPitch": 0.9, "LShoulderRoll": 0.4},
+    "RaiseRight": {"RShoulderPitch": 0.9, "HeadYaw": 0.3},
+}
+WAIT_S = 120
+
+
+def seed(api: httpx.Client) -> None:
+    """The robot, its recordings and trials, simulated, and an evaluation."""
+    api.delete(f"/v1/robots/{ROBOT}")  # a rerun against the same server starts afresh
+    api.post("/v1/robots", json={"name": ROBOT, "model": "nao-h25", "sample_rate_hz": 100}).raise_for_status()
+    for name, joints in PRIMITIVES.items():
+        body = {"name": name, "labels": [name.lower()], "keyframes": [{"duration_s": 0.3, "joints": joints}]}
+        api.post(f"/v1/robots/{ROBOT}/primitives", json=body).raise_for_status()
+    jobs = api.post(f"/v1/robots/{ROBOT}/simulations", json={"fill": "missing", "iterations": 1, "seed": 11})
+    jobs.raise_for_status()
+    ids = [job["id"] for job in jobs.json()["jobs"]]
+    for sequence in (["RaiseLeft", "RaiseRight"], ["RaiseRight", "RaiseLeft"]):
+        queued = api.post(f"/v1/robots/{ROBOT}/simulations", json={"kind": "sequence", "sequence": sequence, "seed": 3})
+        queued.raise_for_status()
+        ids += [job["id"] for job in queued.json()["jobs"]]
+    for job in ids:
+        wait_for_job(api, job)
+    api.post(f"/v1/robots/{ROBOT}/evaluations",
+             json={"inertial_multipliers": [0, 50, 90]}).raise_for_status()
+
+
+def wait_for_job(api: httpx.Client, job: int) -> None:
+    deadline = time.monotonic() + WAIT_S
+    while time.monotonic() < deadline:
+        state = api.get(f"/v1/jobs/{job}", params={"wait": 20}, timeout=40).json()
+        if state["status"] in ("succeeded", "failed", "cancelled"):
+            assert state["status"] == "succeeded", state
+            return
+    raise AssertionError(f"job {job} did not end within {WAIT_S} s")
+
+
+def browser() -> webdriver.Chrome:
+    options = webdriver.ChromeOptions()
+    options.binary_location = os.environ.get("CHROMIUM", "/usr/bin/chromium")
+    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                 "--disable-quic", "--no-first-run", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync", "--window-size=1300,2200"):
+        options.add_argument(flag)
+    service = Service(executable_path=os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver"))
+    return webdriver.Chrome(options=options, service=service)
+
+
+def loaded(driver: webdriver.Chrome, image_id: str) -> bool:
+    """Whether the image has loaded and decoded (a broken image has no natural width)."""
+    return driver.execute_script(
+        "const i = document.getElementById(arguments[0]); return !!i && i.complete && i.naturalWidth > 0;",
+        image_id)
+
+
+def job_status(driver: webdriver.Chrome, job: int) -> str | None:
+    """The status of the job's row on the page, None while it has none."""
+    return driver.execute_script(
+        "const row = document.getElementById(arguments[0]); return row && row.dataset.status;", f"job-{job}")
+
+
+def resources_elsewhere(driver: webdriver.Chrome, base_url: str) -> list[str]:
+    origin = urlsplit(base_url)
+    names = driver.execute_script("return performance.getEntriesByType('resource').map(e => e.name)")
+    return [n for n in names if (urlsplit(n).scheme, urlsplit(n).netloc) != (origin.scheme, origin.netloc)]
+
+
+def cell_state(count: int, queued: bool) -> str:
+    return "recorded" if count > 0 else ("queued" if queued else "missing")
+
+
+def check_coverage(driver: webdriver.Chrome, api: httpx.Client) -> None:
+    coverage = api.get(f"/v1/robots/{ROBOT}/coverage").json()
+    expected = {}
+    for p in coverage["primitives"]:
+        expected[f"single_{p['name']}"] = p["single"]
+        expected[f"startSingle_{p['name']}"] = p["start_single"]
+    for pair in coverage["interpolations"]:
+        expected[f"interpolation_{{{pair['from']},{pair['to']}}}"] = pair["interpolation"]
+    # Read in one script: the page's script may swap the section in between two reads.
+    shown = {key: (state, text) for key, state, text in driver.execute_script(
+        "return [...document.querySelectorAll('table.coverage td[data-key]')]"
+        ".map(c => [c.dataset.key, c.className, c.textContent.trim()])")}
+    n = len(coverage["primitives"])
+    assert len(shown) == n * (n + 1) == len(expected), (shown, expected)
+    for key, count in expected.items():
+        assert shown[key] == (cell_state(count, False), str(count) if count else "missing"), (key, shown[key], count)
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("base_url")
+    parser.add_argument("--token", required=True)
+    parser.add_argument("--screenshots", type=Path, required=True)
+    args = parser.parse_args()
+    args.screenshots.mkdir(parents=True, exist_ok=True)
+    base = args.base_url.rstrip("/")
+    api = httpx.Client(base_url=base, headers={"Authorization": f"Bearer {args.token}"}, timeout=30)
+    started = time.monotonic()
+    seed(api)
+    print(f"seeded {ROBOT} in {time.monotonic() - started:.1f} s")
+
+    driver = browser()
+    wait = WebDriverWait(driver, 30)
+    try:
+        print(f"browser: {driver.capabilities['browserName']} {driver.capabilities['browserVersion']}")
+        # 1. The login form, and back to the page asked for.
+        driver.get(f"{base}/robots/{ROBOT}")
+        assert urlsplit(driver.current_url).path == "/login", driver.current_url
+        driver.find_element(By.NAME, "token").send_keys("not the token")
+        driver.find_element(By.CSS_SELECTOR, "form.login button").click()
+        wait.until(lambda d: "not this service's token" in d.page_source)
+        driver.find_element(By.NAME, "token").send_keys(args.token)
+        driver.find_element(By.CSS_SELECTOR, "form.login button").click()
+        wait.until(lambda d: urlsplit(d.current_url).path == f"/robots/{ROBOT}")
+        print("1. login: a wrong token is refused, the token leads back to the robot's page")
+
+        # 2. The coverage matrix, Fig. 3, the live stream.
+        check_coverage(driver, api)
+        wait.until(lambda d: loaded(d, "fig3"))
+        wait.until(lambda d: d.execute_script(
+            "return document.getElementById('live-status').textContent").startswith("Live:"))
+        assert not resources_elsewhere(driver, base), resources_elsewhere(driver, base)
+        print("2. robot page: coverage matrix equals GET coverage, Fig. 3 loaded, job stream open")
+
+        # 3. A job queued now shows up and ends on the page by itself.
+        queued = api.post(f"/v1/robots/{ROBOT}/simulations",
+                          json={"kind": "single", "primitive": "RaiseLeft", "iterations": 2, "seed": 5})
+        queued.raise_for_status()
+        job = queued.json()["jobs"][0]["id"]
+        wait.until(lambda d: job_status(d, job))
+        WebDriverWait(driver, WAIT_S).until(lambda d: job_status(d, job) == "succeeded")
+        # One fetch swapped in the jobs and the coverage: single_RaiseLeft now counts 3.
+        check_coverage(driver, api)
+        assert driver.execute_script(
+            "return document.querySelector('td[data-key=\"single_RaiseLeft\"]').textContent") == "3"
+        driver.save_screenshot(str(args.screenshots / "robot.png"))
+        print(f"3. live: job {job}, queued after the page loaded, appeared and finished on it")
+
+        # 4. The prediction form, and Fig. 2.
+        sequence = ["RaiseLeft", "RaiseRight"]
+        field = driver.find_element(By.CSS_SELECTOR, "form.predict input[name=sequence]")
+        field.send_keys(",".join(sequence))
+        driver.find_element(By.CSS_SELECTOR, "form.predict button").click()
+        wait.until(lambda d: d.find_elements(By.ID, "prediction"))
+        predicted = api.post(f"/v1/robots/{ROBOT}/predictions", json={"sequences": [sequence]}).json()
+        verdict = driver.find_element(By.CSS_SELECTOR, "#prediction .verdict").text
+        falls = predicted["results"][0]["falls"]
+        assert verdict.startswith("Predicted to fall" if falls else "Predicted to stand"), (verdict, predicted)
+        wait.until(lambda d: loaded(d, "fig2"))
+        driver.save_screenshot(str(args.screenshots / "prediction.png"))
+        print(f"4. prediction page: {verdict!r}, as the API says; Fig. 2 loaded")
+
+        # 5. The API reference, offline.
+        driver.get(f"{base}/docs")
+        operations = api.get("/openapi.yaml").text.count("operationId:")
+        WebDriverWait(driver, 60).until(
+            lambda d: len(d.find_elements(By.CSS_SELECTOR, ".opblock")) == operations)
+        title = driver.find_element(By.CSS_SELECTOR, ".info .title").text
+        assert title.startswith("ProFeaSM"), title
+        assert not resources_elsewhere(driver, base), resources_elsewhere(driver, base)
+        driver.save_screenshot(str(args.screenshots / "docs.png"))
+        print(f"5. /docs: {title!r} with its {operations} operations, nothing fetched from elsewhere")
+    except Exception:
+        driver.save_screenshot(str(args.screenshots / "failure.png"))
+        print(f"the browser was at {driver.current_url}; screenshot failure.png", file=sys.stderr)
+        raise
+    finally:
+        driver.quit()
+    print(f"browser: passed in {time.monotonic() - started:.1f} s; screenshots in {args.screenshots}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
