@@ -6,7 +6,8 @@
 2. HTTP handlers (src/http/handlers/) import no other handler, and the HTTP layer reaches
    storage only through the application layer.
 3. The application layer (src/app/) knows nothing of HTTP; storage (src/storage/) and the job
-   queue (src/worker.rs) nothing of the layers above them.
+   queue (src/worker.rs) nothing of the layers above them; the metrics registry
+   (src/metrics.rs), which every layer records into, knows none of them and does no I/O.
 Reads `cargo metadata` and the source files; prints every violation; exits 1 if any.
 """
 import json
@@ -28,6 +29,8 @@ SOURCE_RULES = [
      "the application layer knows HTTP"),
     ("src/storage/**/*.rs", r"\bcrate::(app|http|worker)\b", "storage knows a layer above it"),
     ("src/worker.rs", r"\bcrate::(app|http)\b", "the job queue knows a layer above it"),
+    ("src/metrics.rs", r"\bcrate::|\b(axum|hyper|tower|tower_http|sqlx|tokio)\b",
+     "the metrics registry knows a layer of the service or does I/O"),
 ]
 
 
@@ -90,7 +93,7 @@ def main():
     if violations:
         return 1
     print(f"layering: {', '.join(checked)} free of {', '.join(sorted(IO_CRATES))}; "
-          f"handlers, use cases and storage keep to their layers")
+          f"handlers, use cases, storage and metrics keep to their layers")
     return 0
 
 

@@ -5,12 +5,13 @@
 //! The pure work lives in the workspace's member crates: `profeasm_core` (vocabulary,
 //! Algorithms 1–5, scoring, figures), `profeasm_sim` (the NAO in rapier3d) and
 //! `profeasm_formats` (NAO users' files). This crate is the service around them
-//! (ARCHITECTURE.md): [`app`] (one function per use case), [`storage`] (SQLite), [`worker`]
-//! (the simulation job queue), [`http`] (the REST API) and [`server`] (process, signals,
-//! command line).
+//! (ARCHITECTURE.md): [`app`] (one function per use case), [`storage`] (SQLite or PostgreSQL),
+//! [`worker`] (the simulation job queue), [`http`] (the REST API), [`metrics`] (what they record
+//! for operators) and [`server`] (process, signals, command line).
 
 pub mod app;
 pub mod http;
+pub mod metrics;
 pub mod server;
 pub mod storage;
 pub mod worker;

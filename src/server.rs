@@ -380,10 +380,12 @@ async fn stop_workers(
 /// back to the queue at once (another worker resumes them after their last stored iteration).
 pub async fn work(args: WorkerArgs) -> Result<(), Box<dyn std::error::Error>> {
     let db = args.database.open().await?;
+    // This process serves no `GET /metrics`: what its workers record is not scraped.
     let workers = crate::worker::Workers::new(
         db.clone(),
         profeasm_sim::Settings::default(),
         args.database.lease(),
+        std::sync::Arc::default(),
     );
     let count = args.concurrency.unwrap_or_else(app::cores);
     let tasks = start_workers(&workers, count, &args.database.db).await?;

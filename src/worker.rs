@@ -11,6 +11,7 @@
 //! the same transaction as the insert; a heartbeat that finds the job no longer this pool's
 //! stops its simulation.
 
+use crate::metrics::Metrics;
 use crate::storage::jobs::Job;
 use crate::storage::recordings::NewRecording;
 use crate::storage::robots::Robot;
@@ -111,6 +112,8 @@ struct Inner {
     /// Workers started, and those still running (for readiness).
     started: AtomicUsize,
     alive: Arc<AtomicUsize>,
+    /// Where iterations' real-time factors and jobs' durations are recorded.
+    metrics: Arc<Metrics>,
 }
 
 /// What one claimed job came to.
@@ -142,9 +145,10 @@ fn instance_id() -> String {
 }
 
 impl Workers {
-    /// A pool over the database that leases the jobs it claims for `lease`; its workers are not
-    /// started (see [`Workers::start`]), but [`Workers::run_next`] runs one job.
-    pub fn new(db: storage::Pool, settings: Settings, lease: Lease) -> Self {
+    /// A pool over the database that leases the jobs it claims for `lease` and records into
+    /// `metrics`; its workers are not started (see [`Workers::start`]), but
+    /// [`Workers::run_next`] runs one job.
+    pub fn new(db: storage::Pool, settings: Settings, lease: Lease, metrics: Arc<Metrics>) -> Self {
         Workers {
             inner: Arc::new(Inner {
                 db,
@@ -157,6 +161,7 @@ impl Workers {
                 running: Mutex::new(HashMap::new()),
                 started: AtomicUsize::new(0),
                 alive: Arc::new(AtomicUsize::new(0)),
+                metrics,
             }),
         }
     }
@@ -304,7 +309,8 @@ impl Workers {
         let Some(job) = job else {
             return Ok(Ran::QueueEmpty);
         };
-        let id = job.id;
+        let claimed = Instant::now();
+        let (id, kind) = (job.id, job.kind);
         let failed_attempts = job.attempts;
         // Every log line of the run carries the job.
         let span = tracing::info_span!(
@@ -337,20 +343,30 @@ impl Workers {
         let _ = heartbeat.await;
         self.inner.running.lock().expect("not poisoned").remove(&id);
         let mut conn = self.inner.db.acquire().await?;
-        let released = match outcome {
+        // What this process ended the job as, for its duration; None when it goes on.
+        let (released, ended) = match outcome {
             Ok(()) => {
-                storage::jobs::finish(&mut conn, id, owner, JobStatus::Succeeded, None).await?
+                let status = JobStatus::Succeeded;
+                let released = storage::jobs::finish(&mut conn, id, owner, status, None).await?;
+                (released, Some(status))
             }
             Err(Stop::Interrupted) if self.inner.shutting_down.load(Ordering::Relaxed) => {
                 storage::jobs::requeue_interrupted_job(&mut conn, id, owner).await?;
-                true
+                (true, None)
             }
             // Cancelled (the canceller has set the status), or the lease passed to another
             // process, which now runs the job.
-            Err(Stop::Interrupted) => true,
+            Err(Stop::Interrupted) => {
+                let now = storage::jobs::get(&mut conn, id).await?;
+                let cancelled = now.is_some_and(|job| job.status == JobStatus::Cancelled);
+                (true, cancelled.then_some(JobStatus::Cancelled))
+            }
             Err(Stop::Failed(error)) => {
                 span.in_scope(|| tracing::warn!(%error, "job failed"));
-                storage::jobs::finish(&mut conn, id, owner, JobStatus::Failed, Some(&error)).await?
+                let status = JobStatus::Failed;
+                let released =
+                    storage::jobs::finish(&mut conn, id, owner, status, Some(&error)).await?;
+                (released, Some(status))
             }
             Err(Stop::Database(error)) if failed_attempts + 1 < STORE_ATTEMPTS => {
                 // A full disk or a locked database passes: try again later, from the last
@@ -362,16 +378,26 @@ impl Workers {
                     delay.as_secs()
                 );
                 span.in_scope(|| tracing::warn!(%error, retry_in_s = delay.as_secs(), "could not store; the job is retried"));
-                storage::jobs::retry_later(&mut conn, id, owner, &why, delay).await?
+                let released =
+                    storage::jobs::retry_later(&mut conn, id, owner, &why, delay).await?;
+                (released, None)
             }
             Err(Stop::Database(error)) => {
                 let why = format!(
                     "the job could not store its results in {STORE_ATTEMPTS} attempts: {error}"
                 );
                 span.in_scope(|| tracing::warn!(%error, "job failed"));
-                storage::jobs::finish(&mut conn, id, owner, JobStatus::Failed, Some(&why)).await?
+                let status = JobStatus::Failed;
+                let released =
+                    storage::jobs::finish(&mut conn, id, owner, status, Some(&why)).await?;
+                (released, Some(status))
             }
         };
+        if released && let Some(status) = ended {
+            self.inner
+                .metrics
+                .observe_job(kind, status, claimed.elapsed());
+        }
         if !released {
             span.in_scope(|| {
                 tracing::warn!("the job was no longer this process's to finish; left as it is")
@@ -425,7 +451,8 @@ impl Workers {
         Ok((robot, primitives))
     }
 
-    /// One simulation on the blocking pool; a panic fails the job, not the worker.
+    /// One simulation on the blocking pool, timed there (not while it waits for a thread) for
+    /// its real-time factor; a panic fails the job, not the worker.
     async fn simulate(
         &self,
         kind: JobKind,
@@ -454,9 +481,17 @@ impl Workers {
                     hold_s: SEQUENCE_HOLD_S,
                 },
             };
-            profeasm_sim::simulate(&setup, &execution, seed, &inner.settings, &|| {
-                flag.load(Ordering::Relaxed)
-            })
+            let started = Instant::now();
+            let simulated =
+                profeasm_sim::simulate(&setup, &execution, seed, &inner.settings, &|| {
+                    flag.load(Ordering::Relaxed)
+                });
+            if let Ok(trace) = &simulated {
+                inner
+                    .metrics
+                    .observe_iteration(trace.simulated_s, started.elapsed());
+            }
+            simulated
         };
         match tokio::task::spawn_blocking(move || catch_unwind(AssertUnwindSafe(run))).await {
             Ok(Ok(Ok(trace))) => Ok(trace),

@@ -6,5 +6,7 @@ project_name_override: profeasm-client
 package_name_override: profeasm_client
 post_hooks: []
 # ROS 2 bags are binary files: the generator knows binary responses as octet-stream (a File).
+# /metrics answers OpenMetrics text, which it knows only as text (a str).
 content_type_overrides:
   application/x-mcap: application/octet-stream
+  application/openmetrics-text: text/plain

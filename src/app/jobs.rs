@@ -262,9 +262,30 @@ pub async fn cancel(app: &App, id: i64) -> Result<JobView> {
     Ok(view)
 }
 
-/// How many jobs are in each status, over every robot.
+/// The simulation jobs of every robot, as operators watch them.
+#[derive(Debug)]
+pub struct Overview {
+    /// How many jobs are in each status, every status listed (the queued ones are the queue's
+    /// depth).
+    pub by_status: Vec<(JobStatus, i64)>,
+    /// How long ago the oldest queued job was created; None when none is queued.
+    pub oldest_queued_age_s: Option<f64>,
+}
+
+/// The jobs by status and the age of the queue's oldest.
 #[tracing::instrument(skip(app))]
-pub async fn count_by_status(app: &App) -> Result<Vec<(String, i64)>> {
+pub async fn overview(app: &App) -> Result<Overview> {
     let mut conn = app.db.acquire().await?;
-    Ok(storage::jobs::count_by_status(&mut conn).await?)
+    let counted = storage::jobs::count_by_status(&mut conn).await?;
+    let by_status = JobStatus::ALL
+        .iter()
+        .map(|&status| {
+            let count = counted.iter().find(|(s, _)| s == status.as_str());
+            (status, count.map_or(0, |&(_, n)| n))
+        })
+        .collect();
+    Ok(Overview {
+        by_status,
+        oldest_queued_age_s: storage::jobs::oldest_queued_age_s(&mut conn).await?,
+    })
 }

@@ -23,6 +23,7 @@ pub mod trials;
 
 use crate::storage::{self, robots::Robot};
 
+use crate::metrics::Metrics;
 use crate::storage::Connection;
 /// A page of a list, oldest first, as every list use case answers it.
 pub use crate::storage::Page;
@@ -81,8 +82,9 @@ pub fn cores() -> usize {
     std::thread::available_parallelism().map_or(2, |n| n.get())
 }
 
-/// What every use case runs against: the database, the simulation workers to wake, and the
-/// slots for CPU-heavy work. Cheap to clone.
+/// What every use case runs against: the database, the simulation workers to wake, the
+/// slots for CPU-heavy work, and the metrics the workers and the HTTP layer record into.
+/// Cheap to clone.
 #[derive(Clone)]
 pub struct App {
     db: Pool,
@@ -92,21 +94,34 @@ pub struct App {
     max_iterations_per_key: i64,
     idempotency_retention: std::time::Duration,
     library: Arc<library::LibraryCache>,
+    metrics: Arc<Metrics>,
 }
 
 impl App {
     /// The application over an open database; its simulation workers are not started (see
     /// [`Workers::start`]).
     pub fn new(db: Pool, config: Config) -> Self {
+        let metrics = Arc::new(Metrics::default());
         App {
             cpu: Arc::new(Semaphore::new(config.cpu_workers.max(1))),
             cpu_workers: u32::try_from(config.cpu_workers.max(1)).unwrap_or(u32::MAX),
-            workers: Workers::new(db.clone(), config.simulation, config.job_lease),
+            workers: Workers::new(
+                db.clone(),
+                config.simulation,
+                config.job_lease,
+                metrics.clone(),
+            ),
             max_iterations_per_key: config.max_iterations_per_key,
             idempotency_retention: config.idempotency_retention,
             library: Arc::new(library::LibraryCache::new(config.library_cache_bytes)),
+            metrics,
             db,
         }
+    }
+
+    /// The process's metrics.
+    pub fn metrics(&self) -> &Arc<Metrics> {
+        &self.metrics
     }
 
     /// The simulation worker pool, to start, drain or shut down.

@@ -6,6 +6,7 @@ pub mod handlers;
 pub mod helpers;
 
 use crate::app::{self, App, Pool};
+use crate::metrics::Metrics;
 use axum::Router;
 use axum::extract::{DefaultBodyLimit, FromRef};
 use axum::handler::Handler;
@@ -15,7 +16,7 @@ use handlers::{
     docs, evaluations, figures, jobs, meta, predictions, primitives, recordings, robots, searches,
     simulations, trials,
 };
-use helpers::telemetry::Metrics;
+use helpers::telemetry::RequestIds;
 use helpers::{auth, limits, telemetry};
 use std::sync::Arc;
 use tower_http::catch_panic::CatchPanicLayer;
@@ -61,13 +62,14 @@ impl Default for ServiceConfig {
 }
 
 /// What the router shares with every handler; handlers extract the part they need
-/// ([`App`] or the metrics; the auth middleware takes the configuration).
+/// ([`App`]; the auth middleware takes the configuration, the telemetry the request ids and
+/// the metrics).
 #[derive(Clone)]
 pub struct AppState {
     /// The use cases.
     pub app: App,
     config: Arc<ServiceConfig>,
-    metrics: Arc<Metrics>,
+    request_ids: Arc<RequestIds>,
     large_uploads: Arc<tokio::sync::Semaphore>,
 }
 
@@ -79,7 +81,7 @@ impl AppState {
             app: App::new(db, config.app.clone()),
             large_uploads: Arc::new(tokio::sync::Semaphore::new(config.max_large_uploads.max(1))),
             config: Arc::new(config),
-            metrics: Arc::default(),
+            request_ids: Arc::default(),
         }
     }
 }
@@ -96,9 +98,15 @@ impl FromRef<AppState> for limits::RequestTimeout {
     }
 }
 
+impl FromRef<AppState> for Arc<RequestIds> {
+    fn from_ref(state: &AppState) -> Self {
+        state.request_ids.clone()
+    }
+}
+
 impl FromRef<AppState> for Arc<Metrics> {
     fn from_ref(state: &AppState) -> Self {
-        state.metrics.clone()
+        state.app.metrics().clone()
     }
 }
 
@@ -254,7 +262,7 @@ pub fn router(state: AppState) -> Router {
         .layer(axum::middleware::from_fn(limits::check_head))
         .layer(tower::util::option_layer(cors))
         .layer(axum::middleware::from_fn_with_state(
-            state.metrics.clone(),
+            state.clone(),
             telemetry::observe,
         ))
         .with_state(state)

@@ -165,6 +165,32 @@ pub async fn count_by_status(conn: &mut Connection) -> Result<Vec<(String, i64)>
         .await
 }
 
+/// Seconds since a schema timestamp column (RFC 3339, UTC) on the database's clock.
+macro_rules! seconds_since {
+    (sqlite $column:literal) => {
+        concat!("(julianday('now') - julianday(", $column, ")) * 86400.0")
+    };
+    (postgres $column:literal) => {
+        concat!(
+            "CAST(extract(epoch FROM clock_timestamp() - CAST(",
+            $column,
+            " AS timestamptz)) AS DOUBLE PRECISION)"
+        )
+    };
+}
+
+/// How long ago the oldest queued job (retries waiting for their time included) was created;
+/// None when none is queued.
+pub async fn oldest_queued_age_s(conn: &mut Connection) -> Result<Option<f64>, sqlx::Error> {
+    let sql = sql!(
+        "SELECT " {seconds_since!("created_at")} " FROM jobs WHERE status = $1 ORDER BY id LIMIT 1"
+    );
+    sqlx::query_scalar(sql.of(conn))
+        .bind(JobStatus::Queued.as_str())
+        .fetch_optional(conn)
+        .await
+}
+
 /// Takes the oldest queued job and marks it running, owned by `owner` for `lease` from now,
 /// atomically.
 pub async fn claim(

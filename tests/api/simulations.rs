@@ -2,6 +2,7 @@
 //! and jobs that outlive the process that queued them.
 
 use crate::helpers::TestApp;
+use crate::telemetry::sample;
 use profeasm::http::ServiceConfig;
 use profeasm::worker::Ran;
 use serde_json::{Value, json};
@@ -309,6 +310,14 @@ async fn a_cancelled_job_stops_and_stores_nothing_more() {
     assert_eq!(stopped["status"], "cancelled");
     let completed = stopped["completed"].as_i64().unwrap();
     assert!(completed < 100, "stopped early at {completed}");
+    let metrics = app.get("/metrics").await.text();
+    let cancelled = r#"profeasm_job_duration_seconds_count{kind="sequence",outcome="cancelled"}"#;
+    assert_eq!(sample(&metrics, cancelled), Some(1.0), "{metrics}");
+    let simulated = sample(&metrics, "profeasm_simulation_real_time_factor_count").unwrap();
+    assert!(
+        (completed..=completed + 1).contains(&(simulated as i64)),
+        "{simulated} iterations simulated, {completed} stored and maybe one more not"
+    );
     let trials = app
         .get(&format!("/v1/robots/{ROBOT}/trials?limit=1000"))
         .await

@@ -1,13 +1,93 @@
-//! Operations: metrics by route template, and the request id on responses.
+//! Operations: metrics by route template, simulations and the job queue, and the request id
+//! on responses.
 
 use crate::helpers::TestApp;
 use serde_json::json;
+use std::collections::HashMap;
 
 /// The value of the sample whose series-and-labels part is `series`.
-fn sample(metrics: &str, series: &str) -> Option<f64> {
+pub fn sample(metrics: &str, series: &str) -> Option<f64> {
     metrics
         .lines()
         .find_map(|line| line.strip_prefix(series)?.strip_prefix(' ')?.parse().ok())
+}
+
+/// The sum of the samples named `name` whose labels include `label`.
+fn total(metrics: &str, name: &str, label: &str) -> f64 {
+    metrics
+        .lines()
+        .filter_map(|line| line.strip_prefix(name)?.strip_prefix('{'))
+        .filter_map(|rest| rest.split_once("} "))
+        .filter(|(labels, _)| labels.split(',').any(|l| l == label))
+        .map(|(_, value)| value.parse::<f64>().unwrap())
+        .sum()
+}
+
+/// Checks that `text` is an OpenMetrics text exposition: `# HELP`, `# TYPE` and `# UNIT`
+/// lines naming each family once, every sample `name{label="value",…} value` of a declared
+/// family with its type's suffixes, and `# EOF` last.
+fn assert_openmetrics(text: &str) {
+    let body = text
+        .strip_suffix("# EOF\n")
+        .unwrap_or_else(|| panic!("no # EOF at the end of\n{text}"));
+    let is_name = |name: &str| {
+        name.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
+            && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+    };
+    let mut families: HashMap<&str, &str> = HashMap::new();
+    for line in body.lines() {
+        if let Some(comment) = line.strip_prefix("# ") {
+            let mut words = comment.splitn(3, ' ');
+            let (kind, family, rest) = (words.next(), words.next(), words.next());
+            let (Some(kind), Some(family), Some(rest)) = (kind, family, rest) else {
+                panic!("a comment without a family and text: {line}");
+            };
+            assert!(is_name(family), "{line}");
+            match kind {
+                "HELP" => assert!(!rest.contains('"'), "unescaped quote: {line}"),
+                "TYPE" => assert!(
+                    families.insert(family, rest).is_none(),
+                    "{family} declared twice"
+                ),
+                "UNIT" => assert!(family.ends_with(&format!("_{rest}")), "{line}"),
+                _ => panic!("not a HELP, TYPE or UNIT line: {line}"),
+            }
+            continue;
+        }
+        let (series, value) = line
+            .rsplit_once(' ')
+            .unwrap_or_else(|| panic!("no value: {line}"));
+        assert!(value.parse::<f64>().is_ok(), "not a number: {line}");
+        let name = match series.split_once('{') {
+            None => series,
+            Some((name, labels)) => {
+                let labels = labels
+                    .strip_suffix('}')
+                    .unwrap_or_else(|| panic!("unclosed labels: {line}"));
+                for label in labels.split(',') {
+                    let (key, value) = label
+                        .split_once('=')
+                        .unwrap_or_else(|| panic!("a label without a value: {line}"));
+                    assert!(is_name(key), "label {key}: {line}");
+                    let quoted = value.strip_prefix('"').and_then(|v| v.strip_suffix('"'));
+                    assert!(
+                        quoted.is_some_and(|v| !v.contains('"') && !v.contains('\\')),
+                        "label value {value}: {line}"
+                    );
+                }
+                name
+            }
+        };
+        let declared = families.iter().any(|(&family, &kind)| {
+            let suffixes: &[&str] = match kind {
+                "counter" => &["_total"],
+                "histogram" => &["_bucket", "_sum", "_count"],
+                _ => &[""],
+            };
+            suffixes.iter().any(|s| name == format!("{family}{s}"))
+        });
+        assert!(declared, "{name} belongs to no family declared before it");
+    }
 }
 
 #[tokio::test]
@@ -52,16 +132,17 @@ async fn metrics_count_requests_predictions_and_jobs() {
         )
         .await
         .expect(202);
-    let queued_jobs = queued["jobs"].as_array().unwrap().len();
-    assert!(queued_jobs > 0);
+    let queued_jobs = queued["jobs"].as_array().unwrap().len() as f64;
+    assert!(queued_jobs > 0.0);
 
     let response = app.get("/metrics").await;
     response.expect(200);
     assert_eq!(
         response.headers["content-type"],
-        "text/plain; version=0.0.4; charset=utf-8"
+        "application/openmetrics-text; version=1.0.0; charset=utf-8"
     );
     let metrics = response.text();
+    assert_openmetrics(&metrics);
     let count =
         |series: &str| sample(&metrics, series).unwrap_or_else(|| panic!("{series} in\n{metrics}"));
     assert_eq!(
@@ -102,27 +183,49 @@ async fn metrics_count_requests_predictions_and_jobs() {
     );
     assert_eq!(
         count(
-            r#"profeasm_http_request_duration_seconds_bucket{route="/v1/robots/{robot}/recordings",method="POST",le="+Inf"}"#
+            r#"profeasm_http_request_duration_seconds_bucket{le="+Inf",route="/v1/robots/{robot}/recordings",method="POST"}"#
         ),
         4.0
     );
     assert_eq!(count("profeasm_predicted_sequences_total"), 3.0);
     assert_eq!(count("profeasm_prediction_batches_total"), 1.0);
-    assert_eq!(
-        count(r#"profeasm_jobs{status="queued"}"#),
-        queued_jobs as f64
+    assert_eq!(count(r#"profeasm_jobs{status="queued"}"#), queued_jobs);
+    assert_eq!(count(r#"profeasm_jobs{status="succeeded"}"#), 0.0);
+    let age = count("profeasm_jobs_oldest_queued_age_seconds");
+    assert!(
+        (0.0..60.0).contains(&age),
+        "the oldest job queued {age} s ago"
     );
-    assert!(metrics.ends_with('\n'));
-    for line in metrics.lines() {
-        assert!(
-            line.starts_with("# HELP ")
-                || line.starts_with("# TYPE ")
-                || line
-                    .rsplit_once(' ')
-                    .is_some_and(|(_, v)| v.parse::<f64>().is_ok()),
-            "not a sample line: {line}"
-        );
-    }
+    assert_eq!(count("profeasm_simulation_real_time_factor_count"), 0.0);
+
+    assert_eq!(app.drain_jobs().await as f64, queued_jobs);
+    let metrics = app.get("/metrics").await.text();
+    assert_openmetrics(&metrics);
+    let count =
+        |series: &str| sample(&metrics, series).unwrap_or_else(|| panic!("{series} in\n{metrics}"));
+    assert_eq!(count(r#"profeasm_jobs{status="queued"}"#), 0.0);
+    assert_eq!(count(r#"profeasm_jobs{status="succeeded"}"#), queued_jobs);
+    assert_eq!(count("profeasm_jobs_oldest_queued_age_seconds"), 0.0);
+    assert_eq!(
+        count("profeasm_simulation_real_time_factor_count"),
+        queued_jobs,
+        "one iteration a job"
+    );
+    assert!(count("profeasm_simulation_real_time_factor_sum") > 0.0);
+    let durations = |series| total(&metrics, series, r#"outcome="succeeded""#);
+    assert_eq!(
+        durations("profeasm_job_duration_seconds_count"),
+        queued_jobs
+    );
+    assert!(durations("profeasm_job_duration_seconds_sum") > 0.0);
+    assert_eq!(
+        total(
+            &metrics,
+            "profeasm_job_duration_seconds_count",
+            r#"outcome="failed""#
+        ),
+        0.0
+    );
 }
 
 #[tokio::test]

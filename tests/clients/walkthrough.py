@@ -634,7 +634,7 @@ def s_files_logs(ctx: Ctx) -> str:
     falls = [r.falls for r in pred.results]
     check(falls == [False, True], f"falls {falls}, the README says HandWave, Nod stands and Nod, HandWave falls")
     metrics = get_metrics.sync_detailed(client=ctx.client)
-    expect(metrics, 200, str, "text/plain")
+    expect(metrics, 200, str, "application/openmetrics-text")
     check("profeasm_predicted_sequences_total" in metrics.parsed, "no profeasm_predicted_sequences_total in /metrics")
     expect(delete_robot.sync_detailed(robot, client=ctx.client), 204, None, None)
     return f"6 logs uploaded; falls {falls}; /metrics {len(metrics.parsed)} bytes"

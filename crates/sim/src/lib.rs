@@ -359,6 +359,9 @@ pub struct Trace {
     /// sequence, single P_1 at 0, then for each later P_l the interpolation into it and its
     /// start_single part, then the hold.
     pub boundaries_s: Vec<f64>,
+    /// Physics time stepped (s), the settling before time 0 included: over the wall time the
+    /// simulation took, its real-time factor.
+    pub simulated_s: f64,
 }
 
 /// Why a simulation did not run to its end.
@@ -543,6 +546,7 @@ pub(crate) fn run(
         fall_axis: None,
         duration_s: timeline.duration_s,
         boundaries_s: timeline.boundaries_s.clone(),
+        simulated_s: 0.0,
     };
     let mut record = |trace: &mut Trace, t: f64, (x, y): (f64, f64)| {
         let x = x + d.imu_sigma * d.imu.normal();
@@ -603,5 +607,6 @@ pub(crate) fn run(
             break;
         }
     }
+    trace.simulated_s = steps as f64 * dt;
     Ok(trace)
 }

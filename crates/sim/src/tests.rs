@@ -179,6 +179,13 @@ fn a_recording_has_d_f_plus_1_samples() {
         assert_eq!(trace.duration_s, 1.5);
         assert_eq!(trace.angle_x.len(), samples);
         assert_eq!(trace.angle_y.len(), samples);
+        let settings = quiet();
+        let stepped = trace.simulated_s - settings.settle_s - 1.5;
+        assert!(
+            (-1e-9..1.0 / settings.step_hz + 1e-9).contains(&stepped),
+            "settled and stepped to {} s",
+            trace.simulated_s
+        );
     }
     // A sequence: P1 (1.5 s), the interpolation into P2 (0.4 s), P2's rest (0.6 s), hold 1 s.
     let p2 = [

@@ -2,14 +2,13 @@
 
 use crate::app::{self, App};
 use crate::http::helpers::error::{ApiError, ApiResult};
-use crate::http::helpers::telemetry::Metrics;
+use crate::http::helpers::telemetry;
 use crate::http::helpers::{MOTION_METHODS, MOTION_ROUTE, etag, export_route};
 use axum::Json;
 use axum::extract::{MatchedPath, State};
 use axum::http::{HeaderMap, Method, StatusCode, Uri, header};
 use axum::response::{IntoResponse, Response};
 use std::any::Any;
-use std::sync::Arc;
 
 /// The contract clients are generated from, served as it is in the repository.
 pub const OPENAPI_YAML: &str = include_str!("../../../openapi.yaml");
@@ -40,19 +39,13 @@ pub async fn openapi(headers: HeaderMap) -> Response {
     OPENAPI.respond(&headers)
 }
 
-/// The Prometheus text exposition of the request counters, the job queue and the library
-/// cache.
-pub async fn metrics(
-    State(app): State<App>,
-    State(metrics): State<Arc<Metrics>>,
-) -> ApiResult<impl IntoResponse> {
-    let jobs = app::jobs::count_by_status(&app).await?;
+/// The OpenMetrics text of the requests, predictions, simulations, the job queue and the
+/// library cache.
+pub async fn metrics(State(app): State<App>) -> ApiResult<impl IntoResponse> {
+    let jobs = app::jobs::overview(&app).await?;
     Ok((
-        [(
-            header::CONTENT_TYPE,
-            "text/plain; version=0.0.4; charset=utf-8",
-        )],
-        metrics.render(&jobs, app.library_cache()),
+        [(header::CONTENT_TYPE, telemetry::METRICS_CONTENT_TYPE)],
+        telemetry::render(app.metrics(), &jobs, app.library_cache()),
     ))
 }
 

@@ -4,24 +4,21 @@ use crate::app::predictions::{Prediction, PredictionRequest};
 use crate::app::{self, App};
 use crate::http::helpers::error::ApiResult;
 use crate::http::helpers::extract::{JsonBody, Path};
-use crate::http::helpers::telemetry::Metrics;
 use axum::Json;
 use axum::extract::State;
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
-use std::sync::Arc;
 
 /// Predicts a batch (200), or answers 202 with the jobs that simulate what it lacks.
 pub async fn predict(
     State(app): State<App>,
-    State(metrics): State<Arc<Metrics>>,
     Path(robot): Path<String>,
     JsonBody(request): JsonBody<PredictionRequest>,
 ) -> ApiResult<Response> {
     Ok(
         match app::predictions::predict(&app, &robot, request).await? {
             Prediction::Predicted(predicted) => {
-                metrics.count_predictions(predicted.results.len());
+                app.metrics().count_predictions(predicted.results.len());
                 Json(predicted).into_response()
             }
             Prediction::Queued(queued) => (StatusCode::ACCEPTED, Json(queued)).into_response(),

@@ -87,15 +87,26 @@ def sync_detailed(
 ) -> Response[Problem | str]:
     """ Get the service's metrics for Prometheus
 
-     The Prometheus text exposition format (0.0.4). It needs no token, and it names route
-    templates, never concrete paths or bodies. Series:
-    `profeasm_http_requests_total{route,method,status}` (counter),
-    `profeasm_http_request_duration_seconds{route,method}` (histogram, from the request
-    to the response head, buckets from 1 ms to 10 s), `profeasm_predicted_sequences_total`
-    and `profeasm_prediction_batches_total` (counters), and `profeasm_jobs{status}`
-    (gauge: the simulation jobs in the database, per status that has any). Requests
-    that match no route share the route label `unmatched`. Counters start at zero when
-    the process starts.
+     The OpenMetrics 1.0 text format (`application/openmetrics-text; version=1.0.0`,
+    which Prometheus scrapes; the last line is `# EOF`), written by the
+    `prometheus-client` crate. It needs no token, and it names route templates, never
+    concrete paths or bodies. Series: `profeasm_http_requests_total{route,method,status}`
+    (counter), `profeasm_http_request_duration_seconds{route,method}` (histogram, from
+    the request to the response head, buckets from 1 ms to 10 s),
+    `profeasm_predicted_sequences_total` and `profeasm_prediction_batches_total`
+    (counters), `profeasm_simulation_real_time_factor` (histogram of simulated seconds
+    per wall second over each simulation iteration this process's workers finished,
+    buckets from 0.25 to 512), `profeasm_job_duration_seconds{kind,outcome}` (histogram
+    of the time from this process's claim of a simulation job to its end as succeeded,
+    failed or cancelled, buckets from 0.1 s to 1 h), and, read from the database at each
+    scrape, `profeasm_jobs{status}` (gauge: the simulation jobs in the database, every
+    status; `status="queued"` is the queue's depth) and
+    `profeasm_jobs_oldest_queued_age_seconds` (gauge: since the oldest queued job was
+    created, 0 when none is queued), then the library cache's
+    `profeasm_library_cache_keys_total{source}` (counter; `cache` or `database`),
+    `profeasm_library_cache_bytes` and `profeasm_library_cache_robots` (gauges).
+    Requests that match no route share the route label `unmatched`. Counters and
+    histograms start at zero when the process starts.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -123,15 +134,26 @@ def sync(
 ) -> Problem | str | None:
     """ Get the service's metrics for Prometheus
 
-     The Prometheus text exposition format (0.0.4). It needs no token, and it names route
-    templates, never concrete paths or bodies. Series:
-    `profeasm_http_requests_total{route,method,status}` (counter),
-    `profeasm_http_request_duration_seconds{route,method}` (histogram, from the request
-    to the response head, buckets from 1 ms to 10 s), `profeasm_predicted_sequences_total`
-    and `profeasm_prediction_batches_total` (counters), and `profeasm_jobs{status}`
-    (gauge: the simulation jobs in the database, per status that has any). Requests
-    that match no route share the route label `unmatched`. Counters start at zero when
-    the process starts.
+     The OpenMetrics 1.0 text format (`application/openmetrics-text; version=1.0.0`,
+    which Prometheus scrapes; the last line is `# EOF`), written by the
+    `prometheus-client` crate. It needs no token, and it names route templates, never
+    concrete paths or bodies. Series: `profeasm_http_requests_total{route,method,status}`
+    (counter), `profeasm_http_request_duration_seconds{route,method}` (histogram, from
+    the request to the response head, buckets from 1 ms to 10 s),
+    `profeasm_predicted_sequences_total` and `profeasm_prediction_batches_total`
+    (counters), `profeasm_simulation_real_time_factor` (histogram of simulated seconds
+    per wall second over each simulation iteration this process's workers finished,
+    buckets from 0.25 to 512), `profeasm_job_duration_seconds{kind,outcome}` (histogram
+    of the time from this process's claim of a simulation job to its end as succeeded,
+    failed or cancelled, buckets from 0.1 s to 1 h), and, read from the database at each
+    scrape, `profeasm_jobs{status}` (gauge: the simulation jobs in the database, every
+    status; `status="queued"` is the queue's depth) and
+    `profeasm_jobs_oldest_queued_age_seconds` (gauge: since the oldest queued job was
+    created, 0 when none is queued), then the library cache's
+    `profeasm_library_cache_keys_total{source}` (counter; `cache` or `database`),
+    `profeasm_library_cache_bytes` and `profeasm_library_cache_robots` (gauges).
+    Requests that match no route share the route label `unmatched`. Counters and
+    histograms start at zero when the process starts.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -154,15 +176,26 @@ async def asyncio_detailed(
 ) -> Response[Problem | str]:
     """ Get the service's metrics for Prometheus
 
-     The Prometheus text exposition format (0.0.4). It needs no token, and it names route
-    templates, never concrete paths or bodies. Series:
-    `profeasm_http_requests_total{route,method,status}` (counter),
-    `profeasm_http_request_duration_seconds{route,method}` (histogram, from the request
-    to the response head, buckets from 1 ms to 10 s), `profeasm_predicted_sequences_total`
-    and `profeasm_prediction_batches_total` (counters), and `profeasm_jobs{status}`
-    (gauge: the simulation jobs in the database, per status that has any). Requests
-    that match no route share the route label `unmatched`. Counters start at zero when
-    the process starts.
+     The OpenMetrics 1.0 text format (`application/openmetrics-text; version=1.0.0`,
+    which Prometheus scrapes; the last line is `# EOF`), written by the
+    `prometheus-client` crate. It needs no token, and it names route templates, never
+    concrete paths or bodies. Series: `profeasm_http_requests_total{route,method,status}`
+    (counter), `profeasm_http_request_duration_seconds{route,method}` (histogram, from
+    the request to the response head, buckets from 1 ms to 10 s),
+    `profeasm_predicted_sequences_total` and `profeasm_prediction_batches_total`
+    (counters), `profeasm_simulation_real_time_factor` (histogram of simulated seconds
+    per wall second over each simulation iteration this process's workers finished,
+    buckets from 0.25 to 512), `profeasm_job_duration_seconds{kind,outcome}` (histogram
+    of the time from this process's claim of a simulation job to its end as succeeded,
+    failed or cancelled, buckets from 0.1 s to 1 h), and, read from the database at each
+    scrape, `profeasm_jobs{status}` (gauge: the simulation jobs in the database, every
+    status; `status="queued"` is the queue's depth) and
+    `profeasm_jobs_oldest_queued_age_seconds` (gauge: since the oldest queued job was
+    created, 0 when none is queued), then the library cache's
+    `profeasm_library_cache_keys_total{source}` (counter; `cache` or `database`),
+    `profeasm_library_cache_bytes` and `profeasm_library_cache_robots` (gauges).
+    Requests that match no route share the route label `unmatched`. Counters and
+    histograms start at zero when the process starts.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -190,15 +223,26 @@ async def asyncio(
 ) -> Problem | str | None:
     """ Get the service's metrics for Prometheus
 
-     The Prometheus text exposition format (0.0.4). It needs no token, and it names route
-    templates, never concrete paths or bodies. Series:
-    `profeasm_http_requests_total{route,method,status}` (counter),
-    `profeasm_http_request_duration_seconds{route,method}` (histogram, from the request
-    to the response head, buckets from 1 ms to 10 s), `profeasm_predicted_sequences_total`
-    and `profeasm_prediction_batches_total` (counters), and `profeasm_jobs{status}`
-    (gauge: the simulation jobs in the database, per status that has any). Requests
-    that match no route share the route label `unmatched`. Counters start at zero when
-    the process starts.
+     The OpenMetrics 1.0 text format (`application/openmetrics-text; version=1.0.0`,
+    which Prometheus scrapes; the last line is `# EOF`), written by the
+    `prometheus-client` crate. It needs no token, and it names route templates, never
+    concrete paths or bodies. Series: `profeasm_http_requests_total{route,method,status}`
+    (counter), `profeasm_http_request_duration_seconds{route,method}` (histogram, from
+    the request to the response head, buckets from 1 ms to 10 s),
+    `profeasm_predicted_sequences_total` and `profeasm_prediction_batches_total`
+    (counters), `profeasm_simulation_real_time_factor` (histogram of simulated seconds
+    per wall second over each simulation iteration this process's workers finished,
+    buckets from 0.25 to 512), `profeasm_job_duration_seconds{kind,outcome}` (histogram
+    of the time from this process's claim of a simulation job to its end as succeeded,
+    failed or cancelled, buckets from 0.1 s to 1 h), and, read from the database at each
+    scrape, `profeasm_jobs{status}` (gauge: the simulation jobs in the database, every
+    status; `status="queued"` is the queue's depth) and
+    `profeasm_jobs_oldest_queued_age_seconds` (gauge: since the oldest queued job was
+    created, 0 when none is queued), then the library cache's
+    `profeasm_library_cache_keys_total{source}` (counter; `cache` or `database`),
+    `profeasm_library_cache_bytes` and `profeasm_library_cache_robots` (gauges).
+    Requests that match no route share the route label `unmatched`. Counters and
+    histograms start at zero when the process starts.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
