@@ -32,6 +32,9 @@ info:
     6. Optionally, evaluate (`POST /v1/robots/{robot}/evaluations`): run ProFeaSM over the
        robot's trials for several inertial multipliers, get precision and recall for each
        and the multiplier to use for a target recall.
+    7. Optionally, run the paper's charades experiment on the robot's library
+       (`POST /v1/robots/{robot}/experiments`): it simulates what ProFeaSM needs and the
+       trials that give the truth, and evaluates, in the background.
 
     ## Simulation
 
@@ -149,6 +152,8 @@ tags:
     description: Outcomes of whole sequences executed on a robot or in the simulator.
   - name: evaluations
     description: Precision and recall of the predictions against a robot's trials, per inertial multiplier, stored.
+  - name: experiments
+    description: The paper's charades experiment run on a robot's own library in the background, with progress and a report.
   - name: meta
     description: Health, metrics and this contract.
 paths:
@@ -2000,6 +2005,214 @@ paths:
           $ref: '#/components/responses/InternalServerError'
         '503':
           $ref: '#/components/responses/ServiceUnavailable'
+  /v1/robots/{robot}/experiments:
+    parameters:
+      - $ref: '#/components/parameters/Robot'
+    post:
+      tags: [experiments]
+      summary: Run the charades experiment on the robot's library
+      operationId: createExperiment
+      security:
+        - bearer: []
+        - {}
+      description: |
+        Runs the paper's charades protocol (Section 4) on the robot's own primitives, with
+        its model, initial pose, velocity fraction and interpolation as registered, in the
+        background. The answer is 202 with the experiment (status `queued`) and its
+        Location; follow it with `GET` until its status is final.
+
+        **Protocol.** The sequences are those of `labels`: one primitive per label, the
+        labels in any order (only primitives with keyframes take part). The stages, which
+        `stage` and `progress` show as they run:
+        1. `singles`: each primitive alone, `runs` seeded runs simulated directly (a check
+           of the library's premise that no primitive falls alone; not stored);
+        2. `recordings`: every recording key the sequences need is topped up to
+           `iterations` iterations by simulation jobs (keys that have them already get
+           none), progress in stored iterations;
+        3. `trials`: every sequence executed `runs` times by one `sequence` job each,
+           storing the trials that are the truth;
+        4. `fidelity` (only with `fidelity_check`): the trials run again at the 1 kHz
+           reference, each sequence's first runs until its majority there is decided;
+        5. `evaluation`: an evaluation over inertial multipliers 10, 20, …, 300 against this
+           experiment's own trials only, with a held-out calibration (4 folds, fewer for
+           fewer sequences), stored like `POST …/evaluations` stores one.
+
+        The jobs are ordinary jobs of the robot (`GET …/jobs`), run by the worker pool of
+        any process on the database; the runs' seeds derive from `seed`, so the same
+        request on the same library and build gives the same report.
+
+        **Rules.** A robot has at most one experiment that has not ended (409 otherwise).
+        The robot must be of a model the simulator knows and have labelled primitives with
+        keyframes; every label must be carried by one of them, none given twice, and the
+        labels may generate at most `max_sequences` sequences. Violations are 422
+        `invalid-input` with pointers (`/labels/1`, `/runs`, `/max_sequences`), all the
+        field ranges reported together.
+
+        **Ending.** A job that fails or is cancelled fails the experiment (its `error` says
+        which); a failed or cancelled experiment cancels its jobs that have not ended.
+        Experiments are not resumed: one whose process shut down or crashed is failed (at
+        shutdown at once, after a crash once its lease of `--lease-seconds` expires), and a
+        new POST runs the protocol again (recordings already made count). Deleting the robot
+        deletes its experiments.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ExperimentRequest'
+            examples:
+              defaults:
+                summary: Every label of the library, m = 10, 10 runs, no fidelity check
+                value: {}
+              small:
+                summary: Three labels, m = 1, two runs per sequence, a fixed seed
+                value:
+                  labels: [angry, sad, surprised]
+                  iterations: 1
+                  runs: 2
+                  seed: 7
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
+      responses:
+        '202':
+          description: The experiment is stored and starts in the background.
+          headers:
+            Location:
+              $ref: '#/components/headers/Location'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Experiment'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/ExperimentUnfinished'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/UnprocessableEntity'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    get:
+      tags: [experiments]
+      summary: List a robot's experiments
+      operationId: listExperiments
+      security:
+        - bearer: []
+        - {}
+      description: Lists the robot's experiments of every status, each in full, in creation order.
+      parameters:
+        - $ref: '#/components/parameters/Limit'
+        - $ref: '#/components/parameters/Cursor'
+      responses:
+        '200':
+          description: One page of experiments, in creation order.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ExperimentPage'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+  /v1/robots/{robot}/experiments/{id}:
+    parameters:
+      - $ref: '#/components/parameters/Robot'
+      - $ref: '#/components/parameters/ExperimentId'
+    get:
+      tags: [experiments]
+      summary: Get an experiment, its progress and its report
+      operationId: getExperiment
+      security:
+        - bearer: []
+        - {}
+      description: |
+        Gets one experiment of the robot: its `status`, the `stage` it is at (or ended at)
+        with that stage's `progress`, updated as its jobs store iterations, and once it has
+        succeeded its `report`. `error` says why a failed one failed.
+      responses:
+        '200':
+          description: The experiment.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Experiment'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    delete:
+      tags: [experiments]
+      summary: Cancel an experiment
+      operationId: cancelExperiment
+      security:
+        - bearer: []
+        - {}
+      description: |
+        Cancels a queued or running experiment and the jobs it queued that have not ended
+        (what they stored is kept); the experiment is kept, with status `cancelled`, and its
+        orchestration stops within seconds. Cancelling a cancelled experiment changes
+        nothing and answers 200 as well. One that has succeeded or failed cannot be
+        cancelled (409).
+      responses:
+        '200':
+          description: The experiment as it is now, with status `cancelled`.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Experiment'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/ExperimentEnded'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
 components:
   securitySchemes:
     bearer:
@@ -2097,6 +2310,14 @@ components:
       schema:
         type: integer
         format: int64
+    ExperimentId:
+      name: id
+      in: path
+      required: true
+      description: The experiment's id. A value that is not an integer gives 400.
+      schema:
+        type: integer
+        format: int64
     Limit:
       name: limit
       in: query
@@ -2159,7 +2380,7 @@ components:
             status: 401
             detail: a valid bearer token is required
     NotFound:
-      description: The robot, primitive, recording, job, trial or evaluation named in the path does not exist.
+      description: The robot, primitive, recording, job, trial, evaluation or experiment named in the path does not exist.
       content:
         application/problem+json:
           schema:
@@ -2193,6 +2414,30 @@ components:
             title: Conflict
             status: 409
             detail: job 12 has succeeded already
+    ExperimentUnfinished:
+      description: |
+        The robot has an experiment that has not ended (wait for it or cancel it), or a
+        request with the same `Idempotency-Key` is still being handled (retry later).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: urn:profeasm:problem:conflict
+            title: Conflict
+            status: 409
+            detail: robot nao-1 has an experiment that has not ended; wait for it or cancel it
+    ExperimentEnded:
+      description: The experiment has succeeded or failed already, so it cannot be cancelled.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: urn:profeasm:problem:conflict
+            title: Conflict
+            status: 409
+            detail: experiment 3 has succeeded already
     PayloadTooLarge:
       description: The body is larger than the server accepts (16 MiB by default, see PROFEASM_MAX_BODY_BYTES).
       content:
@@ -3784,6 +4029,320 @@ components:
         next_cursor:
           type: [string, 'null']
           description: Pass this as `cursor` to get the next page; null on the last page.
+    ExperimentRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        labels:
+          type: array
+          minItems: 1
+          description: |
+            The labels every sequence expresses, one primitive each, in any order. Default:
+            every distinct label of the robot's primitives with keyframes.
+          items:
+            type: string
+        iterations:
+          type: integer
+          minimum: 1
+          maximum: 100
+          default: 10
+          description: |
+            m: the iterations each recording key the sequences need is topped up to (at
+            most `--max-iterations-per-key`).
+        runs:
+          type: integer
+          minimum: 1
+          maximum: 100
+          default: 10
+          description: Seeded trials per sequence, and runs of each primitive alone.
+        fidelity_check:
+          type: boolean
+          default: false
+          description: Re-run the trials at the 1 kHz reference to check their outcomes (30–40 times slower than the trials).
+        max_sequences:
+          type: integer
+          minimum: 1
+          maximum: 1000
+          default: 100
+          description: The most sequences the labels may generate (422 at `/max_sequences` beyond).
+        seed:
+          type: integer
+          minimum: 0
+          maximum: 8388607
+          description: Every run's seed derives from it; a fresh one when absent.
+    ExperimentOptions:
+      type: object
+      additionalProperties: false
+      description: The request's options as resolved, defaults filled in.
+      required: [labels, max_sequences, iterations, runs, fidelity_check, seed]
+      properties:
+        labels:
+          type: array
+          items:
+            type: string
+        max_sequences:
+          type: integer
+        iterations:
+          type: integer
+        runs:
+          type: integer
+        fidelity_check:
+          type: boolean
+        seed:
+          type: integer
+          format: int64
+    ExperimentStage:
+      type: string
+      enum: [singles, recordings, trials, fidelity, evaluation]
+      description: |
+        A stage of the protocol, and what its progress counts: `singles` runs of the
+        primitives alone, `recordings` and `trials` stored iterations of their jobs,
+        `fidelity` reference runs (of at most the trials' runs), `evaluation` one unit.
+    Experiment:
+      type: object
+      additionalProperties: false
+      description: An experiment run on a robot's library, with its progress and, once it succeeded, its report.
+      required: [id, robot, status, stage, progress, options, error, report, created_at, started_at, finished_at]
+      properties:
+        id:
+          type: integer
+          format: int64
+        robot:
+          $ref: '#/components/schemas/Name'
+        status:
+          $ref: '#/components/schemas/JobStatus'
+        stage:
+          oneOf:
+            - $ref: '#/components/schemas/ExperimentStage'
+            - type: 'null'
+          description: The stage it is at, or ended at; null before it started.
+        progress:
+          type: object
+          additionalProperties: false
+          required: [done, total]
+          description: How far the stage is, in its units; `total` is 0 until the stage knows it.
+          properties:
+            done:
+              type: integer
+              minimum: 0
+            total:
+              type: integer
+              minimum: 0
+        options:
+          $ref: '#/components/schemas/ExperimentOptions'
+        error:
+          type: [string, 'null']
+          description: Why a failed experiment failed; null otherwise.
+        report:
+          oneOf:
+            - $ref: '#/components/schemas/ExperimentReport'
+            - type: 'null'
+          description: What it found, once it succeeded; null before and otherwise.
+        created_at:
+          $ref: '#/components/schemas/Timestamp'
+        started_at:
+          type: [string, 'null']
+          format: date-time
+          description: When its orchestration started; null before.
+        finished_at:
+          type: [string, 'null']
+          format: date-time
+          description: When it succeeded, failed or was cancelled; null before.
+    ExperimentPage:
+      type: object
+      additionalProperties: false
+      required: [items, next_cursor]
+      properties:
+        items:
+          type: array
+          items:
+            $ref: '#/components/schemas/Experiment'
+        next_cursor:
+          type: [string, 'null']
+          description: Pass this as `cursor` to get the next page; null on the last page.
+    SingleRuns:
+      type: object
+      additionalProperties: false
+      required: [primitive, runs_fell, runs]
+      properties:
+        primitive:
+          $ref: '#/components/schemas/Name'
+        runs_fell:
+          type: integer
+          minimum: 0
+        runs:
+          type: integer
+          minimum: 1
+    SequenceAgreement:
+      type: object
+      additionalProperties: false
+      required: [sequence, runs_fell, runs, reference_runs, reference_runs_fell, same_majority]
+      properties:
+        sequence:
+          type: array
+          items:
+            $ref: '#/components/schemas/Name'
+        runs_fell:
+          type: integer
+          minimum: 0
+        runs:
+          type: integer
+          minimum: 0
+        reference_runs:
+          type: integer
+          minimum: 0
+          description: The first of the same runs made again at the reference, as many as decided its majority.
+        reference_runs_fell:
+          type: integer
+          minimum: 0
+        same_majority:
+          type: boolean
+    FidelityAgreement:
+      type: object
+      additionalProperties: false
+      description: The trials' outcomes against the same runs (seeds, perturbation) at the reference setting.
+      required: [reference_step_hz, reference_solver_iterations, runs, same_outcome_runs, same_outcome_fraction, sequences, same_majority_sequences, per_sequence, reference_seconds]
+      properties:
+        reference_step_hz:
+          type: number
+        reference_solver_iterations:
+          type: integer
+        runs:
+          type: integer
+          minimum: 0
+        same_outcome_runs:
+          type: integer
+          minimum: 0
+        same_outcome_fraction:
+          type: number
+          minimum: 0
+          maximum: 1
+        sequences:
+          type: integer
+          minimum: 0
+        same_majority_sequences:
+          type: integer
+          minimum: 0
+        per_sequence:
+          type: array
+          items:
+            $ref: '#/components/schemas/SequenceAgreement'
+        reference_seconds:
+          type: number
+          minimum: 0
+    ExperimentFigure:
+      type: object
+      additionalProperties: false
+      required: [kind, href]
+      description: A figure of the report, as a link to the plot endpoint that draws it.
+      properties:
+        kind:
+          type: string
+          enum: [falls, stands, precision_recall]
+          description: Fig. 2 of a sequence that falls or one that stands, or Fig. 3 of the evaluation.
+        href:
+          type: string
+          examples: [/v1/robots/nao-1/evaluations/4/plot.svg]
+        sequence:
+          type: array
+          description: The sequence a Fig. 2 shows.
+          items:
+            $ref: '#/components/schemas/Name'
+        fell:
+          type: boolean
+          description: Whether that sequence fell (the majority of its trials).
+    ExperimentReport:
+      type: object
+      additionalProperties: false
+      description: |
+        What an experiment found, as `profeasm experiment charades` reports one condition:
+        the library's stability, the truth, and the stored evaluation (whose members are
+        those of an Evaluation, its `sequences` in the order the labels generate them).
+      required: [model, velocity_fraction, iterations, trial_runs, rule, fidelity, paper_sweep_recommended_inertial_multiplier, singles, singles_stable, falling_sequences, falling_fraction, evaluation_id, robot, source, params, target_recall, sequences, knife_edge_sequences, points, robust_points, recommended_inertial_multiplier, stitch_only, holdout, figures, seconds]
+      properties:
+        model:
+          $ref: '#/components/schemas/Model'
+        velocity_fraction:
+          type: number
+        iterations:
+          type: integer
+          description: m, as asked (keys that had more iterations use them all).
+        trial_runs:
+          type: integer
+          description: Seeded trials per sequence.
+        rule:
+          type: string
+          description: How the truth is decided, as a sentence.
+        fidelity:
+          oneOf:
+            - $ref: '#/components/schemas/FidelityAgreement'
+            - type: 'null'
+          description: The reference check, with `fidelity_check` (and jobs not at the reference already); else null.
+        paper_sweep_recommended_inertial_multiplier:
+          type: [number, 'null']
+          description: The recommendation within the paper's 10–100 alone.
+        singles:
+          type: array
+          description: Each primitive alone.
+          items:
+            $ref: '#/components/schemas/SingleRuns'
+        singles_stable:
+          type: boolean
+          description: No primitive fell alone in any run (the paper's premise).
+        falling_sequences:
+          type: integer
+          minimum: 0
+          description: How many sequences fell (the majority of their trials).
+        falling_fraction:
+          type: number
+          minimum: 0
+          maximum: 1
+        evaluation_id:
+          type: integer
+          format: int64
+          description: The stored evaluation (`GET …/evaluations/{id}`).
+        robot:
+          $ref: '#/components/schemas/Name'
+        source:
+          $ref: '#/components/schemas/TrialSource'
+        params:
+          $ref: '#/components/schemas/EffectiveEvaluationParams'
+        target_recall:
+          type: number
+        sequences:
+          type: array
+          items:
+            $ref: '#/components/schemas/SequenceTruth'
+        knife_edge_sequences:
+          type: array
+          items:
+            type: array
+            items:
+              $ref: '#/components/schemas/Name'
+        points:
+          type: array
+          items:
+            $ref: '#/components/schemas/EvaluationPoint'
+        robust_points:
+          type: array
+          items:
+            $ref: '#/components/schemas/EvaluationPoint'
+        recommended_inertial_multiplier:
+          type: [number, 'null']
+        stitch_only:
+          $ref: '#/components/schemas/EvaluationScores'
+        holdout:
+          oneOf:
+            - $ref: '#/components/schemas/HeldOut'
+            - type: 'null'
+        figures:
+          type: array
+          items:
+            $ref: '#/components/schemas/ExperimentFigure'
+        seconds:
+          type: number
+          minimum: 0
+          description: Wall time of the orchestration.
     FieldError:
       type: object
       additionalProperties: false

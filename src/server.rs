@@ -333,6 +333,9 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
     };
     let state = AppState::new(db.clone(), config);
     let workers = state.app.workers().clone();
+    let use_cases = state.app.clone();
+    // Experiments whose orchestration died with a stopped process would look running forever.
+    app::experiments::recover(&use_cases).await?;
     let worker_count = args.simulation_workers.unwrap_or_else(app::cores);
     let worker_tasks = start_workers(&workers, worker_count, &args.database.db).await?;
     let app = http::router(state);
@@ -344,6 +347,11 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
         drain: std::time::Duration::from_secs(args.drain_seconds),
     };
     serve_connections(listener, app, limits, shutdown_signal()).await;
+    // This process's experiments end with it; fail them now rather than when their lease
+    // expires.
+    if let Err(error) = app::experiments::interrupt(&use_cases).await {
+        tracing::warn!(%error, "could not fail this process's experiments");
+    }
     stop_workers(&workers, worker_tasks, db).await;
     Ok(())
 }

@@ -208,6 +208,16 @@ impl Workers {
         &self.inner.settings
     }
 
+    /// The instance id of this pool's process, which owns what it leases.
+    pub fn owner(&self) -> &str {
+        &self.inner.owner
+    }
+
+    /// How long what this pool claims stays its without a renewal, and how often it renews.
+    pub fn lease(&self) -> Lease {
+        self.inner.lease
+    }
+
     /// Tells idle workers that jobs were queued.
     pub fn wake(&self) {
         self.inner.wake.notify_waiters();
@@ -384,13 +394,7 @@ impl Workers {
         let (robot, primitives) = self.load(&job).await?;
         tracing::Span::current().record("robot", robot.name.as_str());
         // Shared with every iteration's blocking task, not copied into each.
-        let setup = Arc::new(RobotSetup {
-            model: robot.model,
-            initial_pose: robot.initial_pose.clone().unwrap_or_default(),
-            velocity_fraction: robot.velocity_fraction,
-            sample_rate_hz: robot.sample_rate_hz,
-            profile: robot.interpolation,
-        });
+        let setup = Arc::new(setup_of(&robot));
         let (ids, keyframes): (Vec<i64>, Vec<Vec<Keyframe>>) = primitives.into_iter().unzip();
         let keyframes = Arc::new(keyframes);
         for iteration in job.completed..job.iterations {
@@ -524,6 +528,18 @@ impl Workers {
         }
         tx.commit().await?;
         Ok(())
+    }
+}
+
+/// The robot as the simulator executes it: its model, initial pose, velocity fraction,
+/// sample rate and interpolation profile as registered.
+pub fn setup_of(robot: &Robot) -> RobotSetup {
+    RobotSetup {
+        model: robot.model,
+        initial_pose: robot.initial_pose.clone().unwrap_or_default(),
+        velocity_fraction: robot.velocity_fraction,
+        sample_rate_hz: robot.sample_rate_hz,
+        profile: robot.interpolation,
     }
 }
 

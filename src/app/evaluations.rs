@@ -56,6 +56,10 @@ pub struct EvaluationRequest {
     /// sequences; absent: no held-out calibration).
     #[serde(default, deserialize_with = "present")]
     pub holdout_folds: Option<usize>,
+    /// Only the trials these simulation jobs stored count (an experiment's own); not part of
+    /// the API's request.
+    #[serde(skip)]
+    pub of_jobs: Option<std::collections::BTreeSet<i64>>,
 }
 
 /// What happened to one sequence over its trials.
@@ -269,7 +273,10 @@ pub async fn evaluate(
             TrialSource::Any => true,
             TrialSource::Simulated => trial.source == Source::Simulated,
             TrialSource::Uploaded => trial.source == Source::Uploaded,
-        };
+        } && request
+            .of_jobs
+            .as_ref()
+            .is_none_or(|jobs| trial.job_id.is_some_and(|j| jobs.contains(&j)));
         if wanted {
             let entry = runs.entry(trial.sequence).or_default();
             entry.0 += 1;

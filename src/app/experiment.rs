@@ -1,20 +1,26 @@
 //! The paper's charades experiment (Section 4), end to end through the same use cases the
-//! service runs: register a robot per condition, import its shipped library, check that each
-//! primitive alone stands, queue the recordings ProFeaSM needs and the seeded trials that give
-//! the truth as simulation jobs, let the worker pool run them into the database, re-run the
-//! trials at the high-fidelity reference until each sequence's majority there is decided to
-//! check the fast setting's outcomes, evaluate
-//! inertialMultiplier 10..300 against the stored trials (with a held-out calibration), and
-//! draw the Fig. 2 and Fig. 3 analogues. One function per stage; [`charades`] runs them in
-//! order.
+//! service runs. [`run_on_robot`] runs the protocol on a robot already registered with its
+//! primitives: check that each primitive alone stands, queue the recordings ProFeaSM needs
+//! and the seeded trials that give the truth as simulation jobs and wait while they run into
+//! the database, optionally re-run the trials at the high-fidelity reference until each
+//! sequence's majority there is decided to check the fast setting's outcomes, and evaluate
+//! inertialMultiplier 10..300 against the trials (with a held-out calibration). It reports
+//! each stage's progress to a [`Progress`] sink, which can also stop it.
+//!
+//! The command line ([`charades`]) runs it once per condition on a robot it registers with a
+//! shipped library, draining the job queue itself, and draws the Fig. 2 and Fig. 3 analogues
+//! into a folder; `POST /v1/robots/{robot}/experiments` ([`super::experiments`]) runs it on a
+//! robot's own library in the background, the service's worker pool running the jobs.
 
 use super::error::{Error, Result};
-use super::evaluations::{EvaluationReport, EvaluationRequest};
+use super::evaluations::{EvaluationReport, EvaluationRequest, SequenceTruth};
 use super::figures::SequenceFigure;
 use super::primitives::NewPrimitive;
 use super::robots::RegisterRobot;
+use super::sequences::{check_labels, no_candidates};
 use super::simulations::SimulationRequest;
-use super::{App, cores, evaluations, figures, jobs, primitives, robots, simulations, trials};
+use super::{App, cores, evaluations, figures, find_robot, primitives, robots, simulations};
+use crate::storage::{self, robots::Robot};
 use crate::worker::Ran;
 use profeasm_core::algorithms::{LabelOrder, Params, generate_sequences};
 use profeasm_core::batch::keys_needed_by;
@@ -23,7 +29,8 @@ use profeasm_core::nao;
 use profeasm_core::scoring::{Confusion, majority_fell, recommend, runs_to_decide_majority};
 use profeasm_sim::{Execution, Fidelity, PerturbationFamily, RobotSetup, Settings, iteration_seed};
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
+use std::collections::{BTreeSet, HashMap};
+use std::future::Future;
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
@@ -41,13 +48,15 @@ const LABELS: [&str; 3] = ["angry", "sad", "surprised"];
 /// default.
 pub const DEFAULT_RUNS: usize = 10;
 /// The most sequences the labels may generate (the charades library gives 48).
-const MAX_CHARADES_SEQUENCES: usize = 1000;
+pub const MAX_CHARADES_SEQUENCES: usize = 1000;
 /// The sweep: 10, 20, …, 300. Its first ten points are the paper's 10–100.
 const SWEEP: std::ops::RangeInclusive<u32> = 1..=30;
 /// The paper's sweep within it.
 const PAPER_SWEEP_POINTS: usize = 10;
-/// Folds of the held-out calibration.
+/// Folds of the held-out calibration (fewer when there are fewer sequences).
 const HOLDOUT_FOLDS: usize = 4;
+/// How often a stage waiting for its jobs reads their progress.
+const JOBS_POLL: std::time::Duration = std::time::Duration::from_millis(250);
 
 /// How the experiment runs (`profeasm experiment charades` flags).
 #[derive(Debug, Clone, Copy)]
@@ -108,16 +117,6 @@ pub struct Condition {
     pub iterations: u64,
 }
 
-impl Condition {
-    /// The robot as the service's jobs simulate it.
-    fn setup(&self) -> RobotSetup {
-        RobotSetup {
-            velocity_fraction: self.velocity_fraction,
-            ..RobotSetup::new(self.model)
-        }
-    }
-}
-
 /// The two conditions of the paper: Webots' H25 at 70 % speed with m = 10 (here m as asked),
 /// and the real H21 at 40 % with m = 1; [`charades`] runs the first with
 /// [`CHARADES_LIBRARY`], the second with [`SLOW_LIBRARY`].
@@ -136,6 +135,161 @@ pub fn conditions(iterations: u64) -> [Condition; 2] {
             iterations: 1,
         },
     ]
+}
+
+/// A stage of [`run_on_robot`], as progress names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stage {
+    /// Each primitive alone, simulated directly (units: runs).
+    Singles,
+    /// The recordings' jobs (units: iterations).
+    Recordings,
+    /// The trials' jobs (units: iterations).
+    Trials,
+    /// The trials again at the reference setting (units: runs, of at most the trials').
+    Fidelity,
+    /// The sweep (one unit).
+    Evaluation,
+}
+
+impl Stage {
+    /// How the API spells it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Stage::Singles => "singles",
+            Stage::Recordings => "recordings",
+            Stage::Trials => "trials",
+            Stage::Fidelity => "fidelity",
+            Stage::Evaluation => "evaluation",
+        }
+    }
+}
+
+/// Where [`run_on_robot`] reports how far it is. An error from the sink stops the run with
+/// that error (the service's sink does when the experiment was cancelled or deleted).
+pub trait Progress: Sync {
+    /// The run is at `stage`, `done` of `total` units.
+    fn update(
+        &self,
+        stage: Stage,
+        done: u64,
+        total: u64,
+    ) -> impl Future<Output = Result<()>> + Send;
+    /// The run queued these simulation jobs, which it waits for next.
+    fn queued(&self, jobs: &[i64]) -> impl Future<Output = Result<()>> + Send;
+}
+
+/// The command line's progress: log lines only.
+pub struct Logged;
+
+impl Progress for Logged {
+    async fn update(&self, stage: Stage, done: u64, total: u64) -> Result<()> {
+        tracing::debug!(stage = stage.as_str(), done, total, "progress");
+        Ok(())
+    }
+
+    async fn queued(&self, jobs: &[i64]) -> Result<()> {
+        tracing::debug!(jobs = jobs.len(), "queued");
+        Ok(())
+    }
+}
+
+/// Who runs the simulation jobs a run queues.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JobRunner {
+    /// The run drains the job queue itself, one worker per core (the command line, whose
+    /// process starts no pool).
+    Here,
+    /// The service's worker pool, in this process or any other on the database.
+    Pool,
+}
+
+/// What [`run_on_robot`] runs.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Protocol {
+    /// The sequences: one primitive per label, the labels in any order.
+    pub labels: Vec<String>,
+    /// The most sequences the labels may generate.
+    pub max_sequences: usize,
+    /// m: each recording key the sequences need gets iterations up to this many.
+    pub iterations: u64,
+    /// Seeded trials per sequence, and runs per primitive alone.
+    pub runs: usize,
+    /// Re-run the trials at the reference setting to check their outcomes.
+    pub fidelity_check: bool,
+    /// Every run's seed derives from this one.
+    pub seed: i64,
+}
+
+/// The robot's library as the protocol runs it: its primitives that have keyframes, in
+/// creation order (sequences index into it).
+pub(crate) struct Library {
+    robot: Robot,
+    setup: RobotSetup,
+    names: Vec<Name>,
+    labels: Vec<Vec<String>>,
+    keyframes: Vec<Vec<Keyframe>>,
+}
+
+impl Library {
+    /// The robot's library, read now.
+    pub(crate) async fn load(app: &App, robot: &str) -> Result<Library> {
+        let mut conn = app.db.acquire().await?;
+        let robot = find_robot(&mut conn, robot).await?;
+        let primitives = storage::primitives::all(&mut conn, robot.id).await?;
+        let (mut names, mut labels, mut keyframes) = (Vec::new(), Vec::new(), Vec::new());
+        for primitive in primitives {
+            if let Some(k) = primitive.keyframes {
+                names.push(primitive.name);
+                labels.push(primitive.labels);
+                keyframes.push(k);
+            }
+        }
+        Ok(Library {
+            setup: crate::worker::setup_of(&robot),
+            robot,
+            names,
+            labels,
+            keyframes,
+        })
+    }
+
+    /// The robot.
+    pub(crate) fn robot(&self) -> &Robot {
+        &self.robot
+    }
+
+    /// Every label of the library, each once, sorted.
+    pub(crate) fn distinct_labels(&self) -> Vec<String> {
+        let labels: BTreeSet<&String> = self.labels.iter().flatten().collect();
+        labels.into_iter().cloned().collect()
+    }
+
+    /// The sequences of the protocol's labels (library indices); errors point into
+    /// `/labels` and at `/max_sequences`.
+    pub(crate) fn sequences(&self, labels: &[String], max: usize) -> Result<Vec<Vec<usize>>> {
+        sequences_of(labels, &self.labels, max)
+    }
+
+    fn sequence_names(&self, sequence: &[usize]) -> Vec<Name> {
+        sequence.iter().map(|&p| self.names[p].clone()).collect()
+    }
+}
+
+/// One primitive per label, the labels in any order, over the primitives' labels.
+fn sequences_of(
+    labels: &[String],
+    primitive_labels: &[Vec<String>],
+    max: usize,
+) -> Result<Vec<Vec<usize>>> {
+    check_labels(labels, primitive_labels, "/labels")?;
+    let sequences = generate_sequences(labels, primitive_labels, LabelOrder::Any, max)
+        .map_err(|e| Error::invalid("/max_sequences", e.to_string()))?;
+    if sequences.is_empty() {
+        return Err(no_candidates("/labels"));
+    }
+    Ok(sequences)
 }
 
 /// The whole experiment's report, written as `report.json`.
@@ -244,12 +398,10 @@ pub struct FigureFile {
     pub fell: Option<bool>,
 }
 
-/// One condition's findings: its setting, the library's stability, and the evaluation the
-/// service stored (its `sequences` in the order the labels generate them).
+/// What [`run_on_robot`] found on one robot: its setting, the library's stability, and the
+/// evaluation the service stored (its `sequences` in the order the labels generate them).
 #[derive(Debug, Serialize)]
-pub struct ConditionReport {
-    /// The condition's name, also its robot's.
-    pub name: &'static str,
+pub struct Findings {
     /// The robot model.
     pub model: Model,
     /// Share of each joint's maximum velocity.
@@ -272,9 +424,22 @@ pub struct ConditionReport {
     pub falling_sequences: usize,
     /// Their share.
     pub falling_fraction: f64,
-    /// The stored evaluation of this condition's robot.
+    /// The id of the stored evaluation.
+    pub evaluation_id: i64,
+    /// The stored evaluation of the robot over the run's own trials.
     #[serde(flatten)]
     pub evaluation: EvaluationReport,
+}
+
+/// One condition's findings, as `report.json` lists them: its name, what the run found, and
+/// the figures drawn.
+#[derive(Debug, Serialize)]
+pub struct ConditionReport {
+    /// The condition's name, also its robot's.
+    pub name: &'static str,
+    /// What the run found.
+    #[serde(flatten)]
+    pub findings: Findings,
     /// What was drawn.
     pub figures: Vec<FigureFile>,
     /// Wall time of the condition.
@@ -315,8 +480,7 @@ pub async fn run(
         .zip(libraries)
         .enumerate()
     {
-        let sequences = charades_sequences(library)?;
-        reports.push(run_condition(app, out, library, &sequences, c, condition, &options).await?);
+        reports.push(run_condition(app, out, library, c, condition, &options).await?);
     }
     let report = ExperimentReport {
         experiment: "charades",
@@ -329,68 +493,79 @@ pub async fn run(
     Ok(report)
 }
 
-/// The 48 sequences: one primitive per label, labels in any order (library indices).
-fn charades_sequences(library: &[LibraryPrimitive]) -> Result<Vec<Vec<usize>>> {
-    let labels: Vec<String> = LABELS.map(String::from).into();
-    let primitive_labels: Vec<Vec<String>> = library.iter().map(|p| p.labels.clone()).collect();
-    generate_sequences(
-        &labels,
-        &primitive_labels,
-        LabelOrder::Any,
-        MAX_CHARADES_SEQUENCES,
-    )
-    .map_err(Error::internal)
-}
-
-/// One condition, stage by stage.
-#[tracing::instrument(skip(app, out, library, sequences, condition, options), fields(condition = condition.name))]
+/// One condition of the command line: its robot registered with the library, the protocol
+/// run on it, and its figures drawn.
+#[tracing::instrument(skip(app, out, library, condition, options), fields(condition = condition.name))]
 async fn run_condition(
     app: &App,
     out: &Path,
     library: &[LibraryPrimitive],
-    sequences: &[Vec<usize>],
     c: usize,
     condition: Condition,
     options: &Options,
 ) -> Result<ConditionReport> {
     let started = Instant::now();
-    let runs = options.runs;
-    let keyframes: Vec<Vec<Keyframe>> = library
-        .iter()
-        .map(|p| keyframes_for(condition.model, &p.keyframes))
-        .collect();
-    let robot = register(app, condition, library, &keyframes).await?;
-    let (singles, singles_stable) =
-        check_singles(app, library, &keyframes, c, condition, runs).await?;
-    record(app, &robot, library, sequences, c, condition).await?;
-    run_trials(app, &robot, library, sequences, c, runs).await?;
+    let robot = register(app, condition, library).await?;
+    let protocol = Protocol {
+        labels: LABELS.map(String::from).into(),
+        max_sequences: MAX_CHARADES_SEQUENCES,
+        iterations: condition.iterations,
+        runs: options.runs,
+        fidelity_check: options.fidelity_check,
+        seed: c as i64,
+    };
+    let findings = run_on_robot(app, &robot, &protocol, JobRunner::Here, &Logged).await?;
+    let figures = draw(app, out, &robot, condition, &findings).await?;
+    Ok(ConditionReport {
+        name: condition.name,
+        findings,
+        figures,
+        seconds: started.elapsed().as_secs_f64(),
+    })
+}
+
+/// The protocol on the robot's own primitives (those with keyframes) and its model, pose,
+/// speed and profile as registered, stage by stage, each reporting to `progress`. The jobs it
+/// queues are run by `runner`; it waits for them. The evaluation counts only the trials this
+/// run made, against every recording the keys have (topped up to `iterations`).
+#[tracing::instrument(skip(app, protocol, progress))]
+pub async fn run_on_robot(
+    app: &App,
+    robot: &str,
+    protocol: &Protocol,
+    runner: JobRunner,
+    progress: &impl Progress,
+) -> Result<Findings> {
+    let library = Library::load(app, robot).await?;
+    let sequences = library.sequences(&protocol.labels, protocol.max_sequences)?;
+    let runs = protocol.runs;
+    let (singles, singles_stable) = check_singles(app, &library, protocol, progress).await?;
+    let recordings = record(app, &library, &sequences, protocol).await?;
+    wait_for_jobs(app, &recordings, Stage::Recordings, runner, progress).await?;
+    let trials = run_trials(app, &library, &sequences, protocol).await?;
+    wait_for_jobs(app, &trials, Stage::Trials, runner, progress).await?;
     let reference = Settings {
         perturbation: app.workers().settings().perturbation,
         ..Settings::high_fidelity()
     };
-    let fidelity = if options.fidelity_check && *app.workers().settings() != reference {
-        Some(
-            check_fidelity(
-                app, &robot, library, &keyframes, sequences, condition, reference,
-            )
-            .await?,
-        )
+    let fidelity = if protocol.fidelity_check && *app.workers().settings() != reference {
+        Some(check_fidelity(app, &library, &sequences, &trials, reference, progress).await?)
     } else {
         None
     };
-    let (evaluation_id, evaluation) = evaluate(app, &robot, library, sequences).await?;
-    let figures = draw(app, out, &robot, condition, &evaluation, evaluation_id).await?;
+    progress.update(Stage::Evaluation, 0, 1).await?;
+    let (evaluation_id, evaluation) = evaluate(app, &library, &sequences, &trials).await?;
+    progress.update(Stage::Evaluation, 1, 1).await?;
     let falling = evaluation.sequences.iter().filter(|s| s.fell).count();
-    tracing::info!(falling, sequences = sequences.len(), "condition done");
+    tracing::info!(falling, sequences = sequences.len(), "protocol done");
     let paper_points: Vec<(f64, Confusion)> = evaluation.points[..PAPER_SWEEP_POINTS]
         .iter()
         .map(|p| (p.inertial_multiplier, p.scores.counts))
         .collect();
-    Ok(ConditionReport {
-        name: condition.name,
-        model: condition.model,
-        velocity_fraction: condition.velocity_fraction,
-        iterations: condition.iterations,
+    Ok(Findings {
+        model: library.robot.model,
+        velocity_fraction: library.robot.velocity_fraction,
+        iterations: protocol.iterations,
         trial_runs: runs,
         rule: format!(
             "a sequence falls when more than half of its {runs} seeded runs fall (|AngleY| > 1.0 rad); knife-edge when 20–80 % of them fall"
@@ -404,9 +579,8 @@ async fn run_condition(
         singles_stable,
         falling_sequences: falling,
         falling_fraction: falling as f64 / sequences.len() as f64,
+        evaluation_id,
         evaluation,
-        figures,
-        seconds: started.elapsed().as_secs_f64(),
     })
 }
 
@@ -428,18 +602,13 @@ fn keyframes_for(model: Model, keyframes: &[Keyframe]) -> Vec<Keyframe> {
 }
 
 /// The seed of a series of runs (a job's seed, its runs the job's iterations): fixed per
-/// condition, kind of run and subject, so the same command gives the same numbers.
-fn series_seed(condition: usize, what: i64, subject: usize) -> i64 {
-    ((condition as i64) << 40) ^ (what << 32) ^ subject as i64
+/// protocol seed, kind of run and subject, so the same command gives the same numbers.
+fn series_seed(seed: i64, what: i64, subject: usize) -> i64 {
+    (seed << 40) ^ (what << 32) ^ subject as i64
 }
 
-/// Stage 1: the condition's robot, with the library fitted to its model.
-async fn register(
-    app: &App,
-    condition: Condition,
-    library: &[LibraryPrimitive],
-    keyframes: &[Vec<Keyframe>],
-) -> Result<String> {
+/// The command line's stage 0: the condition's robot, with the library fitted to its model.
+async fn register(app: &App, condition: Condition, library: &[LibraryPrimitive]) -> Result<String> {
     let robot = robots::register(
         app,
         RegisterRobot {
@@ -452,48 +621,51 @@ async fn register(
         },
     )
     .await?;
-    for (primitive, keyframes) in library.iter().zip(keyframes) {
+    for primitive in library {
         let new = NewPrimitive {
             name: primitive.name.clone(),
             labels: primitive.labels.clone(),
-            keyframes: Some(keyframes.clone()),
+            keyframes: Some(keyframes_for(condition.model, &primitive.keyframes)),
         };
         primitives::create(app, robot.name.as_str(), new).await?;
     }
     Ok(robot.name.to_string())
 }
 
-/// Stage 2: each primitive alone, `runs` seeded runs: the library's premise. These runs are
+/// Stage 1: each primitive alone, `runs` seeded runs: the library's premise. These runs are
 /// a check, not data ProFeaSM uses, so they are simulated here and not stored.
 async fn check_singles(
     app: &App,
-    library: &[LibraryPrimitive],
-    keyframes: &[Vec<Keyframe>],
-    c: usize,
-    condition: Condition,
-    runs: usize,
+    library: &Library,
+    protocol: &Protocol,
+    progress: &impl Progress,
 ) -> Result<(Vec<SingleRuns>, bool)> {
-    let keyframes = keyframes.to_vec();
+    let (runs, seed) = (protocol.runs, protocol.seed);
+    let keyframes = library.keyframes.clone();
     let n = keyframes.len();
+    let total = (n * runs) as u64;
+    progress.update(Stage::Singles, 0, total).await?;
     let settings = app.workers().settings().clone();
+    let setup = library.setup.clone();
     // One CPU slot for the whole check, which spreads over every core itself.
     let outcomes = app
         .run_cpu(move || {
-            let setup = condition.setup();
             on_every_core(n * runs, |i| {
                 let (p, run) = (i / runs, i % runs);
-                let seed = iteration_seed(series_seed(c, 0, p), run as i64);
+                let seed = iteration_seed(series_seed(seed, 0, p), run as i64);
                 let execution = Execution::Single(&keyframes[p]);
                 profeasm_sim::simulate(&setup, &execution, seed, &settings, &|| false)
                     .map(|t| t.fell)
             })
         })
         .await?;
+    progress.update(Stage::Singles, total, total).await?;
     let singles: Vec<SingleRuns> = library
+        .names
         .iter()
         .zip(outcomes.chunks(runs))
-        .map(|(p, outcomes)| SingleRuns {
-            primitive: p.name.clone(),
+        .map(|(name, outcomes)| SingleRuns {
+            primitive: name.clone(),
             runs_fell: outcomes.iter().filter(|r| matches!(r, Ok(true))).count(),
             runs,
         })
@@ -529,26 +701,40 @@ fn on_every_core<T: Send>(count: usize, task: impl Fn(usize) -> T + Sync) -> Vec
         .collect()
 }
 
-/// Stage 3: the recordings ProFeaSM needs, m iterations of each key the sequences use, as
-/// one simulation job per key.
+/// Stage 2: the recordings ProFeaSM needs, each key the sequences use topped up to m
+/// iterations, as one simulation job per key that has fewer; the jobs' ids.
 async fn record(
     app: &App,
-    robot: &str,
-    library: &[LibraryPrimitive],
+    library: &Library,
     sequences: &[Vec<usize>],
-    c: usize,
-    condition: Condition,
-) -> Result<()> {
-    let keys = keys_needed_by(sequences, library.len());
-    let name = |p: &usize| library[*p].name.clone();
+    protocol: &Protocol,
+) -> Result<Vec<i64>> {
+    let keys = keys_needed_by(sequences, library.names.len());
+    let recorded: HashMap<RecordingKey<Name>, i64> = {
+        let mut conn = app.db.acquire().await?;
+        let primitives = storage::primitives::all(&mut conn, library.robot.id).await?;
+        let name_of: HashMap<i64, &Name> = primitives.iter().map(|p| (p.id, &p.name)).collect();
+        storage::recordings::counts(&mut conn, library.robot.id)
+            .await?
+            .into_iter()
+            .map(|(key, n)| (key.map(|id| name_of[id].clone()), n))
+            .collect()
+    };
+    let mut jobs = Vec::new();
     for (k, key) in keys.iter().enumerate() {
+        let key = key.map(|&p| library.names[p].clone());
+        let have = recorded.get(&key).copied().unwrap_or(0);
+        let missing = protocol.iterations as i64 - have;
+        if missing <= 0 {
+            continue;
+        }
         let mut request = SimulationRequest {
             kind: Some(key.kind().into()),
-            iterations: Some(condition.iterations as i64),
-            seed: Some(series_seed(c, 1, k)),
+            iterations: Some(missing),
+            seed: Some(series_seed(protocol.seed, 1, k)),
             ..SimulationRequest::default()
         };
-        match key.map(name) {
+        match key {
             RecordingKey::Single { primitive } | RecordingKey::StartSingle { primitive } => {
                 request.primitive = Some(primitive);
             }
@@ -557,117 +743,149 @@ async fn record(
                 request.to = Some(to);
             }
         }
-        simulations::simulate(app, robot, request).await?;
+        let queued = simulations::simulate(app, library.robot.name.as_str(), request).await?;
+        jobs.extend(queued.jobs.iter().map(|job| job.id));
     }
-    run_jobs(app, robot, "recordings").await
+    Ok(jobs)
 }
 
-/// Stage 4: the truth, every sequence executed `runs` times as one sequence job.
+/// Stage 3: the truth, every sequence executed `runs` times as one sequence job; the jobs'
+/// ids, one per sequence in order.
 async fn run_trials(
     app: &App,
-    robot: &str,
-    library: &[LibraryPrimitive],
+    library: &Library,
     sequences: &[Vec<usize>],
-    c: usize,
-    runs: usize,
-) -> Result<()> {
+    protocol: &Protocol,
+) -> Result<Vec<i64>> {
+    let mut jobs = Vec::new();
     for (s, sequence) in sequences.iter().enumerate() {
         let request = SimulationRequest {
             kind: Some(JobKind::Sequence),
-            sequence: Some(sequence.iter().map(|&p| library[p].name.clone()).collect()),
-            iterations: Some(runs as i64),
-            seed: Some(series_seed(c, 2, s)),
+            sequence: Some(library.sequence_names(sequence)),
+            iterations: Some(protocol.runs as i64),
+            seed: Some(series_seed(protocol.seed, 2, s)),
             ..SimulationRequest::default()
         };
-        simulations::simulate(app, robot, request).await?;
+        let queued = simulations::simulate(app, library.robot.name.as_str(), request).await?;
+        jobs.extend(queued.jobs.iter().map(|job| job.id));
     }
-    run_jobs(app, robot, "trials").await
+    Ok(jobs)
 }
 
-/// Runs the queue dry with one worker per core, then checks that every job of the robot
-/// succeeded.
-async fn run_jobs(app: &App, robot: &str, stage: &str) -> Result<()> {
+/// Waits until every one of `jobs` has ended, reporting their stored iterations as the
+/// stage's progress, and checks that each succeeded. With [`JobRunner::Here`] it runs the
+/// queue dry itself meanwhile, one worker per core.
+async fn wait_for_jobs(
+    app: &App,
+    jobs: &[i64],
+    stage: Stage,
+    runner: JobRunner,
+    progress: &impl Progress,
+) -> Result<()> {
+    progress.queued(jobs).await?;
     let mut drains = tokio::task::JoinSet::new();
-    for _ in 0..cores() {
-        let workers = app.workers().clone();
-        drains.spawn(async move {
-            while let Ran::Job(_) = workers.run_next().await? {}
-            Ok::<_, sqlx::Error>(())
-        });
-    }
-    while let Some(drained) = drains.join_next().await {
-        drained??;
-    }
-    let mut after = 0;
-    let mut ran = 0;
-    loop {
-        let page = jobs::list(app, robot, after, 1000).await?;
-        for job in &page.items {
-            if job.status != JobStatus::Succeeded {
-                return Err(Error::internal(format!(
-                    "{stage}: job {} ended {}: {}",
-                    job.id,
-                    job.status,
-                    job.error.as_deref().unwrap_or("no error recorded")
-                )));
-            }
-        }
-        ran += page.items.len();
-        match page.next_after {
-            Some(next) => after = next,
-            None => break,
+    if runner == JobRunner::Here {
+        for _ in 0..cores() {
+            let workers = app.workers().clone();
+            drains.spawn(async move {
+                while let Ran::Job(_) = workers.run_next().await? {}
+                Ok::<_, sqlx::Error>(())
+            });
         }
     }
-    tracing::info!(stage, jobs = ran, "jobs done");
+    let ended = loop {
+        let mut conn = app.db.acquire().await?;
+        let mut rows = Vec::with_capacity(jobs.len());
+        for &id in jobs {
+            rows.push((id, storage::jobs::get(&mut conn, id).await?));
+        }
+        drop(conn);
+        let (done, total) = rows
+            .iter()
+            .flat_map(|(_, job)| job)
+            .fold((0, 0), |(d, t), j| {
+                (d + j.completed as u64, t + j.iterations as u64)
+            });
+        progress.update(stage, done, total).await?;
+        let drained = runner == JobRunner::Here && drains.is_empty();
+        if drained
+            || rows
+                .iter()
+                .all(|(_, j)| j.as_ref().is_none_or(|j| j.status.is_final()))
+        {
+            break rows;
+        }
+        tokio::select! {
+            Some(drain) = drains.join_next(), if !drains.is_empty() => drain??,
+            () = tokio::time::sleep(JOBS_POLL) => {}
+        }
+    };
+    for (id, job) in ended {
+        let Some(job) = job else {
+            return Err(Error::Conflict(format!(
+                "{}: job {id} was deleted",
+                stage.as_str()
+            )));
+        };
+        if job.status != JobStatus::Succeeded {
+            return Err(Error::Conflict(format!(
+                "{}: job {id} ended {}: {}",
+                stage.as_str(),
+                job.status,
+                job.error.as_deref().unwrap_or("no error recorded")
+            )));
+        }
+    }
+    tracing::info!(stage = stage.as_str(), jobs = jobs.len(), "jobs done");
     Ok(())
 }
 
-/// Stage 5: the stored trials run again, same seed and perturbation, at the reference
+/// Each sequence's trials that the trial jobs (one per sequence, in order) stored, as
+/// (seed, fell), in the order they were made.
+async fn stored_trials(
+    app: &App,
+    library: &Library,
+    trials: &[i64],
+) -> Result<Vec<Vec<(u64, bool)>>> {
+    let position: HashMap<i64, usize> = trials.iter().enumerate().map(|(s, &j)| (j, s)).collect();
+    let mut stored: Vec<Vec<(u64, bool)>> = vec![Vec::new(); trials.len()];
+    let mut conn = app.db.acquire().await?;
+    for trial in storage::trials::all(&mut conn, library.robot.id).await? {
+        let Some(&s) = trial.job_id.and_then(|j| position.get(&j)) else {
+            continue;
+        };
+        let seed = trial
+            .seed
+            .ok_or_else(|| Error::internal("a simulated trial without a seed"))?;
+        stored[s].push((seed as u64, trial.fell));
+    }
+    Ok(stored)
+}
+
+/// Stage 4: the stored trials run again, same seed and perturbation, at the reference
 /// setting, each sequence's first ones until the reference's majority over all of them is
 /// decided; the outcomes compared run by run and by majority.
 async fn check_fidelity(
     app: &App,
-    robot: &str,
-    library: &[LibraryPrimitive],
-    keyframes: &[Vec<Keyframe>],
+    library: &Library,
     sequences: &[Vec<usize>],
-    condition: Condition,
+    trials: &[i64],
     reference: Settings,
+    progress: &impl Progress,
 ) -> Result<FidelityAgreement> {
-    // Sequences by their primitives' names, as trials name them.
-    let position: BTreeMap<Vec<&Name>, usize> = sequences
-        .iter()
-        .enumerate()
-        .map(|(s, sequence)| (sequence.iter().map(|&p| &library[p].name).collect(), s))
-        .collect();
-    // Each sequence's stored runs, as (seed, fell), in the order they were made.
-    let mut stored: Vec<Vec<(u64, bool)>> = vec![Vec::new(); sequences.len()];
-    let mut after = 0;
-    loop {
-        let page = trials::list(app, robot, after, 1000).await?;
-        for trial in page.items {
-            let seed = trial
-                .seed
-                .ok_or_else(|| Error::internal("a simulated trial without a seed"))?;
-            let s = *position
-                .get(&trial.sequence.iter().collect::<Vec<_>>())
-                .ok_or_else(|| Error::internal("a trial of no charades sequence"))?;
-            stored[s].push((seed as u64, trial.fell));
-        }
-        match page.next_after {
-            Some(next) => after = next,
-            None => break,
-        }
-    }
+    let stored = stored_trials(app, library, trials).await?;
+    let total: u64 = stored.iter().map(|runs| runs.len() as u64).sum();
     let started = Instant::now();
     let (step_hz, solver_iterations) = (reference.step_hz, reference.solver_iterations);
     // The reference's outcome of each sequence's first runs: rounds add to each undecided
     // sequence the fewest runs that could decide its majority, so most sequences need about
     // half of their runs (the reference is 30–40 times slower than the default).
     let mut reference_fell: Vec<Vec<bool>> = vec![Vec::new(); sequences.len()];
-    let keyframes = Arc::new(keyframes.to_vec());
+    let keyframes = Arc::new(library.keyframes.clone());
     let sequences_of = Arc::new(sequences.to_vec());
+    let mut done = 0;
     loop {
+        progress.update(Stage::Fidelity, done, total).await?;
         let mut batch: Vec<(usize, u64)> = Vec::new();
         for (s, runs) in stored.iter().enumerate() {
             let n = runs.len();
@@ -687,9 +905,9 @@ async fn check_fidelity(
         let (keyframes, sequences_of, jobs) =
             (keyframes.clone(), sequences_of.clone(), batch.clone());
         let reference = reference.clone();
+        let setup = library.setup.clone();
         let fell = app
             .run_cpu(move || {
-                let setup = condition.setup();
                 on_every_core(jobs.len(), |i| {
                     let (s, seed) = jobs[i];
                     let execution = Execution::Sequence {
@@ -707,6 +925,7 @@ async fn check_fidelity(
             .into_iter()
             .collect::<std::result::Result<Vec<bool>, _>>()
             .map_err(Error::internal)?;
+        done += batch.len() as u64;
         for ((s, _), f) in batch.into_iter().zip(fell) {
             reference_fell[s].push(f);
         }
@@ -720,7 +939,7 @@ async fn check_fidelity(
             let fell = runs.iter().filter(|(_, f)| *f).count();
             let reference_runs_fell = reference.iter().filter(|f| **f).count();
             SequenceAgreement {
-                sequence: sequence.iter().map(|&p| library[p].name.clone()).collect(),
+                sequence: library.sequence_names(sequence),
                 runs_fell: fell,
                 runs: n,
                 reference_runs: reference.len(),
@@ -755,78 +974,98 @@ async fn check_fidelity(
     Ok(agreement)
 }
 
-/// Stage 6: ProFeaSM over 10..300 against the stored trials, as `POST …/evaluations` runs
-/// it, with a stratified 4-fold held-out calibration; its id and its report, with the
-/// sequences in the order the labels generated them (the evaluation lists them by name).
+/// Stage 5: ProFeaSM over 10..300 against the trials the trial jobs stored, as
+/// `POST …/evaluations` runs it, with a stratified held-out calibration (4 folds, fewer for
+/// fewer sequences); its id and its report, with the sequences in the order the labels
+/// generated them (the evaluation lists them by name).
 async fn evaluate(
     app: &App,
-    robot: &str,
-    library: &[LibraryPrimitive],
+    library: &Library,
     sequences: &[Vec<usize>],
+    trials: &[i64],
 ) -> Result<(i64, EvaluationReport)> {
     let request = EvaluationRequest {
         inertial_multipliers: Some(SWEEP.map(|k| 10.0 * k as f64).collect()),
-        holdout_folds: Some(HOLDOUT_FOLDS),
+        holdout_folds: (sequences.len() >= 2).then_some(HOLDOUT_FOLDS.min(sequences.len())),
+        of_jobs: Some(trials.iter().copied().collect()),
         ..EvaluationRequest::default()
     };
-    let stored = evaluations::evaluate(app, robot, request).await?;
+    let stored = evaluations::evaluate(app, library.robot.name.as_str(), request).await?;
     let mut evaluation = stored.report;
-    let generated: Vec<Vec<&Name>> = sequences
+    let generated: Vec<Vec<Name>> = sequences
         .iter()
-        .map(|s| s.iter().map(|&p| &library[p].name).collect())
+        .map(|s| library.sequence_names(s))
         .collect();
-    evaluation.sequences.sort_by_key(|truth| {
-        let names: Vec<&Name> = truth.sequence.iter().collect();
-        generated.iter().position(|g| *g == names)
-    });
+    evaluation
+        .sequences
+        .sort_by_key(|truth| generated.iter().position(|g| *g == truth.sequence));
     Ok((stored.id, evaluation))
 }
 
-/// Stage 7: Fig. 2 for one sequence that falls and one that stands, and Fig. 3.
+/// The sequences a Fig. 2 shows: one that falls and one that stands, `preferred` ones when
+/// they are of that kind, otherwise the first of it; with `falls` or `stands`.
+pub(crate) fn fig2_sequences<'e>(
+    evaluation: &'e EvaluationReport,
+    preferred: [&str; 2],
+) -> Vec<(&'static str, &'e SequenceTruth)> {
+    let mut chosen = Vec::new();
+    for ((kind, fell), wanted) in [("falls", true), ("stands", false)]
+        .into_iter()
+        .zip(preferred)
+    {
+        let matching: Vec<&SequenceTruth> = evaluation
+            .sequences
+            .iter()
+            .filter(|s| s.fell == fell)
+            .collect();
+        if let Some(truth) = matching
+            .iter()
+            .find(|s| sequence_label(&s.sequence) == wanted)
+            .or(matching.first())
+        {
+            chosen.push((kind, *truth));
+        }
+    }
+    chosen
+}
+
+/// A sequence as figures and the command line name it: `A, B, C`.
+pub(crate) fn sequence_label(sequence: &[Name]) -> String {
+    sequence
+        .iter()
+        .map(Name::as_str)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The command line's last stage: Fig. 2 for one sequence that falls and one that stands,
+/// and Fig. 3.
 async fn draw(
     app: &App,
     out: &Path,
     robot: &str,
     condition: Condition,
-    evaluation: &EvaluationReport,
-    evaluation_id: i64,
+    findings: &Findings,
 ) -> Result<Vec<FigureFile>> {
-    let label = |s: &[Name]| s.iter().map(Name::as_str).collect::<Vec<_>>().join(", ");
     let write =
         |file: &str, svg: String| std::fs::write(out.join(file), svg).map_err(Error::internal);
     let mut files = Vec::new();
-    for (kind, wanted, fell) in [
-        ("falls", "Surprised1, Sad2, Angry2", true),
-        ("stands", "Sad2, Angry2, Surprised1", false),
-    ] {
-        let matching: Vec<_> = evaluation
-            .sequences
-            .iter()
-            .filter(|s| s.fell == fell)
-            .collect();
-        let Some(truth) = matching
-            .iter()
-            .find(|s| label(&s.sequence) == wanted)
-            .or(matching.first())
-        else {
-            continue;
-        };
+    let preferred = ["Surprised1, Sad2, Angry2", "Sad2, Angry2, Surprised1"];
+    for (kind, truth) in fig2_sequences(&findings.evaluation, preferred) {
+        let label = sequence_label(&truth.sequence);
         let figure = SequenceFigure {
             sequence: truth.sequence.clone(),
             inertial_multiplier: Params::default().inertial_multiplier,
             title: Some(format!(
-                "{} ({}): actual {} of {} runs fell",
-                label(&truth.sequence),
-                condition.name,
-                truth.runs_fell,
-                truth.runs
+                "{label} ({}): actual {} of {} runs fell",
+                condition.name, truth.runs_fell, truth.runs
             )),
         };
         let file = format!("fig2-{}-{kind}.svg", condition.name);
         write(&file, figures::sequence(app, robot, figure).await?)?;
         files.push(FigureFile {
             file,
-            sequence: Some(label(&truth.sequence)),
+            sequence: Some(label),
             fell: Some(truth.fell),
         });
     }
@@ -834,7 +1073,7 @@ async fn draw(
     let file = format!("fig3-{}.svg", condition.name);
     write(
         &file,
-        figures::evaluation(app, robot, evaluation_id, Some(title)).await?,
+        figures::evaluation(app, robot, findings.evaluation_id, Some(title)).await?,
     )?;
     files.push(FigureFile {
         file,
@@ -847,6 +1086,7 @@ async fn draw(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::collections::BTreeMap;
 
     /// Each shipped library with the model of the condition that runs it.
     fn shipped() -> [(Vec<LibraryPrimitive>, Model); 2] {
@@ -890,7 +1130,10 @@ mod tests {
                     }
                 }
             }
-            assert_eq!(charades_sequences(&library).unwrap().len(), 48);
+            let labels: Vec<Vec<String>> = library.iter().map(|p| p.labels.clone()).collect();
+            let sequences =
+                sequences_of(&LABELS.map(String::from), &labels, MAX_CHARADES_SEQUENCES);
+            assert_eq!(sequences.unwrap().len(), 48);
         }
     }
 

@@ -8,6 +8,7 @@
 pub mod error;
 pub mod evaluations;
 pub mod experiment;
+pub mod experiments;
 pub mod figures;
 pub mod idempotency;
 pub mod jobs;

@@ -98,7 +98,7 @@ pub fn fresh_seed() -> u64 {
 }
 
 /// The robot's model must be one the simulator knows.
-fn check_model(robot: &Robot) -> Result<()> {
+pub(super) fn check_model(robot: &Robot) -> Result<()> {
     if profeasm_sim::supports(robot.model) {
         Ok(())
     } else {

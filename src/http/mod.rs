@@ -12,8 +12,8 @@ use axum::handler::Handler;
 use axum::http::{HeaderValue, Method, header};
 use axum::routing::{MethodFilter, on};
 use handlers::{
-    docs, evaluations, figures, jobs, meta, predictions, primitives, recordings, robots, searches,
-    simulations, trials,
+    docs, evaluations, experiments, figures, jobs, meta, predictions, primitives, recordings,
+    robots, searches, simulations, trials,
 };
 use helpers::telemetry::Metrics;
 use helpers::{auth, limits, telemetry};
@@ -180,6 +180,10 @@ fn api_routes() -> Routes {
         .add(M::GET,    "/v1/robots/{robot}/evaluations/{id}", evaluations::get)
         .add(M::GET,    "/v1/robots/{robot}/evaluations/{id}/plot.svg", figures::evaluation)
         .add(M::GET,    "/v1/robots/{robot}/predictions/plot.svg", figures::sequence)
+        .add(M::POST,   "/v1/robots/{robot}/experiments", experiments::create)
+        .add(M::GET,    "/v1/robots/{robot}/experiments", experiments::list)
+        .add(M::GET,    "/v1/robots/{robot}/experiments/{id}", experiments::get)
+        .add(M::DELETE, "/v1/robots/{robot}/experiments/{id}", experiments::cancel)
 }
 
 /// Every (method, path template) the service routes.

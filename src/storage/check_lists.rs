@@ -43,6 +43,7 @@ fn enum_columns() -> BTreeMap<(&'static str, &'static str), Vec<&'static str>> {
         (("jobs", "kind"), spellings!(JobKind)),
         (("jobs", "status"), spellings!(JobStatus)),
         (("trials", "source"), spellings!(Source)),
+        (("experiments", "status"), spellings!(JobStatus)),
     ])
 }
 
@@ -327,7 +328,7 @@ fn postgres_check_lists_equal_the_rust_enums() {
             tables.push((name.to_string(), rest[..end + 2].to_string()));
         }
     }
-    assert_eq!(tables.len(), 7, "found the tables: {tables:?}");
+    assert_eq!(tables.len(), 9, "found the tables: {tables:?}");
     let problems = schema_problems(&tables);
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }

@@ -58,6 +58,7 @@ macro_rules! sql {
 
 mod columns;
 pub mod evaluations;
+pub mod experiments;
 pub mod idempotency;
 pub mod jobs;
 pub mod primitives;

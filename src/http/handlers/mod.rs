@@ -3,6 +3,7 @@
 
 pub mod docs;
 pub mod evaluations;
+pub mod experiments;
 pub mod figures;
 pub mod jobs;
 pub mod meta;
