@@ -5,7 +5,7 @@
 //! The request is checked and the experiment stored (queued) before the answer; the
 //! orchestration then runs as a task of the process that took the request, which queues the
 //! simulation jobs (the worker pool of any process on the database runs them), waits for
-//! them, and runs the CPU-heavy stages through [`App::run_cpu`]. It holds a lease on the row,
+//! them, and runs the CPU-heavy stages through `App::run_cpu`. It holds a lease on the row,
 //! renewed by a heartbeat and by every progress update. A process that stops takes its
 //! orchestrations with it: at its graceful shutdown they are failed at once, and after a
 //! crash, once their lease expires, by the next process that starts or reads them. They are

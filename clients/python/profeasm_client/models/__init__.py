@@ -16,8 +16,18 @@ from .evaluation_params_axis import EvaluationParamsAxis
 from .evaluation_point import EvaluationPoint
 from .evaluation_request import EvaluationRequest
 from .evaluation_scores import EvaluationScores
+from .experiment import Experiment
+from .experiment_figure import ExperimentFigure
+from .experiment_figure_kind import ExperimentFigureKind
+from .experiment_options import ExperimentOptions
+from .experiment_page import ExperimentPage
+from .experiment_progress import ExperimentProgress
+from .experiment_report import ExperimentReport
+from .experiment_request import ExperimentRequest
+from .experiment_stage import ExperimentStage
 from .export_candidate import ExportCandidate
 from .fall_axis import FallAxis
+from .fidelity_agreement import FidelityAgreement
 from .field_error import FieldError
 from .generate import Generate
 from .generate_order import GenerateOrder
@@ -65,8 +75,10 @@ from .search_request import SearchRequest
 from .search_request_order import SearchRequestOrder
 from .search_response import SearchResponse
 from .search_result import SearchResult
+from .sequence_agreement import SequenceAgreement
 from .sequence_truth import SequenceTruth
 from .simulation_request import SimulationRequest
+from .single_runs import SingleRuns
 from .source import Source
 from .timeline_candidate import TimelineCandidate
 from .topic_candidate import TopicCandidate
@@ -93,8 +105,18 @@ __all__ = (
     "EvaluationPoint",
     "EvaluationRequest",
     "EvaluationScores",
+    "Experiment",
+    "ExperimentFigure",
+    "ExperimentFigureKind",
+    "ExperimentOptions",
+    "ExperimentPage",
+    "ExperimentProgress",
+    "ExperimentReport",
+    "ExperimentRequest",
+    "ExperimentStage",
     "ExportCandidate",
     "FallAxis",
+    "FidelityAgreement",
     "FieldError",
     "Generate",
     "GenerateOrder",
@@ -142,8 +164,10 @@ __all__ = (
     "SearchRequestOrder",
     "SearchResponse",
     "SearchResult",
+    "SequenceAgreement",
     "SequenceTruth",
     "SimulationRequest",
+    "SingleRuns",
     "Source",
     "TimelineCandidate",
     "TopicCandidate",
