@@ -7,6 +7,7 @@ mod contract;
 mod errors;
 mod evaluations;
 mod experiment;
+mod experiments;
 mod fleet;
 mod helpers;
 mod idempotency;
