@@ -19,6 +19,7 @@ use super::experiment::{self, JobRunner, Library, Protocol, Stage};
 use super::simulations::{MAX_ITERATIONS, check_model, fresh_seed};
 use super::{App, Page, find_robot, present};
 use crate::storage::experiments::Experiment;
+use crate::storage::robots::Robot;
 use crate::storage::{self, Connection};
 use profeasm_core::domain::{JobStatus, Name};
 use serde::{Deserialize, Serialize};
@@ -86,7 +87,8 @@ pub struct ExperimentView {
     pub error: Option<String>,
     /// What it found, once it succeeded.
     pub report: Option<serde_json::Value>,
-    created_at: String,
+    /// When it was posted.
+    pub created_at: String,
     started_at: Option<String>,
     finished_at: Option<String>,
 }
@@ -533,6 +535,24 @@ pub async fn list(app: &App, robot: &str, after: i64, limit: u32) -> Result<Page
         }
     }
     Ok(page.map(|e| ExperimentView::new(e, &robot.name)))
+}
+
+/// The robot's `limit` latest experiments, newest first, those whose orchestration died
+/// failed.
+pub(super) async fn latest(app: &App, robot: &Robot, limit: u32) -> Result<Vec<ExperimentView>> {
+    let mut conn = app.db.acquire().await?;
+    let mut latest = storage::experiments::latest(&mut conn, robot.id, limit).await?;
+    if latest.iter().any(|e| !e.status.is_final()) {
+        drop(conn);
+        if !fail_abandoned(app).await?.is_empty() {
+            conn = app.db.acquire().await?;
+            latest = storage::experiments::latest(&mut conn, robot.id, limit).await?;
+        }
+    }
+    Ok(latest
+        .into_iter()
+        .map(|e| ExperimentView::new(e, &robot.name))
+        .collect())
 }
 
 /// Cancels a queued or running experiment and the jobs it queued that have not ended; its

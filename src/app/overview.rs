@@ -1,17 +1,19 @@
 //! What the web page shows of one robot at a glance: its library, what is recorded of it, its
-//! jobs, its trials and its evaluations, read together.
+//! jobs, its trials, its evaluations and its experiments, read together.
 
 use super::error::Result;
 use super::evaluations::EvaluationView;
+use super::experiments::ExperimentView;
 use super::jobs::JobView;
 use super::primitives::PrimitiveView;
 use super::recordings::{Coverage, coverage_of};
 use super::robots::RobotView;
 use super::trials::TrialView;
-use super::{App, find_robot};
+use super::{App, experiments, find_robot};
 use crate::storage;
 
-/// How many finished jobs, trials and evaluations an overview lists (the API lists them all).
+/// How many finished jobs, trials, evaluations and experiments an overview lists (the API
+/// lists them all).
 pub const LATEST: u32 = 20;
 
 /// One robot at a glance.
@@ -35,6 +37,8 @@ pub struct RobotOverview {
     pub latest_trials: Vec<TrialView>,
     /// The latest [`LATEST`] evaluations, newest first.
     pub latest_evaluations: Vec<EvaluationView>,
+    /// The latest [`LATEST`] experiments, newest first.
+    pub latest_experiments: Vec<ExperimentView>,
 }
 
 /// The overview of the robot named `robot`.
@@ -50,6 +54,8 @@ pub async fn robot(app: &App, robot: &str) -> Result<RobotOverview> {
     let (trials, trials_fell) = storage::trials::tally(&mut conn, robot.id).await?;
     let latest_trials = storage::trials::latest(&mut conn, robot.id, LATEST).await?;
     let latest_evaluations = storage::evaluations::latest(&mut conn, robot.id, LATEST).await?;
+    drop(conn);
+    let latest_experiments = experiments::latest(app, &robot, LATEST).await?;
     Ok(RobotOverview {
         unfinished_jobs: unfinished_jobs.into_iter().map(job_view).collect(),
         latest_jobs: latest_jobs.into_iter().map(job_view).collect(),
@@ -60,6 +66,7 @@ pub async fn robot(app: &App, robot: &str) -> Result<RobotOverview> {
             .into_iter()
             .map(EvaluationView::try_from)
             .collect::<Result<_>>()?,
+        latest_experiments,
         primitives: primitives.into_iter().map(PrimitiveView::from).collect(),
         coverage,
         robot: robot.into(),

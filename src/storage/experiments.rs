@@ -139,6 +139,25 @@ pub async fn list(
     .await
 }
 
+/// The robot's `limit` latest experiments, newest first.
+pub async fn latest(
+    conn: &mut Connection,
+    robot_id: i64,
+    limit: u32,
+) -> Result<Vec<Experiment>, sqlx::Error> {
+    super::robot_latest(
+        conn,
+        concat!(
+            "SELECT ",
+            columns!(),
+            " FROM experiments WHERE robot_id = $1 ORDER BY id DESC LIMIT $2"
+        ),
+        robot_id,
+        limit,
+    )
+    .await
+}
+
 /// Marks a queued experiment of `owner` running; false when it is no longer queued or no
 /// longer `owner`'s (cancelled, or deleted with its robot).
 pub async fn start(

@@ -1,5 +1,6 @@
-//! The web page through the router: what each page shows of the stored data, the figures it
-//! links, refusals shown as pages, and the login that trades the token for a session cookie.
+//! The web page through the router: what each page shows of the stored data (experiments
+//! included), the figures it links, refusals shown as pages, and the login that trades the
+//! token for a session cookie.
 //! (A real browser loads it in the client stage, tests/clients/browser.py.)
 
 use crate::helpers::{TestApp, TestResponse};
@@ -180,6 +181,23 @@ async fn a_robots_page_shows_its_coverage_jobs_trials_and_figures() {
         .await;
     assert_eq!(page.status, 400);
     assert!(page.text().contains("&quot;lots&quot; is not a number"));
+
+    // An experiment shows where it is.
+    let experiment = app
+        .post(
+            &format!("/v1/robots/{ROBOT}/experiments"),
+            json!({"iterations": 1, "runs": 1}),
+        )
+        .await
+        .expect(202)["id"]
+        .clone();
+    app.delete(&format!("/v1/robots/{ROBOT}/experiments/{experiment}"))
+        .await
+        .expect(200);
+    let html = app.get(&format!("/robots/{ROBOT}")).await.text();
+    assert!(html.contains(&format!(
+        "id=\"experiment-{experiment}\" data-status=\"cancelled\""
+    )));
 
     // The search page lists what stands, each linked to its prediction.
     let page = app

@@ -11,8 +11,9 @@ simulated once, two simulated trials, an evaluation), then, in the browser:
      its Fig. 3 image has loaded; its script follows the job stream;
   3. a job queued through the API after the page loaded appears on the page and is seen to
      finish, without a reload;
-  4. the prediction form gives what POST .../predictions says, with its Fig. 2 loaded;
-  5. /docs renders the contract (Swagger UI lists every operation), fetching nothing from
+  4. so does an experiment posted then, whose row ends with the report's headline;
+  5. the prediction form gives what POST .../predictions says, with its Fig. 2 loaded;
+  6. /docs renders the contract (Swagger UI lists every operation), fetching nothing from
      elsewhere.
 Screenshots of the robot page, the prediction and /docs go to DIR (a CI artifact).
 
@@ -91,10 +92,10 @@ def loaded(driver: webdriver.Chrome, image_id: str) -> bool:
         image_id)
 
 
-def job_status(driver: webdriver.Chrome, job: int) -> str | None:
-    """The status of the job's row on the page, None while it has none."""
+def row_status(driver: webdriver.Chrome, row: str) -> str | None:
+    """The status of a job's or experiment's row on the page, None while there is none."""
     return driver.execute_script(
-        "const row = document.getElementById(arguments[0]); return row && row.dataset.status;", f"job-{job}")
+        "const row = document.getElementById(arguments[0]); return row && row.dataset.status;", row)
 
 
 def resources_elsewhere(driver: webdriver.Chrome, base_url: str) -> list[str]:
@@ -166,16 +167,31 @@ def main() -> int:
                           json={"kind": "single", "primitive": "RaiseLeft", "iterations": 2, "seed": 5})
         queued.raise_for_status()
         job = queued.json()["jobs"][0]["id"]
-        wait.until(lambda d: job_status(d, job))
-        WebDriverWait(driver, WAIT_S).until(lambda d: job_status(d, job) == "succeeded")
+        wait.until(lambda d: row_status(d, f"job-{job}"))
+        WebDriverWait(driver, WAIT_S).until(lambda d: row_status(d, f"job-{job}") == "succeeded")
         # One fetch swapped in the jobs and the coverage: single_RaiseLeft now counts 3.
         check_coverage(driver, api)
         assert driver.execute_script(
             "return document.querySelector('td[data-key=\"single_RaiseLeft\"]').textContent") == "3"
-        driver.save_screenshot(str(args.screenshots / "robot.png"))
         print(f"3. live: job {job}, queued after the page loaded, appeared and finished on it")
 
-        # 4. The prediction form, and Fig. 2.
+        # 4. An experiment posted now runs to its end on the page, with what it found.
+        posted = api.post(f"/v1/robots/{ROBOT}/experiments", json={"iterations": 1, "runs": 2, "seed": 1})
+        posted.raise_for_status()
+        experiment = posted.json()["id"]
+        WebDriverWait(driver, WAIT_S).until(
+            lambda d: row_status(d, f"experiment-{experiment}") in ("succeeded", "failed", "cancelled"))
+        ended = api.get(f"/v1/robots/{ROBOT}/experiments/{experiment}").json()
+        assert ended["status"] == "succeeded", ended
+        found = driver.execute_script(
+            "return document.getElementById(arguments[0]).textContent", f"experiment-{experiment}")
+        report = ended["report"]
+        headline = f"{report['falling_sequences']} of {len(report['sequences'])} sequences fell"
+        assert headline in found, (headline, found)
+        driver.save_screenshot(str(args.screenshots / "robot.png"))
+        print(f"4. experiment {experiment}: followed to its end on the page ({headline})")
+
+        # 5. The prediction form, and Fig. 2.
         sequence = ["RaiseLeft", "RaiseRight"]
         field = driver.find_element(By.CSS_SELECTOR, "form.predict input[name=sequence]")
         field.send_keys(",".join(sequence))
@@ -187,9 +203,9 @@ def main() -> int:
         assert verdict.startswith("Predicted to fall" if falls else "Predicted to stand"), (verdict, predicted)
         wait.until(lambda d: loaded(d, "fig2"))
         driver.save_screenshot(str(args.screenshots / "prediction.png"))
-        print(f"4. prediction page: {verdict!r}, as the API says; Fig. 2 loaded")
+        print(f"5. prediction page: {verdict!r}, as the API says; Fig. 2 loaded")
 
-        # 5. The API reference, offline.
+        # 6. The API reference, offline.
         driver.get(f"{base}/docs")
         operations = api.get("/openapi.yaml").text.count("operationId:")
         WebDriverWait(driver, 60).until(
@@ -198,7 +214,7 @@ def main() -> int:
         assert title.startswith("ProFeaSM"), title
         assert not resources_elsewhere(driver, base), resources_elsewhere(driver, base)
         driver.save_screenshot(str(args.screenshots / "docs.png"))
-        print(f"5. /docs: {title!r} with its {operations} operations, nothing fetched from elsewhere")
+        print(f"6. /docs: {title!r} with its {operations} operations, nothing fetched from elsewhere")
     except Exception:
         driver.save_screenshot(str(args.screenshots / "failure.png"))
         print(f"the browser was at {driver.current_url}; screenshot failure.png", file=sys.stderr)

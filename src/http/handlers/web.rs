@@ -97,6 +97,7 @@ pub async fn robot(
         (jobs_section(&overview))
         (trials_section(&overview))
         (evaluations_section(&overview, query.evaluation))
+        (experiments_section(&overview))
         section #forms {
             h2 { "Predict or search" }
             (predict_form(name.as_str(), "", ""))
@@ -352,7 +353,7 @@ fn evaluations_section(overview: &RobotOverview, chosen: Option<i64>) -> Markup 
     let robot = overview.robot.name.as_str();
     let shown = chosen.or(overview.latest_evaluations.first().map(|e| e.id));
     html! {
-        section #evaluations {
+        section #evaluations data-live {
             h2 { "Evaluations" }
             @if overview.latest_evaluations.is_empty() {
                 p { "No evaluation yet: " code { "POST /v1/robots/" (robot) "/evaluations" } " sweeps inertialMultiplier against the trials." }
@@ -387,6 +388,57 @@ fn evaluations_section(overview: &RobotOverview, chosen: Option<i64>) -> Markup 
                     figcaption { "Fig. 3 of evaluation " (id) ": precision and recall against the trials as inertialMultiplier grows." }
                 }
             }
+        }
+    }
+}
+
+/// The charades experiments run on the robot's library: where each is, and what it found.
+fn experiments_section(overview: &RobotOverview) -> Markup {
+    let robot = overview.robot.name.as_str();
+    html! {
+        section #experiments data-live {
+            h2 { "Experiments" }
+            @if overview.latest_experiments.is_empty() {
+                p { "No experiment yet: " code { "POST /v1/robots/" (robot) "/experiments" }
+                    " runs the paper's charades protocol on this library." }
+            } @else {
+                table.experiments {
+                    thead { tr { th { "Experiment" } th { "Status" } th { "Stage" } th { "Progress" } th { "Found" } th { "Posted" } } }
+                    tbody {
+                        @for e in &overview.latest_experiments {
+                            tr id={ "experiment-" (e.id) } data-status=(e.status.as_str()) {
+                                td { a href={ "/v1/robots/" (robot) "/experiments/" (e.id) } { (e.id) } }
+                                td {
+                                    (e.status.as_str())
+                                    @if let Some(error) = &e.error { br; small.problem { (error) } }
+                                }
+                                td { (e.stage.as_deref().unwrap_or("not started")) }
+                                td {
+                                    progress value=(e.progress.done) max=(e.progress.total.max(1)) {}
+                                    " " (e.progress.done) "/" (e.progress.total)
+                                }
+                                td { @if let Some(report) = &e.report { (findings(robot, report)) } }
+                                td { (e.created_at) }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// An experiment report's headline: how many sequences fell, and the multiplier it recommends.
+fn findings(robot: &str, report: &serde_json::Value) -> Markup {
+    let sequences = report["sequences"].as_array().map_or(0, Vec::len);
+    html! {
+        (report["falling_sequences"]) " of " (sequences) " sequences fell; "
+        @match report["recommended_inertial_multiplier"].as_f64() {
+            Some(m) => { "inertialMultiplier " (m) " recommended" },
+            None => "no multiplier reaches the target recall",
+        }
+        @if let Some(id) = report["evaluation_id"].as_i64() {
+            " (" a href={ (robot_page(robot)) "?evaluation=" (id) "#evaluations" } { "Fig. 3" } ")"
         }
     }
 }

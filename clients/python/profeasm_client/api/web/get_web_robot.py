@@ -114,9 +114,10 @@ def sync_detailed(
     `startSingle_P`, row P and column Q `interpolation_{P,Q}`; each cell recorded with its
     iterations, queued, or missing); every unfinished job and the latest 20 others; the
     trials' tally and the latest 20; the latest 20 evaluations and the Fig. 3 curve of one
-    (`evaluation`, by default the latest); and forms to predict a sequence or search.
-    Its script follows `GET /v1/robots/{robot}/jobs/events` and swaps in the sections a
-    change touches, fetched again from this page.
+    (`evaluation`, by default the latest); the latest 20 experiments with their stage,
+    progress and findings; and forms to predict a sequence or search. Its script follows
+    `GET /v1/robots/{robot}/jobs/events` (and, while an experiment is unfinished, the page
+    every 3 s) and swaps in the sections a change touches, fetched again from this page.
 
     Args:
         robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
@@ -157,9 +158,10 @@ def sync(
     `startSingle_P`, row P and column Q `interpolation_{P,Q}`; each cell recorded with its
     iterations, queued, or missing); every unfinished job and the latest 20 others; the
     trials' tally and the latest 20; the latest 20 evaluations and the Fig. 3 curve of one
-    (`evaluation`, by default the latest); and forms to predict a sequence or search.
-    Its script follows `GET /v1/robots/{robot}/jobs/events` and swaps in the sections a
-    change touches, fetched again from this page.
+    (`evaluation`, by default the latest); the latest 20 experiments with their stage,
+    progress and findings; and forms to predict a sequence or search. Its script follows
+    `GET /v1/robots/{robot}/jobs/events` (and, while an experiment is unfinished, the page
+    every 3 s) and swaps in the sections a change touches, fetched again from this page.
 
     Args:
         robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
@@ -195,9 +197,10 @@ async def asyncio_detailed(
     `startSingle_P`, row P and column Q `interpolation_{P,Q}`; each cell recorded with its
     iterations, queued, or missing); every unfinished job and the latest 20 others; the
     trials' tally and the latest 20; the latest 20 evaluations and the Fig. 3 curve of one
-    (`evaluation`, by default the latest); and forms to predict a sequence or search.
-    Its script follows `GET /v1/robots/{robot}/jobs/events` and swaps in the sections a
-    change touches, fetched again from this page.
+    (`evaluation`, by default the latest); the latest 20 experiments with their stage,
+    progress and findings; and forms to predict a sequence or search. Its script follows
+    `GET /v1/robots/{robot}/jobs/events` (and, while an experiment is unfinished, the page
+    every 3 s) and swaps in the sections a change touches, fetched again from this page.
 
     Args:
         robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
@@ -238,9 +241,10 @@ async def asyncio(
     `startSingle_P`, row P and column Q `interpolation_{P,Q}`; each cell recorded with its
     iterations, queued, or missing); every unfinished job and the latest 20 others; the
     trials' tally and the latest 20; the latest 20 evaluations and the Fig. 3 curve of one
-    (`evaluation`, by default the latest); and forms to predict a sequence or search.
-    Its script follows `GET /v1/robots/{robot}/jobs/events` and swaps in the sections a
-    change touches, fetched again from this page.
+    (`evaluation`, by default the latest); the latest 20 experiments with their stage,
+    progress and findings; and forms to predict a sequence or search. Its script follows
+    `GET /v1/robots/{robot}/jobs/events` (and, while an experiment is unfinished, the page
+    every 3 s) and swaps in the sections a change touches, fetched again from this page.
 
     Args:
         robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
