@@ -498,17 +498,21 @@ pub async fn interrupt(app: &App) -> Result<Vec<i64>> {
     .await
 }
 
+/// Whether, among experiments just read, one is unfinished and the experiments whose
+/// orchestration died were failed: then what was read is stale and is read again, so no read
+/// shows a dead experiment running.
+async fn failed_dead_among(app: &App, read: &[Experiment]) -> Result<bool> {
+    Ok(read.iter().any(|e| !e.status.is_final()) && !fail_abandoned(app).await?.is_empty())
+}
+
 /// The robot's experiment with this id, having failed it if its orchestration died.
 async fn find_experiment(app: &App, robot: &str, id: i64) -> Result<ExperimentView> {
     let mut conn = app.db.acquire().await?;
     let robot = find_robot(&mut conn, robot).await?;
     let mut found = storage::experiments::find(&mut conn, robot.id, id).await?;
-    if found.as_ref().is_some_and(|e| !e.status.is_final()) {
-        drop(conn);
-        if !fail_abandoned(app).await?.is_empty() {
-            conn = app.db.acquire().await?;
-            found = storage::experiments::find(&mut conn, robot.id, id).await?;
-        }
+    drop(conn);
+    if failed_dead_among(app, found.as_slice()).await? {
+        found = storage::experiments::find(&mut *app.db.acquire().await?, robot.id, id).await?;
     }
     let experiment = found
         .ok_or_else(|| Error::NotFound(format!("robot {} has no experiment {id}", robot.name)))?;
@@ -527,12 +531,10 @@ pub async fn list(app: &App, robot: &str, after: i64, limit: u32) -> Result<Page
     let mut conn = app.db.acquire().await?;
     let robot = find_robot(&mut conn, robot).await?;
     let mut page = storage::experiments::list(&mut conn, robot.id, after, limit).await?;
-    if page.items.iter().any(|e| !e.status.is_final()) {
-        drop(conn);
-        if !fail_abandoned(app).await?.is_empty() {
-            conn = app.db.acquire().await?;
-            page = storage::experiments::list(&mut conn, robot.id, after, limit).await?;
-        }
+    drop(conn);
+    if failed_dead_among(app, &page.items).await? {
+        let mut conn = app.db.acquire().await?;
+        page = storage::experiments::list(&mut conn, robot.id, after, limit).await?;
     }
     Ok(page.map(|e| ExperimentView::new(e, &robot.name)))
 }
@@ -540,14 +542,11 @@ pub async fn list(app: &App, robot: &str, after: i64, limit: u32) -> Result<Page
 /// The robot's `limit` latest experiments, newest first, those whose orchestration died
 /// failed.
 pub(super) async fn latest(app: &App, robot: &Robot, limit: u32) -> Result<Vec<ExperimentView>> {
-    let mut conn = app.db.acquire().await?;
-    let mut latest = storage::experiments::latest(&mut conn, robot.id, limit).await?;
-    if latest.iter().any(|e| !e.status.is_final()) {
-        drop(conn);
-        if !fail_abandoned(app).await?.is_empty() {
-            conn = app.db.acquire().await?;
-            latest = storage::experiments::latest(&mut conn, robot.id, limit).await?;
-        }
+    let mut latest =
+        storage::experiments::latest(&mut *app.db.acquire().await?, robot.id, limit).await?;
+    if failed_dead_among(app, &latest).await? {
+        latest =
+            storage::experiments::latest(&mut *app.db.acquire().await?, robot.id, limit).await?;
     }
     Ok(latest
         .into_iter()

@@ -18,7 +18,7 @@ use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Redirect, Response};
 use maud::{Markup, html};
 use profeasm_core::algorithms::LabelOrder;
-use profeasm_core::domain::{Axis, JobKind, Name, RecordingKey};
+use profeasm_core::domain::{Axis, Name, RecordingKey};
 use serde::Deserialize;
 use std::collections::{BTreeMap, HashSet};
 
@@ -156,20 +156,7 @@ fn cell(key: RecordingKey, iterations: i64, queued: &HashSet<RecordingKey>) -> M
 
 /// The recording a job adds iterations to; `None` for trials.
 fn recording_of(job: &JobView) -> Option<RecordingKey> {
-    let primitive = || job.primitives.first().cloned();
-    match job.kind {
-        JobKind::Single => Some(RecordingKey::Single {
-            primitive: primitive()?,
-        }),
-        JobKind::StartSingle => Some(RecordingKey::StartSingle {
-            primitive: primitive()?,
-        }),
-        JobKind::Interpolation => Some(RecordingKey::Interpolation {
-            from: primitive()?,
-            to: job.primitives.get(1)?.clone(),
-        }),
-        JobKind::Sequence => None,
-    }
+    RecordingKey::of(job.kind.recording_kind()?, &job.primitives)
 }
 
 /// The |P|(|P|+1) recordings ProFeaSM needs, as a matrix: the row of the initial pose holds
