@@ -332,6 +332,37 @@ pub fn is_disk_full(error: &sqlx::Error) -> bool {
     sqlite_code(error).is_some_and(|code| code.parse::<i64>().is_ok_and(|c| c & 0xff == 13))
 }
 
+/// Whether the failure may pass if the same work is tried again later, unchanged: the
+/// connection was lost or could not be had, the disk is full, a lock or statement timed out,
+/// the server is shutting down or starting, or a transaction lost a serialization race.
+/// Anything else (a constraint, a syntax error, a decoding bug) fails the same way again.
+pub fn is_transient(error: &sqlx::Error) -> bool {
+    match error {
+        sqlx::Error::Io(_) | sqlx::Error::PoolTimedOut | sqlx::Error::Tls(_) => true,
+        sqlx::Error::Database(database_error) => {
+            if database_error
+                .try_downcast_ref::<sqlx::postgres::PgDatabaseError>()
+                .is_some()
+            {
+                // SQLSTATE classes 08 (connection), 53 (resources) and 57 (operator
+                // intervention: statement_timeout's 57014, shutdowns), lock_timeout (55P03),
+                // the idle-in-transaction timeout (25P03), serialization and deadlock (40xxx).
+                let code = database_error.code().unwrap_or_default();
+                ["08", "53", "57", "40"].iter().any(|class| code.starts_with(class))
+                    || code == "55P03"
+                    || code == "25P03"
+            } else {
+                // SQLITE_BUSY, SQLITE_LOCKED, SQLITE_IOERR, SQLITE_FULL, SQLITE_PROTOCOL.
+                sqlite_code(error).is_some_and(|code| {
+                    code.parse::<i64>()
+                        .is_ok_and(|c| matches!(c & 0xff, 5 | 6 | 10 | 13 | 15))
+                })
+            }
+        }
+        _ => false,
+    }
+}
+
 /// SQLite's result code of a database error; None for other errors and other backends.
 fn sqlite_code(error: &sqlx::Error) -> Option<String> {
     error
