@@ -21,9 +21,15 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 # (files, forbidden pattern, why)
 SOURCE_RULES = [
+    # A handler is a file of handlers/, or a folder whose mod.rs is the handler and whose
+    # other files are its parts: a part may use its handler (`super::`), nothing reaches past
+    # it (`super::super`), and no handler names another (`handlers::`).
     ("src/http/handlers/*.rs", r"\bsuper::|\bhandlers::", "a handler imports another handler module"),
+    ("src/http/handlers/*/mod.rs", r"\bsuper::|\bhandlers::", "a handler imports another handler module"),
+    ("src/http/handlers/*/**/*.rs", r"\bsuper::super\b|\bhandlers::",
+     "a handler's part imports another handler module"),
     ("src/http/**/*.rs", r"\bcrate::storage\b", "the HTTP layer bypasses the use cases"),
-    ("src/http/handlers/*.rs", r"\bsqlx\b", "a handler bypasses the use cases"),
+    ("src/http/handlers/**/*.rs", r"\bsqlx\b", "a handler bypasses the use cases"),
     ("src/http/helpers/*.rs", r"\bsqlx\b", "an HTTP helper bypasses the use cases"),
     ("src/app/**/*.rs", r"\b(axum|hyper|tower|tower_http)\b|\bcrate::http\b|\bStatusCode\b",
      "the application layer knows HTTP"),

@@ -1,24 +1,17 @@
-//! The web page: the robots, and per robot its coverage matrix, jobs (live), trials, the
-//! paper's Fig. 2 and Fig. 3, and forms to predict a sequence or search for the safest ones.
-//! Rendered here as HTML; the one script (`web/page.js`) follows the robot's job stream and
-//! swaps in the parts of the page a change touches, fetched again from this server.
+//! `/` and `/robots/{robot}`: the robots, and one robot at a glance (its library, coverage
+//! matrix, jobs, trials, evaluations with Fig. 3, experiments and the forms).
 
+use super::sequences::{SearchFields, predict_form, search_form};
+use super::{arrows, percent, robot_page, sequence_page};
 use crate::app::jobs::JobView;
 use crate::app::overview::{LATEST, RobotOverview};
-use crate::app::predictions::{ParamsInput, Prediction, PredictionRequest, PredictionResponse};
-use crate::app::searches::{SearchRequest, SearchResponse};
 use crate::app::{self, App};
 use crate::http::helpers::auth::Access;
-use crate::http::helpers::error::ApiError;
-use crate::http::helpers::extract::{Form, PageQuery, Path, Query};
-use crate::http::helpers::page::{Page, PageResult, explain, recording_name};
-use crate::http::helpers::parse_sequence;
+use crate::http::helpers::extract::{PageQuery, Path, Query};
+use crate::http::helpers::page::{Page, PageResult, recording_name};
 use axum::extract::State;
-use axum::http::{StatusCode, header};
-use axum::response::{IntoResponse, Redirect, Response};
 use maud::{Markup, html};
-use profeasm_core::algorithms::LabelOrder;
-use profeasm_core::domain::{Axis, Name, RecordingKey};
+use profeasm_core::domain::{Name, RecordingKey};
 use serde::Deserialize;
 use std::collections::{BTreeMap, HashSet};
 
@@ -109,15 +102,6 @@ pub async fn robot(
         access.needs_token(),
         main,
     ))
-}
-
-/// The robot's page.
-fn robot_page(robot: &str) -> String {
-    format!("/robots/{robot}")
-}
-
-fn percent(fraction: f64) -> String {
-    format!("{:.0} %", fraction * 100.0)
 }
 
 fn distinct_labels(overview: &RobotOverview) -> Vec<&str> {
@@ -277,14 +261,6 @@ fn jobs_section(overview: &RobotOverview) -> Markup {
     }
 }
 
-fn arrows(sequence: &[Name]) -> String {
-    sequence
-        .iter()
-        .map(Name::as_str)
-        .collect::<Vec<_>>()
-        .join(" → ")
-}
-
 fn trials_section(overview: &RobotOverview) -> Markup {
     let robot = overview.robot.name.as_str();
     html! {
@@ -315,25 +291,6 @@ fn trials_section(overview: &RobotOverview) -> Markup {
             }
         }
     }
-}
-
-/// The page of one sequence's prediction and Fig. 2.
-fn sequence_page(robot: &str, sequence: &[Name], inertial_multiplier: Option<f64>) -> String {
-    format!(
-        "/robots/{robot}/sequence?{}",
-        sequence_query(sequence, inertial_multiplier)
-    )
-}
-
-/// `sequence=a,b,c` and the multiplier, as the sequence page and Fig. 2 take them.
-fn sequence_query(sequence: &[Name], inertial_multiplier: Option<f64>) -> String {
-    let names: Vec<&str> = sequence.iter().map(Name::as_str).collect();
-    let mut query = url::form_urlencoded::Serializer::new(String::new());
-    query.append_pair("sequence", &names.join(","));
-    if let Some(m) = inertial_multiplier {
-        query.append_pair("inertial_multiplier", &m.to_string());
-    }
-    query.finish()
 }
 
 fn evaluations_section(overview: &RobotOverview, chosen: Option<i64>) -> Markup {
@@ -428,306 +385,4 @@ fn findings(robot: &str, report: &serde_json::Value) -> Markup {
             " (" a href={ (robot_page(robot)) "?evaluation=" (id) "#evaluations" } { "Fig. 3" } ")"
         }
     }
-}
-
-fn predict_form(robot: &str, sequence: &str, inertial_multiplier: &str) -> Markup {
-    html! {
-        form.predict method="get" action={ (robot_page(robot)) "/sequence" } {
-            h3 { "Predict a sequence" }
-            label { "Sequence (primitive names, comma-separated) "
-                input type="text" name="sequence" value=(sequence) required; }
-            label { "inertialMultiplier "
-                input type="number" name="inertial_multiplier" min="0" step="any" value=(inertial_multiplier) placeholder="paper's"; }
-            button type="submit" { "Predict" }
-        }
-    }
-}
-
-/// The search form's fields as the user left them.
-#[derive(Debug, Default, Deserialize)]
-pub struct SearchFields {
-    labels: Option<String>,
-    order: Option<String>,
-    k: Option<String>,
-    inertial_multiplier: Option<String>,
-}
-
-fn search_form(robot: &str, labels: &str, fields: SearchFields) -> Markup {
-    let fixed = fields.order.as_deref() == Some("fixed");
-    html! {
-        form.search method="get" action={ (robot_page(robot)) "/search" } {
-            h3 { "Search for the safest sequences" }
-            label { "Labels (comma-separated) " input type="text" name="labels" value=(labels) required; }
-            label { "Order "
-                select name="order" {
-                    option value="any" selected[!fixed] { "any order" }
-                    option value="fixed" selected[fixed] { "as given" }
-                }
-            }
-            label { "How many " input type="number" name="k" min="1" value=[fields.k.as_deref()] placeholder="10"; }
-            label { "inertialMultiplier "
-                input type="number" name="inertial_multiplier" min="0" step="any" value=[fields.inertial_multiplier.as_deref()] placeholder="paper's"; }
-            button type="submit" { "Search" }
-        }
-    }
-}
-
-/// An optional number from a form field: empty is absent.
-fn number<T: std::str::FromStr>(field: &str, text: Option<&str>) -> Result<Option<T>, ApiError> {
-    match text.map(str::trim) {
-        None | Some("") => Ok(None),
-        Some(text) => text
-            .parse()
-            .map(Some)
-            .map_err(|_| ApiError::bad_request(format!("{field}: {text:?} is not a number"))),
-    }
-}
-
-/// The sequence page's query, as the form sends it.
-#[derive(Debug, Deserialize)]
-pub struct SequenceFields {
-    sequence: Option<String>,
-    inertial_multiplier: Option<String>,
-}
-
-/// `/robots/{robot}/sequence`: a sequence's prediction and its Fig. 2.
-pub async fn sequence(
-    State(app): State<App>,
-    State(access): State<Access>,
-    Path(robot): Path<String>,
-    Query(fields): Query<SequenceFields>,
-) -> PageResult {
-    let text = fields.sequence.unwrap_or_default();
-    let multiplier_text = fields.inertial_multiplier.unwrap_or_default();
-    let (status, answer) = if text.trim().is_empty() {
-        app::robots::get(&app, &robot).await?;
-        (StatusCode::OK, html! {})
-    } else {
-        let asked = async {
-            let sequence = parse_sequence(&text)?;
-            let multiplier = number::<f64>("inertial_multiplier", Some(&multiplier_text))?;
-            let request = PredictionRequest::listed(
-                vec![sequence.clone()],
-                ParamsInput::with_inertial_multiplier(multiplier),
-            );
-            match app::predictions::predict(&app, &robot, request).await? {
-                Prediction::Predicted(response) => Ok((sequence, multiplier, response)),
-                Prediction::Queued(_) => Err(ApiError::internal(
-                    "a prediction that refuses missing recordings queued jobs",
-                )),
-            }
-        };
-        match asked.await {
-            Ok((sequence, multiplier, response)) => (
-                StatusCode::OK,
-                prediction(&robot, &sequence, multiplier, &response),
-            ),
-            Err(error) => (error.status(), explain(&error)),
-        }
-    };
-    let main = html! {
-        p { a href=(robot_page(&robot)) { "← Robot " (robot) } }
-        h1 { "Prediction for " (robot) }
-        (predict_form(&robot, &text, &multiplier_text))
-        (answer)
-    };
-    Ok(Page::with_status(
-        status,
-        &format!("Predict for {robot}"),
-        access.needs_token(),
-        main,
-    ))
-}
-
-fn prediction(
-    robot: &str,
-    sequence: &[Name],
-    inertial_multiplier: Option<f64>,
-    response: &PredictionResponse,
-) -> Markup {
-    let plot = format!(
-        "/v1/robots/{robot}/predictions/plot.svg?{}",
-        sequence_query(sequence, inertial_multiplier)
-    );
-    html! {
-        @for result in &response.results {
-            section #prediction {
-                h2 { (arrows(&result.sequence)) }
-                p.verdict class=(if result.falls { "fell" } else { "stood" }) {
-                    @if result.falls {
-                        "Predicted to fall"
-                        @if let Some(t) = result.first_fall_time_s { " at " (format!("{t:.2}")) " s" }
-                        @match result.fall_axis {
-                            Some(Axis::X) => " (AngleX, roll)",
-                            Some(Axis::Y) => " (AngleY, pitch)",
-                            _ => "",
-                        }
-                        "."
-                    } @else { "Predicted to stand." }
-                }
-                p { "Peak |angle| " (format!("{:.3}", result.peak_abs_angle)) " rad with inertialMultiplier "
-                    (response.params.core.inertial_multiplier) " and fall threshold "
-                    (response.params.core.fallen_threshold) " rad." }
-                figure {
-                    img #fig2 src=(plot) alt={ "Fig. 2: body angle Y of " (arrows(&result.sequence)) };
-                    figcaption { "Fig. 2: body angle Y measured (latest trial with angles), stitched and predicted." }
-                }
-            }
-        }
-    }
-}
-
-/// `/robots/{robot}/search`: the safest sequences of a task.
-pub async fn search(
-    State(app): State<App>,
-    State(access): State<Access>,
-    Path(robot): Path<String>,
-    Query(fields): Query<SearchFields>,
-) -> PageResult {
-    let labels_text = fields.labels.clone().unwrap_or_default();
-    let (status, answer) = if labels_text.trim().is_empty() {
-        app::robots::get(&app, &robot).await?;
-        (StatusCode::OK, html! {})
-    } else {
-        let asked = async {
-            let labels: Vec<String> = labels_text
-                .split(',')
-                .map(|label| label.trim().to_string())
-                .collect();
-            let order = match fields.order.as_deref() {
-                Some("fixed") => LabelOrder::Fixed,
-                _ => LabelOrder::Any,
-            };
-            let k = number::<i64>("k", fields.k.as_deref())?;
-            let multiplier =
-                number::<f64>("inertial_multiplier", fields.inertial_multiplier.as_deref())?;
-            let request = SearchRequest::for_labels(
-                labels,
-                order,
-                k,
-                ParamsInput::with_inertial_multiplier(multiplier),
-            );
-            Ok::<_, ApiError>((
-                multiplier,
-                app::searches::search(&app, &robot, request).await?,
-            ))
-        };
-        match asked.await {
-            Ok((multiplier, response)) => (StatusCode::OK, found(&robot, multiplier, &response)),
-            Err(error) => (error.status(), explain(&error)),
-        }
-    };
-    let main = html! {
-        p { a href=(robot_page(&robot)) { "← Robot " (robot) } }
-        h1 { "Search for " (robot) }
-        (search_form(&robot, &labels_text, fields))
-        (answer)
-    };
-    Ok(Page::with_status(
-        status,
-        &format!("Search for {robot}"),
-        access.needs_token(),
-        main,
-    ))
-}
-
-fn found(robot: &str, inertial_multiplier: Option<f64>, response: &SearchResponse) -> Markup {
-    html! {
-        section #search-results {
-            p {
-                (response.results.len()) " sequences stand, lowest peak first, of "
-                (response.candidates) " candidates ("
-                (response.explored) " prefixes predicted"
-                @if !response.exhausted { "; the budget ran out, so these are the best met" }
-                ")."
-            }
-            @if !response.results.is_empty() {
-                table.results {
-                    thead { tr { th { "Sequence" } th { "Peak |angle| (rad)" } } }
-                    tbody {
-                        @for result in &response.results {
-                            tr {
-                                td { a href=(sequence_page(robot, &result.sequence, inertial_multiplier)) { (arrows(&result.sequence)) } }
-                                td { (format!("{:.3}", result.peak_abs_angle)) }
-                            }
-                        }
-                    }
-                }
-            }
-        }
-    }
-}
-
-/// Where to go after logging in: a path of this site, or `/`.
-fn local_path(next: Option<&str>) -> &str {
-    next.filter(|path| path.starts_with('/') && !path.starts_with("//") && !path.contains('\\'))
-        .unwrap_or("/")
-}
-
-/// The login form's query.
-#[derive(Debug, Deserialize)]
-pub struct LoginQuery {
-    next: Option<String>,
-}
-
-fn login_page(access: &Access, next: &str, status: StatusCode, problem: Option<&str>) -> Page {
-    let main = html! {
-        h1 { "Log in" }
-        @if access.needs_token() {
-            p { "This service needs its token. It is kept for this browser session only, as a cookie the page's own reads carry." }
-            @if let Some(problem) = problem { p.problem { (problem) } }
-            form.login method="post" action="/login" {
-                input type="hidden" name="next" value=(next);
-                label { "Token " input type="password" name="token" autocomplete="current-password" required autofocus; }
-                button type="submit" { "Log in" }
-            }
-        } @else {
-            p { "This service needs no token. " a href=(next) { "Go on" } }
-        }
-    };
-    Page::with_status(status, "Log in", false, main)
-}
-
-/// `GET /login`: the token field.
-pub async fn login_form(State(access): State<Access>, Query(query): Query<LoginQuery>) -> Page {
-    login_page(
-        &access,
-        local_path(query.next.as_deref()),
-        StatusCode::OK,
-        None,
-    )
-}
-
-/// The login form's fields.
-#[derive(Debug, Deserialize)]
-pub struct LoginFields {
-    token: String,
-    next: Option<String>,
-}
-
-/// `POST /login`: the token for a session cookie, then back where the browser was going.
-pub async fn login(State(access): State<Access>, Form(fields): Form<LoginFields>) -> Response {
-    let next = local_path(fields.next.as_deref());
-    if !access.needs_token() {
-        return Redirect::to(next).into_response();
-    }
-    match access.sign_in(&fields.token) {
-        Some(cookie) => ([(header::SET_COOKIE, cookie)], Redirect::to(next)).into_response(),
-        None => login_page(
-            &access,
-            next,
-            StatusCode::UNAUTHORIZED,
-            Some("That is not this service's token."),
-        )
-        .into_response(),
-    }
-}
-
-/// `POST /logout`: ends the browser's session.
-pub async fn logout() -> Response {
-    (
-        [(header::SET_COOKIE, Access::sign_out())],
-        Redirect::to("/login"),
-    )
-        .into_response()
 }
