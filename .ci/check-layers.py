@@ -8,6 +8,8 @@
 3. The application layer (src/app/) knows nothing of HTTP; storage (src/storage/) and the job
    queue (src/worker.rs) nothing of the layers above them; the metrics registry
    (src/metrics.rs), which every layer records into, knows none of them and does no I/O.
+4. No two sibling modules of one crate depend on each other, directly or round a longer
+   circle (see MODULE_GROUPS).
 Reads `cargo metadata` and the source files; prints every violation; exits 1 if any.
 """
 import json
@@ -38,6 +40,94 @@ SOURCE_RULES = [
     ("src/metrics.rs", r"\bcrate::|\b(axum|hyper|tower|tower_http|sqlx|tokio)\b",
      "the metrics registry knows a layer of the service or does I/O"),
 ]
+
+
+# Folders whose modules must not depend on each other in a circle: (folder, the path that
+# names it from its crate's root). A module is a file of the folder or a subfolder; it
+# depends on a sibling when its code names it, as `crate::<path>::sibling` or as `super::`
+# climbed up to the folder and then `sibling` (also inside `use …::{…}` lists).
+MODULE_GROUPS = [
+    ("src", "crate"),
+    ("src/app", "crate::app"),
+    ("src/http", "crate::http"),
+    ("src/storage", "crate::storage"),
+    ("crates/core/src", "crate"),
+    ("crates/core/src/algorithms", "crate::algorithms"),
+    ("crates/sim/src", "crate"),
+    ("crates/formats/src", "crate"),
+]
+ROOT_FILES = {"mod.rs", "lib.rs", "main.rs"}
+
+
+def without_comments(text):
+    return "\n".join(line.split("//", 1)[0] for line in text.splitlines())
+
+
+def named_after(text, prefix):
+    """The first path segment after each `prefix::` (each item of a `prefix::{…}` list)."""
+    names = set()
+    for match in re.finditer(prefix + r"::\s*(\{|[A-Za-z_][A-Za-z0-9_]*)", text):
+        if match.group(1) != "{":
+            names.add(match.group(1))
+            continue
+        depth, item, start = 0, [], match.end()
+        for char in text[start:]:
+            if char == "{":
+                depth += 1
+            elif char == "}":
+                if depth == 0:
+                    break
+                depth -= 1
+            elif char == "," and depth == 0:
+                names.update(re.findall(r"^\s*([A-Za-z_][A-Za-z0-9_]*)", "".join(item)))
+                item = []
+                continue
+            item.append(char)
+        names.update(re.findall(r"^\s*([A-Za-z_][A-Za-z0-9_]*)", "".join(item)))
+    return names
+
+
+def module_graph(folder, path):
+    """Each module of the folder and the siblings its code names."""
+    base = ROOT / folder
+    modules = {p.stem: [p] for p in base.glob("*.rs") if p.name not in ROOT_FILES}
+    for sub in base.iterdir():
+        if sub.is_dir() and (sub / "mod.rs").exists():
+            modules[sub.name] = sorted(sub.rglob("*.rs"))
+    graph = {}
+    for module, files in modules.items():
+        depends = set()
+        for file in files:
+            text = without_comments(file.read_text())
+            # How many `super::` climb from this file's module to the folder's.
+            relative = file.relative_to(base).with_suffix("").parts
+            depth = len(relative) - (1 if relative[-1] == "mod" else 0)
+            depends |= named_after(text, r"\b" + r"::".join(["super"] * depth))
+            depends |= named_after(text, r"\b" + re.escape(path))
+        graph[module] = sorted(depends & modules.keys() - {module})
+    return graph
+
+
+def cycle_violations():
+    violations = []
+    for folder, path in MODULE_GROUPS:
+        graph = module_graph(folder, path)
+        state = {}  # module → "open" while on the path, "done" after
+
+        def visit(module, trail):
+            state[module] = "open"
+            for sibling in graph[module]:
+                if state.get(sibling) == "open":
+                    circle = trail[trail.index(sibling):] + [sibling]
+                    violations.append(f"{folder}: modules depend in a circle: {' -> '.join(circle)}")
+                elif sibling not in state:
+                    visit(sibling, trail + [sibling])
+            state[module] = "done"
+
+        for module in sorted(graph):
+            if module not in state:
+                visit(module, [module])
+    return violations
 
 
 def io_violations():
@@ -91,6 +181,7 @@ def source_violations():
 def main():
     checked, violations = io_violations()
     violations += source_violations()
+    violations += cycle_violations()
     for violation in violations:
         print(f"layering: {violation}", file=sys.stderr)
     if not checked:
@@ -99,7 +190,8 @@ def main():
     if violations:
         return 1
     print(f"layering: {', '.join(checked)} free of {', '.join(sorted(IO_CRATES))}; "
-          f"handlers, use cases, storage and metrics keep to their layers")
+          f"handlers, use cases, storage and metrics keep to their layers; "
+          f"no circle among the modules of {len(MODULE_GROUPS)} folders")
     return 0
 
 

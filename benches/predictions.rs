@@ -14,8 +14,8 @@
 
 use profeasm::http::{AppState, ServiceConfig, router};
 use profeasm_core::algorithms::{
-    LabelOrder, Library, Params, SearchLimits, Segment, SegmentTables, feasibility, predict_batch,
-    predict_outcomes, search_safest,
+    LabelOrder, Params, SearchLimits, Segment, SegmentTables, TraceSource, feasibility,
+    predict_batch, predict_outcomes, search_safest,
 };
 use profeasm_core::batch::Traces;
 use profeasm_core::domain::RecordingKey;

@@ -15,7 +15,7 @@
 //! progress update or heartbeat.
 
 use super::error::{Error, FieldError, Result};
-use super::experiment::{self, JobRunner, Library, Protocol, Stage};
+use super::experiment::{self, JobRunner, KeyframedPrimitives, Protocol, Stage};
 use super::simulations::{MAX_ITERATIONS, check_model, fresh_seed};
 use super::{App, Page, find_robot, present};
 use crate::storage::experiments::Experiment;
@@ -216,7 +216,7 @@ fn resolve(app: &App, request: &ExperimentRequest) -> Result<(i64, i64, i64, i64
 #[tracing::instrument(skip(app, request))]
 pub async fn start(app: &App, robot: &str, request: ExperimentRequest) -> Result<ExperimentView> {
     let (iterations, runs, max_sequences, seed) = resolve(app, &request)?;
-    let library = Library::load(app, robot).await?;
+    let library = KeyframedPrimitives::load(app, robot).await?;
     check_model(library.robot())?;
     let labels = match request.labels {
         Some(labels) => labels,

@@ -384,7 +384,7 @@ impl Loaded {
 
     /// Process (Algorithm 2) of the keys read from the database, with the cached ones: every
     /// key the batch needs, which the cache then keeps. CPU work.
-    pub fn process(self) -> Library {
+    pub fn process(self) -> BatchTraces {
         let mut processed = self.cached;
         let fresh = self.fresh.processed(self.axis);
         for (all, fresh) in [(&mut processed.x, fresh.x), (&mut processed.y, fresh.y)] {
@@ -396,7 +396,7 @@ impl Loaded {
             self.cache
                 .keep(self.robot_id, version, Some(&processed), None);
         }
-        Library {
+        BatchTraces {
             cache: self.cache,
             robot_id: self.robot_id,
             version: self.version,
@@ -406,7 +406,7 @@ impl Loaded {
 }
 
 /// Every processed trace a batch needs.
-pub struct Library {
+pub struct BatchTraces {
     cache: Arc<LibraryCache>,
     robot_id: i64,
     version: Option<i64>,
@@ -414,7 +414,7 @@ pub struct Library {
     pub processed: Processed,
 }
 
-impl Library {
+impl BatchTraces {
     /// Gives the cache what it lacks of the `tables` tabulated over these traces.
     pub fn keep_tables(&self, tables: AxisTables) {
         if let Some(version) = self.version {

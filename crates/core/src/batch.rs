@@ -3,8 +3,8 @@
 //! loads the recordings and shapes the answer.
 
 use crate::algorithms::{
-    self, GenerateError, LabelOrder, Library, Params, SearchLimits, SearchOutcome, SegmentTables,
-    Trajectories,
+    self, GenerateError, LabelOrder, Params, SearchLimits, SearchOutcome, SegmentTables,
+    TraceSource, Trajectories,
 };
 use crate::domain::{Axis, RecordingKey};
 use std::collections::{BTreeSet, HashMap};
@@ -87,7 +87,7 @@ pub fn search_keys(
 #[derive(Debug, Default, Clone)]
 pub struct Traces(pub HashMap<RecordingKey<usize>, Arc<[f64]>>);
 
-impl Library for Traces {
+impl TraceSource for Traces {
     fn single(&self, primitive: usize) -> &[f64] {
         &self.0[&RecordingKey::Single { primitive }]
     }

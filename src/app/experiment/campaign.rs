@@ -1,7 +1,7 @@
 //! Stages 1–3 of the protocol, the simulations: each primitive alone (run here, not
 //! stored), then the recordings' and the trials' jobs, waited for while they run.
 
-use super::{JobRunner, Library, Progress, Protocol, SingleRuns, Stage};
+use super::{JobRunner, KeyframedPrimitives, Progress, Protocol, SingleRuns, Stage};
 use crate::app::error::{Error, Result};
 use crate::app::simulations::{self, SimulationRequest};
 use crate::app::{App, cores};
@@ -27,7 +27,7 @@ fn series_seed(seed: i64, what: i64, subject: usize) -> i64 {
 /// a check, not data ProFeaSM uses, so they are simulated here and not stored.
 pub(super) async fn check_singles(
     app: &App,
-    library: &Library,
+    library: &KeyframedPrimitives,
     protocol: &Protocol,
     progress: &impl Progress,
 ) -> Result<(Vec<SingleRuns>, bool)> {
@@ -96,7 +96,7 @@ pub(super) fn on_every_core<T: Send>(count: usize, task: impl Fn(usize) -> T + S
 /// iterations, as one simulation job per key that has fewer; the jobs' ids.
 pub(super) async fn record(
     app: &App,
-    library: &Library,
+    library: &KeyframedPrimitives,
     sequences: &[Vec<usize>],
     protocol: &Protocol,
 ) -> Result<Vec<i64>> {
@@ -144,7 +144,7 @@ pub(super) async fn record(
 /// ids, one per sequence in order.
 pub(super) async fn run_trials(
     app: &App,
-    library: &Library,
+    library: &KeyframedPrimitives,
     sequences: &[Vec<usize>],
     protocol: &Protocol,
 ) -> Result<Vec<i64>> {
@@ -235,7 +235,7 @@ pub(super) async fn wait_for_jobs(
 /// (seed, fell), in the order they were made.
 pub(super) async fn stored_trials(
     app: &App,
-    library: &Library,
+    library: &KeyframedPrimitives,
     trials: &[i64],
 ) -> Result<Vec<Vec<(u64, bool)>>> {
     let position: HashMap<i64, usize> = trials.iter().enumerate().map(|(s, &j)| (j, s)).collect();

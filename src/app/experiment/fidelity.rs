@@ -2,7 +2,7 @@
 //! outcomes at the experiment's setting.
 
 use super::campaign::{on_every_core, stored_trials};
-use super::{Library, Progress, Stage};
+use super::{KeyframedPrimitives, Progress, Stage};
 use crate::app::App;
 use crate::app::error::{Error, Result};
 use profeasm_core::domain::Name;
@@ -59,7 +59,7 @@ pub struct SequenceAgreement {
 /// decided; the outcomes compared run by run and by majority.
 pub(super) async fn check_fidelity(
     app: &App,
-    library: &Library,
+    library: &KeyframedPrimitives,
     sequences: &[Vec<usize>],
     trials: &[i64],
     reference: Settings,

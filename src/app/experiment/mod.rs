@@ -134,7 +134,7 @@ pub struct Protocol {
 
 /// The robot's library as the protocol runs it: its primitives that have keyframes, in
 /// creation order (sequences index into it).
-pub(crate) struct Library {
+pub(crate) struct KeyframedPrimitives {
     robot: Robot,
     setup: RobotSetup,
     names: Vec<Name>,
@@ -142,9 +142,9 @@ pub(crate) struct Library {
     keyframes: Vec<Vec<Keyframe>>,
 }
 
-impl Library {
+impl KeyframedPrimitives {
     /// The robot's library, read now.
-    pub(crate) async fn load(app: &App, robot: &str) -> Result<Library> {
+    pub(crate) async fn load(app: &App, robot: &str) -> Result<KeyframedPrimitives> {
         let mut conn = app.db.acquire().await?;
         let robot = find_robot(&mut conn, robot).await?;
         let primitives = storage::primitives::all(&mut conn, robot.id).await?;
@@ -156,7 +156,7 @@ impl Library {
                 keyframes.push(k);
             }
         }
-        Ok(Library {
+        Ok(KeyframedPrimitives {
             setup: crate::worker::setup_of(&robot),
             robot,
             names,
@@ -258,7 +258,7 @@ pub async fn run_on_robot(
     runner: JobRunner,
     progress: &impl Progress,
 ) -> Result<Findings> {
-    let library = Library::load(app, robot).await?;
+    let library = KeyframedPrimitives::load(app, robot).await?;
     let sequences = library.sequences(&protocol.labels, protocol.max_sequences)?;
     let runs = protocol.runs;
     let (singles, singles_stable) = check_singles(app, &library, protocol, progress).await?;

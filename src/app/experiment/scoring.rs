@@ -1,6 +1,6 @@
 //! Stage 5: the sweep evaluated against the run's own trials, as `POST …/evaluations` does.
 
-use super::Library;
+use super::KeyframedPrimitives;
 use crate::app::App;
 use crate::app::error::Result;
 use crate::app::evaluations::{self, EvaluationReport, EvaluationRequest};
@@ -21,7 +21,7 @@ const HOLDOUT_FOLDS: usize = 4;
 /// generated them (the evaluation lists them by name).
 pub(super) async fn evaluate(
     app: &App,
-    library: &Library,
+    library: &KeyframedPrimitives,
     sequences: &[Vec<usize>],
     trials: &[i64],
 ) -> Result<(i64, EvaluationReport)> {

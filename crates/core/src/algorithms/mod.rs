@@ -37,16 +37,18 @@ mod process;
 mod search;
 mod stitch;
 mod tabulated;
+mod traces;
 
 #[cfg(test)]
 mod tests;
 
 pub use generate::{GenerateError, LabelOrder, count_sequences, generate_sequences};
-pub use predict::{Library, Outcome, Trajectories, feasibility, predict_batch, predict_outcomes};
+pub use predict::{Outcome, Trajectories, feasibility, predict_batch, predict_outcomes};
 pub use process::process;
 pub use search::{Found, MAX_AXES, SearchLimits, SearchOutcome, search_safest, search_steps};
 pub use stitch::{Segment, stitch};
 pub use tabulated::{FALL_BAND, MAX_FAST_EXPONENT, SegmentTable, SegmentTables, TableMap};
+pub use traces::TraceSource;
 
 /// The tunable constants of Algorithms 3 and 5. The defaults are the values the paper
 /// reports using (Section 4.1; `inertial_multiplier` = 90 gave full recall).

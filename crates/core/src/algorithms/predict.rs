@@ -2,6 +2,7 @@
 
 use super::stitch::{Segment, segment_deltas};
 use super::tabulated::{FALL_BAND, SegmentTable, SegmentTables};
+use super::traces::TraceSource;
 use super::{Params, multiplier};
 
 /// What Algorithm 3 decides for one sequence, plus where and how close.
@@ -24,16 +25,6 @@ pub struct Trajectories {
     pub predicted: Vec<f64>,
     /// `data`, the output of Algorithm 4.
     pub stitched: Vec<f64>,
-}
-
-/// Recorded (already processed) traces of one axis, addressed by primitive index.
-pub trait Library {
-    /// `single_P`: executed from the initial pose.
-    fn single(&self, primitive: usize) -> &[f64];
-    /// `startSingle_P`: executed from the primitive's own first keyframe.
-    fn start_single(&self, primitive: usize) -> &[f64];
-    /// `interpolation_{from,to}`: from the last keyframe of `from` to the first of `to`.
-    fn interpolation(&self, from: usize, to: usize) -> &[f64];
 }
 
 /// Algorithm 3 (with Algorithm 4) for the sequence `single_first`, then `rest`.
@@ -70,7 +61,7 @@ pub fn feasibility(
 /// If a sequence is empty or the library returns an empty single trace for its first
 /// primitive.
 #[must_use]
-pub fn predict_batch<L: Library + ?Sized>(
+pub fn predict_batch<L: TraceSource + ?Sized>(
     library: &L,
     sequences: &[Vec<usize>],
     params: &Params,
@@ -98,7 +89,7 @@ pub fn predict_batch<L: Library + ?Sized>(
 ///
 /// As [`predict_batch`].
 #[must_use]
-pub fn predict_outcomes<L: Library + ?Sized>(
+pub fn predict_outcomes<L: TraceSource + ?Sized>(
     library: &L,
     sequences: &[Vec<usize>],
     tables: &mut SegmentTables,
@@ -119,7 +110,7 @@ enum Walk<'t> {
 }
 
 /// The batch walk behind [`predict_batch`] and [`predict_outcomes`].
-fn walk<L: Library + ?Sized>(
+fn walk<L: TraceSource + ?Sized>(
     library: &L,
     sequences: &[Vec<usize>],
     params: &Params,
@@ -456,7 +447,7 @@ mod tests {
 
     struct Lib;
 
-    impl Library for Lib {
+    impl TraceSource for Lib {
         fn single(&self, _: usize) -> &[f64] {
             &SINGLE
         }

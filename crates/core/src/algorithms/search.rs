@@ -10,7 +10,7 @@
 
 use super::generate::{LabelOrder, Memo, START, Space};
 use super::predict::Predictor;
-use super::{GenerateError, Library, Outcome, Params, SegmentTables};
+use super::{GenerateError, Outcome, Params, SegmentTables, TraceSource};
 use std::cmp::Ordering;
 use std::collections::HashSet;
 
@@ -64,7 +64,7 @@ pub const MAX_AXES: usize = 2;
 /// # Panics
 ///
 /// Unless 1 to [`MAX_AXES`] libraries are given, each with its tables for one parameter set.
-pub fn search_safest<L: Library + ?Sized>(
+pub fn search_safest<L: TraceSource + ?Sized>(
     libraries: &[&L],
     tables: &mut [&mut SegmentTables],
     labels: &[String],
@@ -182,7 +182,7 @@ struct Search<'a, 't, L: ?Sized> {
     scratch: (Vec<usize>, Vec<usize>),
 }
 
-impl<L: Library + ?Sized> Search<'_, '_, L> {
+impl<L: TraceSource + ?Sized> Search<'_, '_, L> {
     /// Predicts every completable, non-falling child of `parent` (the first primitives for
     /// `None`) onto the frontier; `false` once `max_prefixes` stopped it.
     fn expand(&mut self, parent: Option<usize>, explored: &mut u64, max_prefixes: u64) -> bool {

@@ -39,8 +39,8 @@
 //!
 //! Only the outcome is tabulated; trajectories are always computed sample by sample.
 
-use super::predict::Library;
 use super::stitch::{Segment, segment_deltas};
+use super::traces::TraceSource;
 use super::{Params, increment};
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -260,7 +260,7 @@ impl SegmentTables {
     }
 
     /// The table of the segment that `to` adds after `from` in `library`.
-    pub(super) fn get<L: Library + ?Sized>(
+    pub(super) fn get<L: TraceSource + ?Sized>(
         &mut self,
         library: &L,
         from: usize,

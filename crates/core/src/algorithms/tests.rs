@@ -12,7 +12,7 @@ struct TestLibrary {
     interp: Vec<Vec<Vec<f64>>>,
 }
 
-impl Library for TestLibrary {
+impl TraceSource for TestLibrary {
     fn single(&self, primitive: usize) -> &[f64] {
         &self.single[primitive]
     }
