@@ -14,7 +14,7 @@ use profeasm_core::batch::keys_needed_by;
 use profeasm_core::domain::{Axis, Name, Source};
 use profeasm_core::scoring::{
     Confusion, PAPER_MULTIPLIERS, Point, Scores, held_out, knife_edge, majority_fell, points,
-    predictions, recommend,
+    pooled, predictions, recommend,
 };
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -339,38 +339,25 @@ pub async fn evaluate(
     let swept_points = points(&multipliers, &predicted, &actual, &all);
     let holdout = request.holdout_folds.map(|k| {
         let folds = held_out(&multipliers, &predicted, &actual, k, target_recall);
-        let mut pooled = (Confusion::default(), Confusion::default());
+        let kept: Vec<bool> = truths.iter().map(|t| !t.knife_edge).collect();
+        let (every, robust) = pooled(&folds, &multipliers, &predicted, &actual, &kept);
         let folds = folds
             .into_iter()
-            .map(|fold| {
-                let row = &predicted[multipliers
-                    .iter()
-                    .position(|&m| m == fold.chosen)
-                    .expect("chosen among the multipliers")];
-                let robust_test: Vec<usize> = fold
+            .map(|fold| HeldOutFold {
+                sequences: fold
                     .test
                     .iter()
-                    .copied()
-                    .filter(|&s| !truths[s].knife_edge)
-                    .collect();
-                pooled.0 = pooled.0.plus(fold.counts);
-                pooled.1 = pooled.1.plus(Confusion::over(row, &actual, &robust_test));
-                HeldOutFold {
-                    sequences: fold
-                        .test
-                        .iter()
-                        .map(|&s| truths[s].sequence.clone())
-                        .collect(),
-                    chosen_inertial_multiplier: fold.chosen,
-                    reached_target_recall: fold.reached_target,
-                    scores: fold.counts.into(),
-                }
+                    .map(|&s| truths[s].sequence.clone())
+                    .collect(),
+                chosen_inertial_multiplier: fold.chosen,
+                reached_target_recall: fold.reached_target,
+                scores: fold.counts.into(),
             })
             .collect();
         HeldOut {
             folds,
-            scores: pooled.0.into(),
-            robust_scores: pooled.1.into(),
+            scores: every.into(),
+            robust_scores: robust.into(),
         }
     });
 

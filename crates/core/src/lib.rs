@@ -6,13 +6,17 @@
 //! - [`nao`]: the NAO's joint table.
 //! - [`algorithms`]: the paper's Algorithms 2–5 and sequence generation.
 //! - [`batch`]: Algorithm 1 over a robot's keyed recordings, for a batch of sequences.
-//! - [`scoring`]: precision and recall of predictions against trials (Fig. 3).
+//! - [`scoring`]: precision and recall of predictions against trials (Fig. 3), the
+//!   recommendation, the held-out calibration.
+//! - [`fidelity`]: which trials to run again at the reference setting, and how the outcomes
+//!   of both settings agree.
 //! - [`figures`]: the paper's Fig. 2 and Fig. 3 as SVG.
 #![warn(missing_docs)]
 
 pub mod algorithms;
 pub mod batch;
 pub mod domain;
+pub mod fidelity;
 pub mod figures;
 pub mod nao;
 pub mod scoring;

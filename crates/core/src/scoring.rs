@@ -163,6 +163,36 @@ pub fn held_out(
         .collect()
 }
 
+/// A held-out calibration's counts added up: every sequence predicted once, by the multiplier
+/// its fold's training part chose; over all the folds' sequences, and over those `kept`
+/// (`kept[s]`; an evaluation keeps those that are not knife-edge).
+///
+/// # Panics
+///
+/// If a fold's multiplier is not among `multipliers`.
+pub fn pooled(
+    folds: &[Fold],
+    multipliers: &[f64],
+    predicted: &[Vec<bool>],
+    actual: &[bool],
+    kept: &[bool],
+) -> (Confusion, Confusion) {
+    folds.iter().fold(
+        (Confusion::default(), Confusion::default()),
+        |(all, robust), fold| {
+            let row = multipliers
+                .iter()
+                .position(|&m| m == fold.chosen)
+                .expect("chosen among the multipliers");
+            let kept_test: Vec<usize> = fold.test.iter().copied().filter(|&s| kept[s]).collect();
+            (
+                all.plus(fold.counts),
+                robust.plus(Confusion::over(&predicted[row], actual, &kept_test)),
+            )
+        },
+    )
+}
+
 /// The multiplier of the highest recall, then precision, then the smaller multiplier.
 fn highest_recall(points: &[(f64, Confusion)]) -> f64 {
     let key = |c: &Confusion| (c.recall().unwrap_or(0.0), c.precision().unwrap_or(0.0));
@@ -265,6 +295,30 @@ pub fn recommend(points: &[(f64, Confusion)], target_recall: f64) -> Option<f64>
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn pooled_adds_the_folds_and_the_kept_sequences_of_each() {
+        let multipliers = [10.0, 20.0];
+        let predicted = vec![
+            vec![true, false, false, false],
+            vec![true, true, true, false],
+        ];
+        let actual = [true, true, false, false];
+        let fold = |test: Vec<usize>, row: usize| Fold {
+            counts: Confusion::over(&predicted[row], &actual, &test),
+            test,
+            chosen: multipliers[row],
+            reached_target: true,
+        };
+        // Fold 0 (sequences 0, 2) chose 20: a true and a false positive; fold 1 (1, 3)
+        // chose 10: a false and a true negative. Sequence 1 is not kept.
+        let folds = [fold(vec![0, 2], 1), fold(vec![1, 3], 0)];
+        let kept = [true, false, true, true];
+        let (all, robust) = pooled(&folds, &multipliers, &predicted, &actual, &kept);
+        let counts = |tp, fp, fn_, tn| Confusion { tp, fp, fn_, tn };
+        assert_eq!(all, counts(1, 1, 1, 1));
+        assert_eq!(robust, counts(1, 1, 0, 1));
+    }
 
     #[test]
     fn counts_precision_and_recall() {

@@ -2,17 +2,17 @@
 //! stored), then the recordings' and the trials' jobs, waited for while they run.
 
 use super::{JobRunner, KeyframedPrimitives, Progress, Protocol, SingleRuns, Stage};
+use crate::app::App;
 use crate::app::error::{Error, Result};
 use crate::app::simulations::{self, SimulationRequest};
-use crate::app::{App, cores};
 use crate::storage;
 use crate::worker::Ran;
+use futures_util::{StreamExt, TryStreamExt};
 use profeasm_core::batch::keys_needed_by;
 use profeasm_core::domain::{JobKind, JobStatus, Name, RecordingKey};
 use profeasm_sim::{Execution, iteration_seed};
 use std::collections::HashMap;
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
 
 /// How often a stage waiting for its jobs reads their progress.
 const JOBS_POLL: std::time::Duration = std::time::Duration::from_millis(250);
@@ -38,18 +38,13 @@ pub(super) async fn check_singles(
     progress.update(Stage::Singles, 0, total).await?;
     let settings = app.workers().settings().clone();
     let setup = library.setup.clone();
-    // One CPU slot for the whole check, which spreads over every core itself.
-    let outcomes = app
-        .run_cpu(move || {
-            on_every_core(n * runs, |i| {
-                let (p, run) = (i / runs, i % runs);
-                let seed = iteration_seed(series_seed(seed, 0, p), run as i64);
-                let execution = Execution::Single(&keyframes[p]);
-                profeasm_sim::simulate(&setup, &execution, seed, &settings, &|| false)
-                    .map(|t| t.fell)
-            })
-        })
-        .await?;
+    let outcomes = on_cpu_slots(app, n * runs, move |i| {
+        let (p, run) = (i / runs, i % runs);
+        let seed = iteration_seed(series_seed(seed, 0, p), run as i64);
+        let execution = Execution::Single(&keyframes[p]);
+        profeasm_sim::simulate(&setup, &execution, seed, &settings, &|| false).map(|t| t.fell)
+    })
+    .await?;
     progress.update(Stage::Singles, total, total).await?;
     let singles: Vec<SingleRuns> = library
         .names
@@ -66,30 +61,24 @@ pub(super) async fn check_singles(
     Ok((singles, stable))
 }
 
-/// Runs `count` tasks on every core; `task(i)` is the i-th.
-pub(super) fn on_every_core<T: Send>(count: usize, task: impl Fn(usize) -> T + Sync) -> Vec<T> {
-    let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<T>>> = Mutex::new((0..count).map(|_| None).collect());
-    std::thread::scope(|scope| {
-        for _ in 0..cores() {
-            scope.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    if i >= count {
-                        break;
-                    }
-                    let result = task(i);
-                    results.lock().expect("not poisoned")[i] = Some(result);
-                }
-            });
-        }
-    });
-    results
-        .into_inner()
-        .expect("not poisoned")
-        .into_iter()
-        .map(|r| r.expect("every task ran"))
-        .collect()
+/// Runs `count` tasks, `task(i)` the i-th, each in a CPU slot of its own, so that at most
+/// `cpu_workers` (`--cpu-workers`) run at once, and answers their results in order. Only that
+/// many wait for a slot at a time: a request that needs one waits behind at most one task per
+/// slot, not behind the whole batch.
+pub(super) async fn on_cpu_slots<T: Send + 'static>(
+    app: &App,
+    count: usize,
+    task: impl Fn(usize) -> T + Send + Sync + 'static,
+) -> Result<Vec<T>> {
+    let task = Arc::new(task);
+    futures_util::stream::iter(0..count)
+        .map(|i| {
+            let task = task.clone();
+            app.run_cpu(move || task(i))
+        })
+        .buffered(app.cpu_workers as usize)
+        .try_collect()
+        .await
 }
 
 /// Stage 2: the recordings ProFeaSM needs, each key the sequences use topped up to m
@@ -165,7 +154,7 @@ pub(super) async fn run_trials(
 
 /// Waits until every one of `jobs` has ended, reporting their stored iterations as the
 /// stage's progress, and checks that each succeeded. With [`JobRunner::Here`] it runs the
-/// queue dry itself meanwhile, one worker per core.
+/// queue dry itself meanwhile, one worker per CPU slot (`cpu_workers`).
 pub(super) async fn wait_for_jobs(
     app: &App,
     jobs: &[i64],
@@ -176,7 +165,7 @@ pub(super) async fn wait_for_jobs(
     progress.queued(jobs).await?;
     let mut drains = tokio::task::JoinSet::new();
     if runner == JobRunner::Here {
-        for _ in 0..cores() {
+        for _ in 0..app.cpu_workers {
             let workers = app.workers().clone();
             drains.spawn(async move {
                 while let Ran::Job(_) = workers.run_next().await? {}
