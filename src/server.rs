@@ -37,7 +37,8 @@ pub enum Command {
     /// fleet on one PostgreSQL database (or beside `serve` on one SQLite file). SIGTERM
     /// re-queues its running jobs, which resume after their last stored iteration.
     Worker(WorkerArgs),
-    /// Reproduces an experiment of the paper in the simulator.
+    /// Reproduces an experiment of the paper in the simulator (`experiment charades --help`
+    /// says what it runs and how long it takes).
     #[command(subcommand)]
     Experiment(Experiment),
     /// Exits 0 when the service at URL answers 200 (for container health checks, which
@@ -53,6 +54,29 @@ pub enum Experiment {
     /// The charades experiment (Section 4): the 48 sequences of a shipped library in each of
     /// two conditions (examples/charades/), the truth by seeded trials, ProFeaSM for
     /// inertialMultiplier 10..300.
+    ///
+    /// Conditions, each on a robot of its own (a SQLite database, --db):
+    ///   simulation-h25           NAO H25 at 70 % of joint velocity, m = --iterations,
+    ///                            examples/charades/library.json
+    ///   real-robot-analogue-h21  NAO H21 at 40 %, m = 1, examples/charades/slow-library.json
+    ///
+    /// Stages of each condition, logged on stderr with done/total:
+    ///   singles     each of the 6 primitives alone, --runs seeded runs (not stored)
+    ///   recordings  the 36 recordings the sequences need, m iterations each (jobs)
+    ///   trials      each of the 48 sequences --runs times: the truth (jobs)
+    ///   fidelity    the trials again at the 1 kHz x 8 reference, each sequence's first
+    ///               ones until its majority there is decided (--skip-fidelity-check)
+    ///   evaluation  the sweep against the trials, with a 4-fold held-out calibration
+    /// then Fig. 2 and Fig. 3 and report.json into --out, and a table of the findings
+    /// on stdout.
+    ///
+    /// Duration on a 2-core machine, every flag at its default: about 80 min (4852 s,
+    /// docs/experiment.md), 95 % of it the fidelity check; with --skip-fidelity-check
+    /// about 5 min (320 s). Both grow in proportion to --runs (about 8 min per run with
+    /// the check, 30 s without); each of --iterations adds only the H25's 36 short
+    /// recordings, a few seconds. --fidelity high runs every job at the reference:
+    /// 30-40 times slower, with no check to run.
+    #[command(verbatim_doc_comment)]
     Charades {
         /// m, the iterations of every recording in the simulation condition.
         #[arg(long, default_value_t = 10)]
@@ -73,6 +97,9 @@ pub enum Experiment {
         /// (nearly all of the experiment's time).
         #[arg(long)]
         skip_fidelity_check: bool,
+        /// How many simulations run at once (default: one per core).
+        #[arg(long, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..))]
+        cpu_workers: Option<usize>,
         /// Where report.json and the figures go.
         #[arg(long, default_value = "charades-out")]
         out: PathBuf,
@@ -93,6 +120,7 @@ pub async fn experiment(which: Experiment) -> Result<(), Box<dyn std::error::Err
             fidelity,
             perturbation,
             skip_fidelity_check,
+            cpu_workers,
             out,
             db,
         } => {
@@ -116,9 +144,11 @@ pub async fn experiment(which: Experiment) -> Result<(), Box<dyn std::error::Err
                 None => (tempfile_path("profeasm-charades"), true),
             };
             let pool = storage::open(&storage::Location::Sqlite(path.clone())).await?;
+            let defaults = app::Config::default();
             let config = app::Config {
                 simulation: options.settings(),
-                ..app::Config::default()
+                cpu_workers: cpu_workers.unwrap_or(defaults.cpu_workers),
+                ..defaults
             };
             let app = app::App::new(pool.clone(), config);
             let report = app::experiment::charades(&app, &out, options).await;
@@ -130,6 +160,7 @@ pub async fn experiment(which: Experiment) -> Result<(), Box<dyn std::error::Err
             }
             let report = report?;
             tracing::info!(out = %out.display(), seconds = report.seconds, "wrote report.json and the figures");
+            print!("{}", report.summary());
             Ok(())
         }
     }
@@ -208,6 +239,10 @@ pub struct ServeArgs {
     /// Largest accepted request body in bytes (larger ones get 413).
     #[arg(long, env = "PROFEASM_MAX_BODY_BYTES", default_value_t = http::DEFAULT_MAX_BODY_BYTES)]
     pub max_body_bytes: usize,
+    /// How many CPU-heavy computations (prediction batches, file parsing, an experiment's
+    /// direct simulations) run at once (default: one per core); more wait for a slot.
+    #[arg(long, env = "PROFEASM_CPU_WORKERS", value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..))]
+    pub cpu_workers: Option<usize>,
     /// How many simulation jobs run at once (default: one per core; 0: an API-only replica,
     /// whose queued jobs `profeasm worker` processes run).
     #[arg(long, env = "PROFEASM_SIMULATION_WORKERS")]
@@ -328,6 +363,7 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
             idempotency_retention: std::time::Duration::from_secs(args.idempotency_hours * 3600),
             job_lease: args.database.lease(),
             library_cache_bytes: args.library_cache_mb.saturating_mul(1 << 20),
+            cpu_workers: args.cpu_workers.unwrap_or_else(app::cores),
             ..app::Config::default()
         },
     };

@@ -131,4 +131,35 @@ async fn the_report_gives_fall_fractions_the_reference_check_and_a_held_out_cali
             assert_eq!(condition["holdout"]["scores"][key], pooled);
         }
     }
+
+    // The command line's table: a column per condition, a row per finding, the same numbers.
+    let summary = report.summary();
+    let lines: Vec<&str> = summary.lines().collect();
+    let header: Vec<&str> = lines[0].split_whitespace().collect();
+    assert_eq!(
+        header,
+        ["finding", "simulation-h25", "real-robot-analogue-h21"]
+    );
+    let fell = lines
+        .iter()
+        .find_map(|l| l.strip_prefix("sequences that fell"))
+        .expect("a row of falls");
+    let expected: Vec<String> = written["conditions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| format!("{} of 6", c["falling_sequences"]))
+        .collect();
+    assert_eq!(
+        fell.split("  ")
+            .map(str::trim)
+            .filter(|c| !c.is_empty())
+            .collect::<Vec<_>>(),
+        expected
+    );
+    let checked = lines
+        .iter()
+        .find(|l| l.starts_with("same majority at the reference"))
+        .expect("a row of the fidelity check");
+    assert!(checked.contains("of 6 sequences"), "{checked}");
 }

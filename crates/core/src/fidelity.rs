@@ -112,7 +112,10 @@ mod tests {
         assert_eq!(reference_round(&[10], &[vec![]]).len(), 5);
         // 4 stood of the first 5: one more standing decides.
         let made = vec![false, false, true, false, false];
-        assert_eq!(reference_round(&[10], std::slice::from_ref(&made)), [(0, 5)]);
+        assert_eq!(
+            reference_round(&[10], std::slice::from_ref(&made)),
+            [(0, 5)]
+        );
         // Decided: 5 stood.
         let mut decided = made;
         decided.push(false);

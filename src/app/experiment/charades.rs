@@ -9,6 +9,7 @@ use crate::app::primitives::{self, NewPrimitive};
 use crate::app::robots::{self, RegisterRobot};
 use profeasm_core::domain::{Keyframe, Model, Name};
 use profeasm_core::nao;
+use profeasm_core::scoring::Scores;
 use profeasm_sim::{Fidelity, PerturbationFamily, RobotSetup, Settings};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -124,6 +125,108 @@ pub struct ExperimentReport {
     pub seconds: f64,
 }
 
+/// How the summary shows one finding of a condition.
+type Cell = fn(&Findings) -> String;
+
+impl ExperimentReport {
+    /// The findings side by side, one row each and one column per condition, as the command
+    /// line prints them at the end.
+    pub fn summary(&self) -> String {
+        let rows: [(&str, Cell); 9] = [
+            ("sequences that fell", |f| {
+                format!(
+                    "{} of {}",
+                    f.falling_sequences,
+                    f.evaluation.sequences.len()
+                )
+            }),
+            ("knife-edge sequences", |f| {
+                f.evaluation.knife_edge_sequences.len().to_string()
+            }),
+            ("primitives alone all stood", |f| {
+                if f.singles_stable { "yes" } else { "no" }.into()
+            }),
+            ("recommended inertialMultiplier, 10–300", |f| {
+                multiplier(f.evaluation.recommended_inertial_multiplier)
+            }),
+            ("recommended within the paper's 10–100", |f| {
+                multiplier(f.paper_sweep_recommended_inertial_multiplier)
+            }),
+            ("precision / recall at the recommended", |f| {
+                f.evaluation
+                    .points
+                    .iter()
+                    .find(|p| {
+                        Some(p.inertial_multiplier) == f.evaluation.recommended_inertial_multiplier
+                    })
+                    .map_or("–".into(), |p| scores(&p.scores))
+            }),
+            ("held-out precision / recall", |f| {
+                f.evaluation
+                    .holdout
+                    .as_ref()
+                    .map_or("–".into(), |h| scores(&h.scores))
+            }),
+            ("stitch-only precision / recall", |f| {
+                scores(&f.evaluation.stitch_only)
+            }),
+            ("same majority at the reference", |f| {
+                f.fidelity.as_ref().map_or("not checked".into(), |a| {
+                    format!("{} of {} sequences", a.same_majority_sequences, a.sequences)
+                })
+            }),
+        ];
+        let mut table: Vec<Vec<String>> = vec![
+            std::iter::once("finding".to_string())
+                .chain(self.conditions.iter().map(|c| c.name.to_string()))
+                .collect(),
+        ];
+        for (label, cell) in rows {
+            table.push(
+                std::iter::once(label.to_string())
+                    .chain(self.conditions.iter().map(|c| cell(&c.findings)))
+                    .collect(),
+            );
+        }
+        table.push(
+            std::iter::once("seconds".to_string())
+                .chain(self.conditions.iter().map(|c| format!("{:.0}", c.seconds)))
+                .collect(),
+        );
+        let widths: Vec<usize> = (0..table[0].len())
+            .map(|c| {
+                table
+                    .iter()
+                    .map(|row| row[c].chars().count())
+                    .max()
+                    .unwrap_or(0)
+            })
+            .collect();
+        table
+            .iter()
+            .map(|row| {
+                let cells: Vec<String> = row
+                    .iter()
+                    .zip(&widths)
+                    .map(|(cell, &width)| format!("{cell:<width$}"))
+                    .collect();
+                cells.join("  ").trim_end().to_string() + "\n"
+            })
+            .collect()
+    }
+}
+
+/// Precision / recall as the summary prints them: two decimals, `–` when undefined.
+fn scores(scores: &Scores) -> String {
+    let ratio = |value: Option<f64>| value.map_or("–".into(), |v| format!("{v:.2}"));
+    format!("{} / {}", ratio(scores.precision), ratio(scores.recall))
+}
+
+/// A recommended multiplier as the summary prints it.
+fn multiplier(recommended: Option<f64>) -> String {
+    recommended.map_or("none".into(), |m| m.to_string())
+}
+
 /// The simulator settings every job ran with.
 #[derive(Debug, Serialize)]
 pub struct SimulatorSettings {
@@ -234,7 +337,8 @@ async fn run_condition(
         fidelity_check: options.fidelity_check,
         seed: c as i64,
     };
-    let findings = run_on_robot(app, &robot, &protocol, JobRunner::Here, &Logged).await?;
+    let findings =
+        run_on_robot(app, &robot, &protocol, JobRunner::Here, &Logged::default()).await?;
     let figures = draw(app, out, &robot, condition, &findings).await?;
     Ok(ConditionReport {
         name: condition.name,

@@ -90,12 +90,30 @@ pub trait Progress: Sync {
     fn queued(&self, jobs: &[i64]) -> impl Future<Output = Result<()>> + Send;
 }
 
-/// The command line's progress: log lines only.
-pub struct Logged;
+/// How often the command line logs a stage that is still running.
+const LOG_EVERY: std::time::Duration = std::time::Duration::from_secs(15);
+
+/// The command line's progress: a log line (stderr) when a stage starts, every [`LOG_EVERY`]
+/// while it runs, and when it is done, each with done/total.
+#[derive(Default)]
+pub struct Logged {
+    /// The stage and count last logged, and when.
+    last: std::sync::Mutex<Option<(Stage, u64, std::time::Instant)>>,
+}
 
 impl Progress for Logged {
     async fn update(&self, stage: Stage, done: u64, total: u64) -> Result<()> {
-        tracing::debug!(stage = stage.as_str(), done, total, "progress");
+        let mut last = self.last.lock().expect("not poisoned");
+        let due = match *last {
+            Some((s, d, at)) if s == stage => {
+                d != done && (done == total || at.elapsed() >= LOG_EVERY)
+            }
+            _ => true,
+        };
+        if due {
+            tracing::info!(stage = stage.as_str(), done, total, "progress");
+            *last = Some((stage, done, std::time::Instant::now()));
+        }
         Ok(())
     }
 
