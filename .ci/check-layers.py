@@ -2,7 +2,8 @@
 """Fails when the code breaks the layering that ARCHITECTURE.md describes.
 
 1. The pure crates under crates/ depend (normally or to build, transitively) on none of the
-   I/O crates below, nor on the service crate.
+   I/O crates below, nor on the service crate. A crate only ever used as a dev-dependency
+   (crates/test-support) is not shipped and not held to this.
 2. HTTP handlers (src/http/handlers/) import no other handler, and the HTTP layer reaches
    storage only through the application layer.
 3. The application layer (src/app/) knows nothing of HTTP; storage (src/storage/) and the job
@@ -143,9 +144,18 @@ def io_violations():
     crates_dir = str(ROOT / "crates")
     violations = []
     checked = []
+    # How each package is depended on: a member every dependent takes as a dev-dependency
+    # only (test-support) never ships, so it may use the I/O crates; the walk below never
+    # enters it from a pure crate, as it follows no dev-dependency.
+    kinds_of = {}
+    for node in nodes.values():
+        for dep in node["deps"]:
+            kinds_of.setdefault(dep["pkg"], set()).update(k["kind"] for k in dep["dep_kinds"])
     for member in metadata["workspace_members"]:
         package = packages[member]
         if not package["manifest_path"].startswith(crates_dir):
+            continue
+        if kinds_of.get(member) == {"dev"}:
             continue
         checked.append(package["name"])
         # Walk normal and build dependencies only: dev-dependencies never ship.

@@ -27,8 +27,7 @@ use profeasm_core::domain::{JobKind, JobStatus, Name, RecordingKey, Source};
 use serde_json::json;
 use std::process::{Child, Command, Stdio};
 
-#[path = "../tests/common/postgres.rs"]
-mod postgres;
+use profeasm_test_support::postgres;
 use std::time::{Duration, Instant};
 
 /// Concurrent workers of the queue-ceiling runs.

@@ -6,10 +6,8 @@ use axum::body::Body;
 use axum::http::{Method, Request, StatusCode, header};
 use profeasm::http::{AppState, ServiceConfig, router};
 use profeasm::storage::Location;
-#[path = "../common/postgres.rs"]
-mod postgres;
-use postgres::{create_database, drop_database, on_own_thread};
 use profeasm::worker::{Ran, Workers};
+use profeasm_test_support::postgres::{create_database, drop_database, on_own_thread};
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 use std::sync::LazyLock;

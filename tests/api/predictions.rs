@@ -1,10 +1,10 @@
-//! Predictions through the API, checked against the loop-by-loop oracle of the paper's algorithms (tests/common/reference.rs).
+//! Predictions through the API, checked against the loop-by-loop oracle of the paper's algorithms (profeasm_test_support::reference).
 
 use crate::helpers::{Lcg, TestApp};
 use profeasm::http::ServiceConfig;
-#[path = "../common/reference.rs"]
-mod reference;
-use reference::{PAPER_PARAMS, ReferenceParams, feasibility, process, stitch};
+use profeasm_test_support::reference::{
+    self, PAPER_PARAMS, ReferenceParams, feasibility, process, stitch,
+};
 use serde_json::{Value, json};
 use std::collections::HashMap;
 

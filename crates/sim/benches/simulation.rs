@@ -25,9 +25,7 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-#[path = "../src/test_motions.rs"]
-mod test_motions;
-use test_motions::{arm_wave, hip_whip, lean_back, pose};
+use profeasm_test_support::motions::{arm_wave, hip_whip, lean_back, pose};
 
 /// A motion to simulate: the primitives executed as one sequence with a 1 s hold.
 struct Motion {

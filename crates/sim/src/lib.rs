@@ -89,8 +89,6 @@ mod motion;
 mod noise;
 mod robot;
 #[cfg(test)]
-mod test_motions;
-#[cfg(test)]
 mod tests;
 
 use motion::{JointAngles, N, Timeline};

@@ -3,8 +3,8 @@
 //! times, the executions' start poses, refusals, cancellation, the H21 and the angle signs).
 
 use super::motion::joint_index;
-use super::test_motions::{arm_wave, hip_whip, lean_back, pose};
 use super::*;
+use profeasm_test_support::motions::{arm_wave, hip_whip, lean_back, pose};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 fn quiet() -> Settings {

@@ -38,8 +38,7 @@ impl TestLibrary {
 
 // ---- Algorithms 2–5 as the paper writes them: the transcription the integration tests use too ----
 
-#[path = "../../../../tests/common/reference.rs"]
-mod reference;
+use profeasm_test_support::reference;
 
 fn reference_params(p: &Params) -> reference::ReferenceParams {
     reference::ReferenceParams {

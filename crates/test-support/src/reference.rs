@@ -2,8 +2,6 @@
 //! loop with 1-based indices, kept apart from the implementation so tests can hold it to the
 //! paper. Not optimised, not shared with the service.
 
-#![allow(dead_code)]
-
 pub struct ReferenceParams {
     pub inertial_multiplier: f64,
     pub fallen_threshold: f64,

@@ -1,7 +1,6 @@
-//! Keyframes shared by the simulator's tests and its benchmark, which includes this file by
-//! path (`benches/simulation.rs`), so it names nothing but its parent's `Keyframe`.
+//! Keyframes shared by the simulator's tests and its benchmark.
 
-use super::Keyframe;
+use profeasm_core::domain::Keyframe;
 
 /// A keyframe; a name without an L/R prefix (other than Head…) sets both sides.
 pub fn pose(duration_s: f64, parts: &[(&str, f64)]) -> Keyframe {

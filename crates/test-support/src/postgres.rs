@@ -1,6 +1,5 @@
 //! Scratch PostgreSQL databases on a server the caller may create databases on (a superuser's
-//! URL, as `PROFEASM_TEST_POSTGRES` gives it): for the API tests and the scaling benchmark,
-//! which include this file by path.
+//! URL, as `PROFEASM_TEST_POSTGRES` gives it): for the API tests and the scaling benchmark.
 
 use sqlx::Connection;
 use sqlx::postgres::PgConnection;
