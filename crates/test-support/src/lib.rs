@@ -1,5 +1,5 @@
 //! What the workspace's tests and benchmarks share, in one crate that is only ever a
-//! dev-dependency: [`reference`], the paper's Algorithms 2–5 transcribed loop by loop (the
+//! dev-dependency: [`reference`](mod@reference), the paper's Algorithms 2–5 transcribed loop by loop (the
 //! oracle of the core's property tests and of the API's prediction tests); `motions`, the
 //! keyframes of the simulator's tests and benchmark; `postgres`, scratch databases for the API
 //! tests and the scaling benchmark. The last two are features, so that a crate's tests pull in

@@ -12,9 +12,9 @@
 //! into a folder; `POST /v1/robots/{robot}/experiments` ([`super::experiments`]) runs it on a
 //! robot's own library in the background, the service's worker pool running the jobs.
 //!
-//! One module per stage: [`campaign`] runs the simulations (each primitive alone, the
-//! recordings' and the trials' jobs), [`fidelity`] re-runs the trials at the reference,
-//! [`scoring`] evaluates the sweep, [`figures`] draws, and [`charades`] is the command line's
+//! One module per stage: `campaign` runs the simulations (each primitive alone, the
+//! recordings' and the trials' jobs), `fidelity` re-runs the trials at the reference,
+//! `scoring` evaluates the sweep, `figures` draws, and `charades` is the command line's
 //! experiment over its two conditions and `report.json`.
 
 mod campaign;
@@ -93,7 +93,7 @@ pub trait Progress: Sync {
 /// How often the command line logs a stage that is still running.
 const LOG_EVERY: std::time::Duration = std::time::Duration::from_secs(15);
 
-/// The command line's progress: a log line (stderr) when a stage starts, every [`LOG_EVERY`]
+/// The command line's progress: a log line (stderr) when a stage starts, every 15 s
 /// while it runs, and when it is done, each with done/total.
 #[derive(Default)]
 pub struct Logged {

@@ -3,9 +3,9 @@
 //! Rendered here as HTML; the one script (`web/page.js`) follows the robot's job stream and
 //! swaps in the parts of the page a change touches, fetched again from this server.
 //!
-//! [`robots`] renders the list of robots and a robot's page, section by section;
-//! [`sequences`] the predict and search forms and their answers (a prediction with its
-//! Fig. 2, the safest sequences found); [`session`] the login form and the session cookie.
+//! `robots` renders the list of robots and a robot's page, section by section;
+//! `sequences` the predict and search forms and their answers (a prediction with its
+//! Fig. 2, the safest sequences found); `session` the login form and the session cookie.
 //! The links every page shares are here.
 
 mod robots;
