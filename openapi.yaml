@@ -3806,7 +3806,7 @@ components:
     Job:
       type: object
       additionalProperties: false
-      required: [id, robot, kind, primitives, iterations, completed, progress, status, error, attempts, seed, created_at, started_at, finished_at]
+      required: [id, robot, kind, primitives, iterations, completed, progress, status, error, attempts, waiting_for_storage, seed, created_at, started_at, finished_at]
       properties:
         id:
           type: integer
@@ -3863,9 +3863,35 @@ components:
           type: integer
           minimum: 0
           description: |
-            How many times storing an iteration failed (a full disk, say). After each the job
-            goes back to the queue, to be retried 1, 2, 4, 8 s later from its last stored
-            iteration, with `error` saying why; the fifth failure fails the job.
+            How many times storing an iteration failed (a full disk, say). A failure that may
+            pass (disk full, connection lost, a lock or statement timeout, a serialization
+            failure) is tried again 1, 2, 4 … s later, at most a minute apart, with the
+            simulated iteration kept, while the job's lease holds and for at most the server's
+            `--storage-retry-seconds` (an hour by default) from the first failure in a row;
+            `waiting_for_storage` says so meanwhile. Any other failure fails the job at once.
+        waiting_for_storage:
+          description: |
+            While the running job's store keeps failing with an error that may pass: since
+            when, the last error, and when it is tried next; null otherwise. The process
+            running the job shows it even when the database cannot take it; another replica
+            shows it once the database has it.
+          oneOf:
+            - type: 'null'
+            - type: object
+              additionalProperties: false
+              required: [since, last_error, next_attempt_at]
+              properties:
+                since:
+                  type: string
+                  format: date-time
+                  description: When the first of the failures in a row happened.
+                last_error:
+                  type: string
+                  description: The last failure, as the database reported it.
+                next_attempt_at:
+                  type: string
+                  format: date-time
+                  description: When the store is tried next.
     JobPage:
       type: object
       additionalProperties: false

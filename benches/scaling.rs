@@ -366,8 +366,9 @@ async fn claim_ceiling(backend: &str, location: &Location) -> Measured {
             let Some(job) = jobs::claim(&mut conn, &owner, lease).await.unwrap() else {
                 panic!("the queue ran dry: queue more jobs");
             };
+            let claim = job.claim().expect("claimed with an owner");
             assert!(
-                jobs::finish(&mut conn, job.id, &owner, JobStatus::Succeeded, None)
+                jobs::finish(&mut conn, job.id, &claim, JobStatus::Succeeded, None)
                     .await
                     .unwrap()
             );
@@ -397,6 +398,7 @@ async fn store_ceiling(backend: &str, location: &Location) -> Measured {
                 .await
                 .unwrap()
                 .expect("a job per worker");
+            let claim = job.claim().expect("claimed with an owner");
             let mut stored = 0;
             while Instant::now() < deadline {
                 let mut tx = storage::begin_store(&pool).await.unwrap();
@@ -412,7 +414,7 @@ async fn store_ceiling(backend: &str, location: &Location) -> Measured {
                     .await
                     .unwrap();
                 assert!(
-                    jobs::count_iteration(&mut tx, job.id, &owner)
+                    jobs::count_iteration(&mut tx, job.id, &claim, 0)
                         .await
                         .unwrap()
                 );

@@ -61,6 +61,7 @@ pub struct Metrics {
     prediction_batches: Counter,
     real_time_factor: Histogram,
     job_duration: Histograms<JobLabels>,
+    storage_retries: Counter,
 }
 
 impl Default for Metrics {
@@ -73,6 +74,7 @@ impl Default for Metrics {
         let real_time_factor = Histogram::new(REAL_TIME_FACTOR_BUCKETS);
         let job_duration: Histograms<JobLabels> =
             Family::new_with_constructor(|| Histogram::new(JOB_DURATION_BUCKETS_S));
+        let storage_retries = Counter::default();
         let mut registry = Registry::default();
         registry.register(
             "profeasm_http_requests",
@@ -108,6 +110,13 @@ impl Default for Metrics {
             Unit::Seconds,
             job_duration.clone(),
         );
+        registry.register(
+            "profeasm_job_storage_retries",
+            "Failed attempts of this process's simulation jobs to store an iteration, each \
+             with an error that may pass (disk full, connection lost, a lock timeout) and \
+             tried again after a backoff",
+            storage_retries.clone(),
+        );
         Metrics {
             registry,
             requests,
@@ -116,6 +125,7 @@ impl Default for Metrics {
             prediction_batches,
             real_time_factor,
             job_duration,
+            storage_retries,
         }
     }
 }
@@ -159,6 +169,11 @@ impl Metrics {
                 outcome: outcome.as_str(),
             })
             .observe(ran.as_secs_f64());
+    }
+
+    /// Counts a failed store that a job tries again.
+    pub fn count_storage_retry(&self) {
+        self.storage_retries.inc();
     }
 
     /// The OpenMetrics text of the recorded series, then of `sampled` (series the caller read

@@ -160,6 +160,11 @@ pub struct DatabaseArgs {
     /// it); after a crash its jobs resume in another process once their lease expires.
     #[arg(long, env = "PROFEASM_LEASE_SECONDS", default_value_t = crate::worker::Lease::DEFAULT_SECONDS, value_parser = clap::value_parser!(u64).range(1..))]
     pub lease_seconds: u64,
+    /// How long a job keeps trying to store an iteration that fails with an error that may
+    /// pass (a full disk, a lost connection, a lock timeout), from the first failure, while
+    /// its lease holds; then it fails. Errors that repeat fail it at once.
+    #[arg(long, env = "PROFEASM_STORAGE_RETRY_SECONDS", default_value_t = crate::worker::DEFAULT_STORAGE_RETRY.as_secs(), value_parser = clap::value_parser!(u64).range(1..))]
+    pub storage_retry_seconds: u64,
 }
 
 impl DatabaseArgs {
@@ -173,6 +178,10 @@ impl DatabaseArgs {
 
     fn lease(&self) -> crate::worker::Lease {
         crate::worker::Lease::of(std::time::Duration::from_secs(self.lease_seconds))
+    }
+
+    fn storage_retry(&self) -> std::time::Duration {
+        std::time::Duration::from_secs(self.storage_retry_seconds)
     }
 }
 
@@ -327,6 +336,7 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
             max_iterations_per_key: args.max_iterations_per_key,
             idempotency_retention: std::time::Duration::from_secs(args.idempotency_hours * 3600),
             job_lease: args.database.lease(),
+            storage_retry: args.database.storage_retry(),
             library_cache_bytes: args.library_cache_mb.saturating_mul(1 << 20),
             ..app::Config::default()
         },
@@ -352,8 +362,7 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
     if let Err(error) = app::experiments::interrupt(&use_cases).await {
         tracing::warn!(%error, "could not fail this process's experiments");
     }
-    stop_workers(&workers, worker_tasks, db).await;
-    Ok(())
+    stop_workers(&workers, worker_tasks, db).await
 }
 
 /// Starts `count` workers and, with any, the wake-ups of the database's job notifications.
@@ -370,18 +379,28 @@ async fn start_workers(
 }
 
 /// Interrupts the running simulations, which stop at their next check and go back to the
-/// queue, waits for the workers, and closes the database (SQLite checkpoints its WAL).
+/// queue, waits for the workers, and closes the database (SQLite checkpoints its WAL). Fails
+/// when some interrupted jobs could not be handed back.
 async fn stop_workers(
     workers: &crate::worker::Workers,
     tasks: Vec<tokio::task::JoinHandle<()>>,
     db: storage::Pool,
-) {
+) -> Result<(), Box<dyn std::error::Error>> {
     workers.shut_down();
     for task in tasks {
         let _ = task.await;
     }
     db.close().await;
-    tracing::info!("stopped");
+    match workers.unreturned() {
+        0 => {
+            tracing::info!("stopped");
+            Ok(())
+        }
+        jobs => Err(format!(
+            "{jobs} running job(s) could not be handed back to the queue (the database did not answer); they resume in another process once their lease expires"
+        )
+        .into()),
+    }
 }
 
 /// Runs simulation jobs until SIGINT or SIGTERM, then interrupts the running ones, which go
@@ -393,14 +412,14 @@ pub async fn work(args: WorkerArgs) -> Result<(), Box<dyn std::error::Error>> {
         db.clone(),
         profeasm_sim::Settings::default(),
         args.database.lease(),
+        args.database.storage_retry(),
         std::sync::Arc::default(),
     );
     let count = args.concurrency.unwrap_or_else(app::cores);
     let tasks = start_workers(&workers, count, &args.database.db).await?;
     tracing::info!(db = %args.database.db, "working");
     shutdown_signal().await;
-    stop_workers(&workers, tasks, db).await;
-    Ok(())
+    stop_workers(&workers, tasks, db).await
 }
 
 /// How the accept loop treats connections.

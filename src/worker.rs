@@ -4,15 +4,22 @@
 //! work and repeats none.
 //!
 //! Several processes may serve one database (a SQLite file, or a fleet's PostgreSQL). Each pool
-//! has an instance id, and a job it
-//! claims is leased to it ([`Lease`]): a heartbeat task per running job extends the lease,
-//! and a job whose lease expired (its process died or hung) goes back to the queue for any
-//! process to resume. A store counts its iteration only while the job is still this pool's, in
-//! the same transaction as the insert; a heartbeat that finds the job no longer this pool's
-//! stops its simulation.
+//! has an instance id, and each claim of a job is leased to it under a token of its own
+//! ([`Lease`], [`Claim`]): a heartbeat task per running job extends the lease, and a job whose
+//! lease expired (its process died, hung or was paused) goes back to the queue for any runner
+//! to resume, a sibling runner of the same process included. A store counts its iteration only
+//! while the job still runs under the claim, in the same transaction as the insert; a
+//! heartbeat that finds the claim superseded stops its simulation.
+//!
+//! A store that fails with an error that may pass (a full disk, a lost connection, a lock or
+//! statement timeout) is tried again, with the iteration kept in memory, after a backoff that
+//! doubles up to a minute, for as long as the lease is held and at most the storage-retry
+//! ceiling; the job shows it meanwhile ([`StorageWait`]). Only an error that repeats, or the
+//! ceiling, fails the job.
 
 use crate::metrics::Metrics;
-use crate::storage::jobs::Job;
+use crate::storage::jobs::{Job, StorageWait};
+use crate::storage::leases::Claim;
 use crate::storage::recordings::NewRecording;
 use crate::storage::robots::Robot;
 use crate::storage::{self, trials};
@@ -26,7 +33,7 @@ use std::collections::HashMap;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
-use std::time::{Duration, Instant};
+use std::time::{Duration, Instant, SystemTime};
 use tokio::sync::{Notify, oneshot};
 use tracing::Instrument;
 
@@ -82,13 +89,52 @@ impl Default for Lease {
     }
 }
 
-/// How many times a job may fail to store an iteration before it fails for good.
-pub const STORE_ATTEMPTS: i64 = 5;
+/// How a lease held with [`Lease::hold`] was lost.
+#[derive(Debug)]
+pub enum LeaseLost {
+    /// The row is no longer the claim's: it ended (cancelled, deleted) or, its lease having
+    /// expired, went back to the queue and perhaps to another claim.
+    Superseded,
+    /// Renewals failed for a whole lease, so another claim may have taken the row over.
+    Unrenewable(sqlx::Error),
+}
 
-/// How long a job waits after its `failed_attempts`-th failed store: 1, 2, 4, 8 … s, at most
+impl Lease {
+    /// Renews a lease every heartbeat with `renew` (which answers whether the claim still
+    /// holds its row) until the claim is superseded or renewals have failed for a whole lease.
+    /// Jobs and experiments hold their leases with it.
+    pub async fn hold<F, Fut>(self, mut renew: F) -> LeaseLost
+    where
+        F: FnMut() -> Fut,
+        Fut: Future<Output = Result<bool, sqlx::Error>>,
+    {
+        let mut ticks = tokio::time::interval(self.heartbeat);
+        ticks.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        ticks.tick().await; // the first tick is at once, and the claim has just set the lease
+        let mut renewed = Instant::now();
+        loop {
+            ticks.tick().await;
+            let asked = Instant::now();
+            match renew().await {
+                Ok(true) => renewed = asked,
+                Ok(false) => return LeaseLost::Superseded,
+                Err(error) if renewed.elapsed() >= self.duration => {
+                    return LeaseLost::Unrenewable(error);
+                }
+                Err(error) => tracing::warn!(%error, "could not renew the lease; retrying"),
+            }
+        }
+    }
+}
+
+/// How long a job keeps trying to store an iteration that fails with an error that may pass,
+/// from the first failure in a row, by default (`--storage-retry-seconds`).
+pub const DEFAULT_STORAGE_RETRY: Duration = Duration::from_secs(60 * 60);
+
+/// How long a job waits after its `in_row`-th failed store in a row: 1, 2, 4, 8 … s, at most
 /// a minute.
-fn retry_delay(failed_attempts: i64) -> Duration {
-    Duration::from_secs(1u64 << failed_attempts.clamp(0, 6)).min(Duration::from_secs(60))
+fn retry_delay(in_row: u32) -> Duration {
+    Duration::from_secs(1u64 << in_row.saturating_sub(1).min(6)).min(Duration::from_secs(60))
 }
 
 /// Handle to the pool, shared with the application layer (to wake workers and cancel jobs).
@@ -103,12 +149,21 @@ struct Inner {
     /// The instance id this pool's jobs are owned by.
     owner: String,
     lease: Lease,
+    /// How long a store that keeps failing with errors that may pass is tried.
+    storage_retry: Duration,
     wake: Notify,
     /// Whether the database's job notifications reach this pool now.
     listening: AtomicBool,
     shutting_down: AtomicBool,
-    /// Cancellation flags of the jobs running in this process.
-    running: Mutex<HashMap<i64, Arc<AtomicBool>>>,
+    /// Cancellation flags of the jobs running in this process, by job id and claim token (a
+    /// runner paused past its lease may still hold an old claim of a job a sibling runs).
+    running: Mutex<HashMap<(i64, i64), Arc<AtomicBool>>>,
+    /// The jobs of this process waiting for storage, by job id, with their claim's token and
+    /// failed attempts: the database may not take the wait either, and this process's API
+    /// still shows it.
+    waiting: Mutex<HashMap<i64, (i64, i64, StorageWait)>>,
+    /// Jobs interrupted by the shutdown that could not be handed back to the queue.
+    unreturned: AtomicUsize,
     /// Workers started, and those still running (for readiness).
     started: AtomicUsize,
     alive: Arc<AtomicUsize>,
@@ -123,12 +178,26 @@ pub enum Ran {
     QueueEmpty,
 }
 
+/// A job this pool claimed, with the claim it runs under, not yet run ([`Workers::run_claimed`]).
+#[derive(Debug)]
+pub struct ClaimedJob {
+    job: Job,
+    claim: Claim,
+}
+
+impl ClaimedJob {
+    /// The job as claimed.
+    pub fn job(&self) -> &Job {
+        &self.job
+    }
+}
+
 /// A new instance id: `<host>-<pid>-<start time in unix ms, hex>-<n>`, where n counts the
 /// pools of the process (0 in `serve` and `worker`, which have one): unique across the
 /// machines of a fleet (containers on many hosts may all be pid 1).
 fn instance_id() -> String {
     static POOLS: AtomicU64 = AtomicU64::new(0);
-    let started = std::time::SystemTime::now()
+    let started = SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_millis());
     let host = std::fs::read_to_string("/proc/sys/kernel/hostname")
@@ -145,20 +214,29 @@ fn instance_id() -> String {
 }
 
 impl Workers {
-    /// A pool over the database that leases the jobs it claims for `lease` and records into
-    /// `metrics`; its workers are not started (see [`Workers::start`]), but
-    /// [`Workers::run_next`] runs one job.
-    pub fn new(db: storage::Pool, settings: Settings, lease: Lease, metrics: Arc<Metrics>) -> Self {
+    /// A pool over the database that leases the jobs it claims for `lease`, tries a failing
+    /// store for at most `storage_retry`, and records into `metrics`; its workers are not
+    /// started (see [`Workers::start`]), but [`Workers::run_next`] runs one job.
+    pub fn new(
+        db: storage::Pool,
+        settings: Settings,
+        lease: Lease,
+        storage_retry: Duration,
+        metrics: Arc<Metrics>,
+    ) -> Self {
         Workers {
             inner: Arc::new(Inner {
                 db,
                 settings,
                 owner: instance_id(),
                 lease,
+                storage_retry,
                 wake: Notify::new(),
                 listening: AtomicBool::new(false),
                 shutting_down: AtomicBool::new(false),
                 running: Mutex::new(HashMap::new()),
+                waiting: Mutex::new(HashMap::new()),
+                unreturned: AtomicUsize::new(0),
                 started: AtomicUsize::new(0),
                 alive: Arc::new(AtomicUsize::new(0)),
                 metrics,
@@ -231,15 +309,25 @@ impl Workers {
     /// Stops a job running in this process at its next check (the caller has marked it
     /// cancelled in the database).
     pub fn cancel(&self, job_id: i64) {
-        if let Some(flag) = self
-            .inner
-            .running
-            .lock()
-            .expect("not poisoned")
-            .get(&job_id)
-        {
+        let running = self.inner.running.lock().expect("not poisoned");
+        for (_, flag) in running.iter().filter(|((id, _), _)| *id == job_id) {
             flag.store(true, Ordering::Relaxed);
         }
+    }
+
+    /// Why the store of a job running in this process is being tried again, if it is, with
+    /// the job's failed store attempts.
+    pub fn storage_wait(&self, job_id: i64) -> Option<(i64, StorageWait)> {
+        let waiting = self.inner.waiting.lock().expect("not poisoned");
+        waiting
+            .get(&job_id)
+            .map(|(_, attempts, wait)| (*attempts, wait.clone()))
+    }
+
+    /// How many jobs the shutdown interrupted but could not hand back to the queue (the
+    /// database did not answer): they resume elsewhere once their lease expires.
+    pub fn unreturned(&self) -> usize {
+        self.inner.unreturned.load(Ordering::Relaxed)
     }
 
     /// Stops claiming jobs and interrupts the running ones, which go back to the queue.
@@ -302,26 +390,42 @@ impl Workers {
     }
 
     /// Re-queues the jobs whose lease expired, claims the oldest queued job and runs it to its
-    /// end (or until cancelled, or until its lease passes to another process).
+    /// end (or until cancelled, or until its lease passes to another claim).
     pub async fn run_next(&self) -> Result<Ran, sqlx::Error> {
-        let owner = self.inner.owner.as_str();
-        let job = {
-            let mut conn = self.inner.db.acquire().await?;
-            let expired = storage::jobs::requeue_expired(&mut conn).await?;
-            if !expired.is_empty() {
-                tracing::warn!(
-                    jobs = ?expired,
-                    "re-queued jobs whose lease expired (their process stopped renewing it)"
-                );
-            }
-            storage::jobs::claim(&mut conn, owner, self.inner.lease.duration).await?
-        };
-        let Some(job) = job else {
-            return Ok(Ran::QueueEmpty);
-        };
-        let claimed = Instant::now();
+        match self.claim_next().await? {
+            Some(claimed) => self.run_claimed(claimed).await,
+            None => Ok(Ran::QueueEmpty),
+        }
+    }
+
+    /// Re-queues the jobs whose lease expired and claims the oldest queued job, under a claim
+    /// of its own, without running it: [`Workers::run_next`] in two steps, so that a test can
+    /// pause a runner between them.
+    pub async fn claim_next(&self) -> Result<Option<ClaimedJob>, sqlx::Error> {
+        let mut conn = self.inner.db.acquire().await?;
+        let expired = storage::jobs::requeue_expired(&mut conn).await?;
+        if !expired.is_empty() {
+            tracing::warn!(
+                jobs = ?expired,
+                "re-queued jobs whose lease expired (their process stopped renewing it)"
+            );
+        }
+        let job =
+            storage::jobs::claim(&mut conn, &self.inner.owner, self.inner.lease.duration).await?;
+        Ok(job.map(|job| {
+            let claim = job
+                .claim()
+                .expect("a job claimed with an owner has a claim");
+            ClaimedJob { job, claim }
+        }))
+    }
+
+    /// Runs a job claimed with [`Workers::claim_next`] to its end, or until cancelled, or
+    /// until its claim is superseded (then nothing more is stored).
+    pub async fn run_claimed(&self, claimed: ClaimedJob) -> Result<Ran, sqlx::Error> {
+        let ClaimedJob { job, claim } = claimed;
+        let claimed_at = Instant::now();
         let (id, kind) = (job.id, job.kind);
-        let failed_attempts = job.attempts;
         // Every log line of the run carries the job.
         let span = tracing::info_span!(
             "job",
@@ -331,98 +435,110 @@ impl Workers {
         );
         span.in_scope(|| {
             tracing::info!(
-                instance = owner,
+                instance = %claim.owner,
+                claim = claim.token,
                 completed = job.completed,
                 iterations = job.iterations,
                 "claimed the job"
             )
         });
         let flag = Arc::new(AtomicBool::new(false));
+        let running_key = (id, claim.token);
         self.inner
             .running
             .lock()
             .expect("not poisoned")
-            .insert(id, flag.clone());
+            .insert(running_key, flag.clone());
         // Dropping `beating` (here, or with this future) ends the heartbeat.
         let (beating, stopped) = oneshot::channel::<()>();
         let heartbeat = tokio::spawn(
-            heartbeat(self.inner.clone(), id, flag.clone(), stopped).instrument(span.clone()),
+            heartbeat(self.inner.clone(), id, claim.clone(), flag.clone(), stopped)
+                .instrument(span.clone()),
         );
-        let outcome = self.run(job, &flag).instrument(span.clone()).await;
+        let outcome = self.run(job, &claim, &flag).instrument(span.clone()).await;
         drop(beating);
         let _ = heartbeat.await;
-        self.inner.running.lock().expect("not poisoned").remove(&id);
-        let mut conn = self.inner.db.acquire().await?;
-        // What this process ended the job as, for its duration; None when it goes on.
-        let (released, ended) = match outcome {
-            Ok(()) => {
-                let status = JobStatus::Succeeded;
-                let released = storage::jobs::finish(&mut conn, id, owner, status, None).await?;
-                (released, Some(status))
-            }
-            Err(Stop::Interrupted) if self.inner.shutting_down.load(Ordering::Relaxed) => {
-                storage::jobs::requeue_interrupted_job(&mut conn, id, owner).await?;
-                (true, None)
-            }
-            // Cancelled (the canceller has set the status), or the lease passed to another
-            // process, which now runs the job.
-            Err(Stop::Interrupted) => {
-                let now = storage::jobs::get(&mut conn, id).await?;
-                let cancelled = now.is_some_and(|job| job.status == JobStatus::Cancelled);
-                (true, cancelled.then_some(JobStatus::Cancelled))
-            }
-            Err(Stop::Failed(error)) => {
-                span.in_scope(|| tracing::warn!(%error, "job failed"));
-                let status = JobStatus::Failed;
-                let released =
-                    storage::jobs::finish(&mut conn, id, owner, status, Some(&error)).await?;
-                (released, Some(status))
-            }
-            Err(Stop::Database(error)) if failed_attempts + 1 < STORE_ATTEMPTS => {
-                // A full disk or a locked database passes: try again later, from the last
-                // stored iteration, rather than fail the job for good.
-                let delay = retry_delay(failed_attempts);
-                let why = format!(
-                    "storing an iteration failed (attempt {} of {STORE_ATTEMPTS}), retrying in {} s: {error}",
-                    failed_attempts + 1,
-                    delay.as_secs()
-                );
-                span.in_scope(|| tracing::warn!(%error, retry_in_s = delay.as_secs(), "could not store; the job is retried"));
-                let released =
-                    storage::jobs::retry_later(&mut conn, id, owner, &why, delay).await?;
-                (released, None)
-            }
-            Err(Stop::Database(error)) => {
-                let why = format!(
-                    "the job could not store its results in {STORE_ATTEMPTS} attempts: {error}"
-                );
-                span.in_scope(|| tracing::warn!(%error, "job failed"));
-                let status = JobStatus::Failed;
-                let released =
-                    storage::jobs::finish(&mut conn, id, owner, status, Some(&why)).await?;
-                (released, Some(status))
-            }
-        };
-        if released && let Some(status) = ended {
+        self.inner
+            .running
+            .lock()
+            .expect("not poisoned")
+            .remove(&running_key);
+        self.stop_waiting(id, &claim);
+        let ended = self
+            .end(id, &claim, outcome)
+            .instrument(span.clone())
+            .await?;
+        if let Some(status) = ended {
             self.inner
                 .metrics
-                .observe_job(kind, status, claimed.elapsed());
-        }
-        if !released {
-            span.in_scope(|| {
-                tracing::warn!("the job was no longer this process's to finish; left as it is")
-            });
+                .observe_job(kind, status, claimed_at.elapsed());
         }
         Ok(Ran::Job(id))
     }
 
-    async fn run(&self, job: Job, flag: &Arc<AtomicBool>) -> Result<(), Stop> {
+    /// Records how a run ended, under its claim: what the job ended as (for its duration), or
+    /// None when it goes on (back in the queue, or under another claim).
+    async fn end(
+        &self,
+        id: i64,
+        claim: &Claim,
+        outcome: Result<(), Stop>,
+    ) -> Result<Option<JobStatus>, sqlx::Error> {
+        let shutting_down = self.inner.shutting_down.load(Ordering::Relaxed);
+        if matches!(outcome, Err(Stop::Interrupted)) && shutting_down {
+            let handed_back = async {
+                let mut conn = self.inner.db.acquire().await?;
+                storage::jobs::requeue_interrupted_job(&mut conn, id, claim).await
+            }
+            .await;
+            if let Err(error) = handed_back {
+                self.inner.unreturned.fetch_add(1, Ordering::Relaxed);
+                tracing::error!(%error, "could not hand the job back to the queue; it resumes elsewhere once its lease expires");
+            }
+            return Ok(None);
+        }
+        let mut conn = self.inner.db.acquire().await?;
+        let (status, error) = match outcome {
+            Ok(()) => (JobStatus::Succeeded, None),
+            // Cancelled (the canceller has set the status), or the claim was superseded and
+            // another one runs the job.
+            Err(Stop::Interrupted) => {
+                let now = storage::jobs::get(&mut conn, id).await?;
+                let cancelled = now.is_some_and(|job| job.status == JobStatus::Cancelled);
+                return Ok(cancelled.then_some(JobStatus::Cancelled));
+            }
+            // Reading what the job needs failed in a way that may pass: the claim is left to
+            // expire, and the job resumes, here or elsewhere, after the lease.
+            Err(Stop::Database(error)) if storage::is_transient(&error) => {
+                tracing::warn!(%error, "could not read what the job needs; it resumes once its lease expires");
+                return Ok(None);
+            }
+            Err(Stop::Database(error)) => {
+                let error = format!("reading what the job needs failed: {error}");
+                tracing::warn!(%error, "job failed");
+                (JobStatus::Failed, Some(error))
+            }
+            Err(Stop::Failed(error)) => {
+                tracing::warn!(%error, "job failed");
+                (JobStatus::Failed, Some(error))
+            }
+        };
+        let released =
+            storage::jobs::finish(&mut conn, id, claim, status, error.as_deref()).await?;
+        if !released {
+            tracing::warn!("the job no longer ran under this claim; left as it is");
+        }
+        Ok(released.then_some(status))
+    }
+
+    async fn run(&self, job: Job, claim: &Claim, flag: &Arc<AtomicBool>) -> Result<(), Stop> {
         let (robot, primitives) = self.load(&job).await?;
         tracing::Span::current().record("robot", robot.name.as_str());
         // Shared with every iteration's blocking task, not copied into each.
         let setup = Arc::new(setup_of(&robot));
         let (ids, keyframes): (Vec<i64>, Vec<Vec<Keyframe>>) = primitives.into_iter().unzip();
         let keyframes = Arc::new(keyframes);
+        let mut attempts = job.attempts;
         for iteration in job.completed..job.iterations {
             if flag.load(Ordering::Relaxed) {
                 return Err(Stop::Interrupted);
@@ -431,7 +547,15 @@ impl Workers {
             let trace = self
                 .simulate(job.kind, &setup, &keyframes, seed, flag)
                 .await?;
-            self.store(&job, &robot, &ids, seed, &trace).await?;
+            let iteration = Iteration {
+                job: &job,
+                claim,
+                robot: &robot,
+                ids: &ids,
+                seed,
+                trace: &trace,
+            };
+            self.store_retrying(&iteration, flag, &mut attempts).await?;
         }
         Ok(())
     }
@@ -511,16 +635,96 @@ impl Workers {
         }
     }
 
-    /// Stores one iteration and counts it, in one transaction; nothing is stored if the job
-    /// was cancelled meanwhile.
-    async fn store(
+    /// Stores one iteration with [`Workers::store`], trying again after a backoff while it
+    /// fails with an error that may pass, the claim holds and the ceiling has not passed;
+    /// `attempts` counts the job's failed stores.
+    async fn store_retrying(
         &self,
-        job: &Job,
-        robot: &Robot,
-        ids: &[i64],
-        seed: u64,
-        trace: &Trace,
+        iteration: &Iteration<'_>,
+        flag: &AtomicBool,
+        attempts: &mut i64,
     ) -> Result<(), Stop> {
+        let mut failing_since: Option<(Instant, SystemTime)> = None;
+        let mut in_row = 0;
+        loop {
+            let error = match self.store(iteration, *attempts).await {
+                Err(Stop::Database(error)) => error,
+                stored => return stored,
+            };
+            if !storage::is_transient(&error) {
+                return Err(Stop::Failed(format!(
+                    "storing an iteration failed: {error}"
+                )));
+            }
+            let (first, first_at) =
+                *failing_since.get_or_insert_with(|| (Instant::now(), SystemTime::now()));
+            if first.elapsed() >= self.inner.storage_retry {
+                return Err(Stop::Failed(format!(
+                    "storing an iteration kept failing for {} s (the storage-retry ceiling): {error}",
+                    first.elapsed().as_secs()
+                )));
+            }
+            *attempts += 1;
+            in_row += 1;
+            let delay = retry_delay(in_row);
+            self.inner.metrics.count_storage_retry();
+            let wait = StorageWait {
+                since: rfc3339(first_at),
+                last_error: error.to_string(),
+                next_attempt_at: rfc3339(SystemTime::now() + delay),
+            };
+            tracing::warn!(%error, attempts = *attempts, retry_in_s = delay.as_secs(), "could not store the iteration; trying again");
+            let (id, claim) = (iteration.job.id, iteration.claim);
+            self.inner
+                .waiting
+                .lock()
+                .expect("not poisoned")
+                .insert(id, (claim.token, *attempts, wait.clone()));
+            // The row says so too, when the database takes it (it may not: it is failing).
+            let shown = async {
+                let mut conn = self.inner.db.acquire().await?;
+                storage::jobs::wait_for_storage(&mut conn, id, claim, &wait, *attempts).await
+            }
+            .await;
+            if let Ok(false) = shown {
+                tracing::info!(
+                    "the job no longer runs under this claim; its iteration is not stored"
+                );
+                return Err(Stop::Interrupted);
+            }
+            // The lease's heartbeat, a cancel or the shutdown raise the flag.
+            let until = Instant::now() + delay;
+            while Instant::now() < until {
+                if flag.load(Ordering::Relaxed) {
+                    return Err(Stop::Interrupted);
+                }
+                tokio::time::sleep(FLAG_POLL.min(until - Instant::now())).await;
+            }
+        }
+    }
+
+    /// Forgets the storage wait of the job under `claim`, if this process shows one.
+    fn stop_waiting(&self, id: i64, claim: &Claim) {
+        let mut waiting = self.inner.waiting.lock().expect("not poisoned");
+        if waiting
+            .get(&id)
+            .is_some_and(|(token, ..)| *token == claim.token)
+        {
+            waiting.remove(&id);
+        }
+    }
+
+    /// Stores one iteration and counts it (with `attempts` failed stores in all), in one
+    /// transaction; nothing is stored if the job no longer runs under the claim.
+    async fn store(&self, iteration: &Iteration<'_>, attempts: i64) -> Result<(), Stop> {
+        let Iteration {
+            job,
+            claim,
+            robot,
+            ids,
+            seed,
+            trace,
+        } = *iteration;
         let mut tx = storage::begin_store(&self.inner.db).await?;
         let seed = Some(seed as i64);
         match job.kind.recording_kind() {
@@ -555,15 +759,64 @@ impl Workers {
                 trials::insert(&mut tx, robot.id, &trial).await?;
             }
         }
-        if !storage::jobs::count_iteration(&mut tx, job.id, &self.inner.owner).await? {
+        if !storage::jobs::count_iteration(&mut tx, job.id, claim, attempts).await? {
             tracing::info!(
-                "the job was cancelled or passed to another process; its iteration is not stored"
+                claim = claim.token,
+                "the job no longer runs under this claim (cancelled, or its lease passed to another); its iteration is not stored"
             );
             return Err(Stop::Interrupted); // dropping the transaction rolls the insert back
         }
         tx.commit().await?;
+        self.stop_waiting(job.id, claim);
         Ok(())
     }
+}
+
+/// One simulated iteration of a job, to store under the job's claim.
+#[derive(Clone, Copy)]
+struct Iteration<'a> {
+    job: &'a Job,
+    claim: &'a Claim,
+    robot: &'a Robot,
+    ids: &'a [i64],
+    seed: u64,
+    trace: &'a Trace,
+}
+
+/// How often a store waiting to be tried again looks at its job's flag.
+const FLAG_POLL: Duration = Duration::from_millis(100);
+
+/// A time as the schema's timestamps spell it: RFC 3339, UTC, milliseconds.
+fn rfc3339(time: SystemTime) -> String {
+    let since_epoch = time
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap_or_default();
+    let (days, secs) = (
+        since_epoch.as_secs() / 86_400,
+        since_epoch.as_secs() % 86_400,
+    );
+    // Days to a civil date (H. Hinnant's algorithm, for days since 1970-01-01 ≥ 0).
+    let z = days as i64 + 719_468;
+    let era = z / 146_097;
+    let day_of_era = z - era * 146_097;
+    let year_of_era =
+        (day_of_era - day_of_era / 1460 + day_of_era / 36_524 - day_of_era / 146_096) / 365;
+    let day_of_year = day_of_era - (365 * year_of_era + year_of_era / 4 - year_of_era / 100);
+    let shifted_month = (5 * day_of_year + 2) / 153;
+    let day = day_of_year - (153 * shifted_month + 2) / 5 + 1;
+    let month = if shifted_month < 10 {
+        shifted_month + 3
+    } else {
+        shifted_month - 9
+    };
+    let year = year_of_era + era * 400 + i64::from(month <= 2);
+    format!(
+        "{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}.{:03}Z",
+        secs / 3600,
+        secs / 60 % 60,
+        secs % 60,
+        since_epoch.subsec_millis()
+    )
 }
 
 /// The robot as the simulator executes it: its model, initial pose, velocity fraction,
@@ -602,60 +855,50 @@ async fn listen(inner: &Inner, url: &str) -> Result<(), sqlx::Error> {
     }
 }
 
-/// Renews the lease of a job this pool runs every [`Lease::heartbeat`] until `stop` resolves
-/// (its sender is dropped). When the job turns out to be no longer this pool's (cancelled, or
-/// re-queued after the lease expired), or renewals have failed for a whole lease, it raises
-/// the job's flag so the simulation stops.
+/// Holds the lease of a job this pool runs under `claim` until `stop` resolves (its sender is
+/// dropped). When the claim turns out to be superseded (the job was cancelled, or re-queued
+/// after the lease expired), or renewals have failed for a whole lease, it raises the job's
+/// flag so the simulation stops.
 async fn heartbeat(
     inner: Arc<Inner>,
     id: i64,
+    claim: Claim,
     flag: Arc<AtomicBool>,
-    mut stop: oneshot::Receiver<()>,
+    stop: oneshot::Receiver<()>,
 ) {
-    let Lease {
-        duration,
-        heartbeat,
-    } = inner.lease;
-    let mut ticks = tokio::time::interval(heartbeat);
-    ticks.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
-    ticks.tick().await; // the first tick is at once, and the claim has just set the lease
-    let mut renewed = Instant::now();
-    loop {
-        tokio::select! {
-            _ = &mut stop => return,
-            _ = ticks.tick() => {}
+    let lease = inner.lease;
+    let renew = || {
+        let (db, claim) = (inner.db.clone(), claim.clone());
+        async move {
+            let mut conn = db.acquire().await?;
+            storage::jobs::renew(&mut conn, id, &claim, lease.duration).await
         }
-        let asked = Instant::now();
-        let outcome = match inner.db.acquire().await {
-            Ok(mut conn) => storage::jobs::renew(&mut conn, id, &inner.owner, duration).await,
-            Err(error) => Err(error),
-        };
-        match outcome {
-            Ok(true) => renewed = asked,
-            Ok(false) => {
-                flag.store(true, Ordering::Relaxed);
-                let now = match inner.db.acquire().await {
-                    Ok(mut conn) => storage::jobs::get(&mut conn, id).await.ok().flatten(),
-                    Err(_) => None,
-                };
-                match now {
-                    Some(job) if job.status == JobStatus::Cancelled => {
-                        tracing::info!("the job was cancelled; stopping its simulation")
-                    }
-                    now => tracing::warn!(
-                        status = now.as_ref().map(|job| job.status.as_str()),
-                        owner = now.as_ref().and_then(|job| job.owner.as_deref()),
-                        "the job's lease was lost (it expired and the job was re-queued); stopping its simulation without storing"
-                    ),
+    };
+    let lost = tokio::select! {
+        _ = stop => return,
+        lost = lease.hold(renew) => lost,
+    };
+    flag.store(true, Ordering::Relaxed);
+    match lost {
+        LeaseLost::Superseded => {
+            let now = match inner.db.acquire().await {
+                Ok(mut conn) => storage::jobs::get(&mut conn, id).await.ok().flatten(),
+                Err(_) => None,
+            };
+            match now {
+                Some(job) if job.status == JobStatus::Cancelled => {
+                    tracing::info!("the job was cancelled; stopping its simulation")
                 }
-                return;
+                now => tracing::warn!(
+                    status = now.as_ref().map(|job| job.status.as_str()),
+                    owner = now.as_ref().and_then(|job| job.owner.as_deref()),
+                    claim = claim.token,
+                    "the job's lease was lost (it expired and the job was re-queued); stopping its simulation without storing"
+                ),
             }
-            Err(error) if renewed.elapsed() >= duration => {
-                tracing::warn!(%error, "could not renew the job's lease before it expired; stopping its simulation");
-                flag.store(true, Ordering::Relaxed);
-                return;
-            }
-            Err(error) => tracing::warn!(%error, "could not renew the job's lease; retrying"),
+        }
+        LeaseLost::Unrenewable(error) => {
+            tracing::warn!(%error, "could not renew the job's lease before it expired; stopping its simulation")
         }
     }
 }

@@ -19,8 +19,10 @@ use super::experiment::{self, JobRunner, Library, Protocol, Stage};
 use super::simulations::{MAX_ITERATIONS, check_model, fresh_seed};
 use super::{App, Page, find_robot, present};
 use crate::storage::experiments::Experiment;
+use crate::storage::leases::Claim;
 use crate::storage::robots::Robot;
 use crate::storage::{self, Connection};
+use crate::worker::LeaseLost;
 use profeasm_core::domain::{JobStatus, Name};
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -265,10 +267,14 @@ pub async fn start(app: &App, robot: &str, request: ExperimentRequest) -> Result
         }
     })?;
     tx.commit().await?;
+    let claim = stored
+        .claim()
+        .ok_or_else(|| Error::internal("a new experiment has an owner"))?;
     let view = ExperimentView::new(stored, &robot.name);
     tokio::spawn(orchestrate(
         app.clone(),
         view.id,
+        claim,
         robot.name.to_string(),
         protocol,
     ));
@@ -280,6 +286,7 @@ pub async fn start(app: &App, robot: &str, request: ExperimentRequest) -> Result
 struct RowProgress {
     app: App,
     id: i64,
+    claim: Claim,
     stopped: AtomicBool,
 }
 
@@ -296,7 +303,7 @@ impl experiment::Progress for RowProgress {
         let mut conn = self.app.db.acquire().await?;
         let at = (stage.as_str(), done as i64, total as i64);
         let lease = workers.lease().duration;
-        if storage::experiments::progress(&mut conn, self.id, workers.owner(), at, lease).await? {
+        if storage::experiments::progress(&mut conn, self.id, &self.claim, at, lease).await? {
             Ok(())
         } else {
             Err(self.stop())
@@ -307,7 +314,7 @@ impl experiment::Progress for RowProgress {
         let workers = self.app.workers();
         let mut tx = storage::begin_write(&self.app.db).await?;
         let lease = workers.lease().duration;
-        if storage::experiments::renew(&mut tx, self.id, workers.owner(), lease).await? {
+        if storage::experiments::renew(&mut tx, self.id, &self.claim, lease).await? {
             storage::experiments::link_jobs(&mut tx, self.id, jobs).await?;
             tx.commit().await?;
             return Ok(());
@@ -321,14 +328,14 @@ impl experiment::Progress for RowProgress {
 }
 
 /// Runs an experiment stored queued: its protocol while its lease holds, then its end.
-#[tracing::instrument(skip(app, protocol))]
-async fn orchestrate(app: App, id: i64, robot: String, protocol: Protocol) {
+#[tracing::instrument(skip(app, claim, protocol))]
+async fn orchestrate(app: App, id: i64, claim: Claim, robot: String, protocol: Protocol) {
     let started = std::time::Instant::now();
     let workers = app.workers().clone();
-    let (owner, lease) = (workers.owner().to_string(), workers.lease());
+    let lease = workers.lease();
     match async {
         let mut conn = app.db.acquire().await?;
-        storage::experiments::start(&mut conn, id, &owner, lease.duration).await
+        storage::experiments::start(&mut conn, id, &claim, lease.duration).await
     }
     .await
     {
@@ -342,6 +349,7 @@ async fn orchestrate(app: App, id: i64, robot: String, protocol: Protocol) {
     let progress = std::sync::Arc::new(RowProgress {
         app: app.clone(),
         id,
+        claim: claim.clone(),
         stopped: AtomicBool::new(false),
     });
     let run = {
@@ -353,7 +361,7 @@ async fn orchestrate(app: App, id: i64, robot: String, protocol: Protocol) {
     let abort = run.abort_handle();
     let outcome = tokio::select! {
         outcome = run => outcome,
-        () = hold_lease(&app, id) => {
+        () = hold_lease(&app, id, &claim) => {
             abort.abort();
             tracing::info!("the experiment is no longer running here; its orchestration stopped");
             return;
@@ -386,7 +394,7 @@ async fn orchestrate(app: App, id: i64, robot: String, protocol: Protocol) {
         let ended = storage::experiments::finish(
             &mut tx,
             id,
-            &owner,
+            &claim,
             status,
             report.as_ref(),
             error.as_deref(),
@@ -411,31 +419,19 @@ async fn orchestrate(app: App, id: i64, robot: String, protocol: Protocol) {
     }
 }
 
-/// Renews the experiment's lease every heartbeat while it is this process's and unfinished;
+/// Renews the experiment's lease every heartbeat while `claim` holds it and it is unfinished;
 /// returns once it is not (cancelled, deleted) or once renewals failed for a whole lease.
-async fn hold_lease(app: &App, id: i64) {
-    let workers = app.workers();
-    let lease = workers.lease();
-    let mut renewed = std::time::Instant::now();
-    loop {
-        tokio::time::sleep(lease.heartbeat).await;
-        let outcome = match app.db.acquire().await {
-            Ok(mut conn) => {
-                storage::experiments::renew(&mut conn, id, workers.owner(), lease.duration).await
-            }
-            Err(error) => Err(error),
-        };
-        match outcome {
-            Ok(true) => renewed = std::time::Instant::now(),
-            Ok(false) => return,
-            Err(error) if renewed.elapsed() >= lease.duration => {
-                tracing::warn!(%error, "could not renew the experiment's lease before it expired");
-                return;
-            }
-            Err(error) => {
-                tracing::warn!(%error, "could not renew the experiment's lease; retrying")
-            }
+async fn hold_lease(app: &App, id: i64, claim: &Claim) {
+    let lease = app.workers().lease();
+    let renew = || {
+        let (db, claim) = (app.db.clone(), claim.clone());
+        async move {
+            let mut conn = db.acquire().await?;
+            storage::experiments::renew(&mut conn, id, &claim, lease.duration).await
         }
+    };
+    if let LeaseLost::Unrenewable(error) = lease.hold(renew).await {
+        tracing::warn!(%error, "could not renew the experiment's lease before it expired");
     }
 }
 

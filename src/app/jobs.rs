@@ -3,8 +3,9 @@
 
 use super::error::{Error, Result};
 use super::{App, find_robot};
+use crate::storage::jobs::{Job, StorageWait};
 use crate::storage::robots::Robot;
-use crate::storage::{self, Connection, Page, jobs::Job};
+use crate::storage::{self, Connection, Page};
 use profeasm_core::domain::{JobKind, JobStatus, Name};
 use serde::Serialize;
 use std::collections::{HashMap, HashSet};
@@ -32,6 +33,9 @@ pub struct JobView {
     pub error: Option<String>,
     /// Failed store attempts, each followed by a retry.
     pub attempts: i64,
+    /// While a running job's store keeps failing with an error that may pass: the last
+    /// error and when it is tried next.
+    pub waiting_for_storage: Option<StorageWait>,
     /// The simulator's seed of its first iteration.
     pub seed: i64,
     /// When it was queued.
@@ -56,6 +60,7 @@ impl JobView {
             status: job.status,
             error: job.error,
             attempts: job.attempts,
+            waiting_for_storage: job.storage_wait,
             seed: job.seed,
             created_at: job.created_at,
             started_at: job.started_at,
@@ -64,7 +69,21 @@ impl JobView {
     }
 }
 
-async fn view(conn: &mut Connection, job: Job) -> Result<JobView> {
+/// The job as the database has it, with the storage wait this process's workers know of when
+/// the database could not take it (it is failing, after all).
+fn with_local_wait(app: &App, mut job: Job) -> Job {
+    if job.status == JobStatus::Running
+        && job.storage_wait.is_none()
+        && let Some((attempts, wait)) = app.workers.storage_wait(job.id)
+    {
+        job.storage_wait = Some(wait);
+        job.attempts = job.attempts.max(attempts);
+    }
+    job
+}
+
+async fn view(app: &App, conn: &mut Connection, job: Job) -> Result<JobView> {
+    let job = with_local_wait(app, job);
     let robot = storage::robots::get(conn, job.robot_id)
         .await?
         .ok_or_else(|| Error::internal(format!("job {} has no robot", job.id)))?;
@@ -82,7 +101,7 @@ async fn find_job(conn: &mut Connection, id: i64) -> Result<Job> {
 pub async fn get(app: &App, id: i64) -> Result<JobView> {
     let mut conn = app.db.acquire().await?;
     let job = find_job(&mut conn, id).await?;
-    view(&mut conn, job).await
+    view(app, &mut conn, job).await
 }
 
 /// How often a waiting request reads its job again: a job changes in whichever process of the
@@ -97,6 +116,7 @@ struct Progress {
     completed: i64,
     attempts: i64,
     error: Option<String>,
+    storage_wait: Option<StorageWait>,
 }
 
 impl From<&Job> for Progress {
@@ -106,6 +126,7 @@ impl From<&Job> for Progress {
             completed: job.completed,
             attempts: job.attempts,
             error: job.error.clone(),
+            storage_wait: job.storage_wait.clone(),
         }
     }
 }
@@ -116,7 +137,7 @@ impl From<&Job> for Progress {
 pub async fn wait(app: &App, id: i64, wait: std::time::Duration) -> Result<JobView> {
     let deadline = tokio::time::Instant::now() + wait;
     let mut conn = app.db.acquire().await?;
-    let asked = find_job(&mut conn, id).await?;
+    let asked = with_local_wait(app, find_job(&mut conn, id).await?);
     drop(conn);
     let asked_progress = Progress::from(&asked);
     let mut job = asked;
@@ -125,9 +146,9 @@ pub async fn wait(app: &App, id: i64, wait: std::time::Duration) -> Result<JobVi
         && tokio::time::Instant::now() < deadline
     {
         tokio::time::sleep_until((tokio::time::Instant::now() + WAIT_POLL).min(deadline)).await;
-        job = find_job(&mut *app.db.acquire().await?, id).await?;
+        job = with_local_wait(app, find_job(&mut *app.db.acquire().await?, id).await?);
     }
-    view(&mut *app.db.acquire().await?, job).await
+    view(app, &mut *app.db.acquire().await?, job).await
 }
 
 /// How often a robot's job stream looks for changes.
@@ -226,6 +247,7 @@ impl JobWatch {
         jobs.dedup_by_key(|j| j.id);
         let mut changed = Vec::new();
         for job in jobs {
+            let job = with_local_wait(&self.app, job);
             let now = Progress::from(&job);
             if self.open.get(&job.id) == Some(&now) {
                 continue;
@@ -247,7 +269,7 @@ pub async fn list(app: &App, robot: &str, after: i64, limit: u32) -> Result<Page
     let mut conn = app.db.acquire().await?;
     let robot = find_robot(&mut conn, robot).await?;
     let page = storage::jobs::list(&mut conn, robot.id, after, limit).await?;
-    Ok(page.map(|job| JobView::new(job, &robot.name)))
+    Ok(page.map(|job| JobView::new(with_local_wait(app, job), &robot.name)))
 }
 
 /// Cancels a queued or running job; a running simulation stops at its next check and the
@@ -264,7 +286,7 @@ pub async fn cancel(app: &App, id: i64) -> Result<JobView> {
     }
     // Nothing changes for a job that was cancelled already.
     let job = storage::jobs::cancel(&mut tx, id).await?.unwrap_or(before);
-    let view = view(&mut tx, job).await?;
+    let view = view(app, &mut tx, job).await?;
     tx.commit().await?;
     app.workers.cancel(id);
     Ok(view)

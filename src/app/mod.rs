@@ -48,6 +48,9 @@ pub struct Config {
     /// How long a claimed job stays this process's without a renewal, and how often it is
     /// renewed (several processes may serve one database file).
     pub job_lease: crate::worker::Lease,
+    /// How long a job keeps trying to store an iteration that fails with an error that may
+    /// pass (`--storage-retry-seconds`), while its lease holds.
+    pub storage_retry: std::time::Duration,
     /// The most iterations one recording key may have: Process (Algorithm 2) reads every
     /// iteration of a key into memory, so this bounds what one key costs a prediction.
     pub max_iterations_per_key: i64,
@@ -72,6 +75,7 @@ impl Default for Config {
             cpu_workers: cores(),
             simulation: profeasm_sim::Settings::default(),
             job_lease: crate::worker::Lease::default(),
+            storage_retry: crate::worker::DEFAULT_STORAGE_RETRY,
             max_iterations_per_key: DEFAULT_MAX_ITERATIONS_PER_KEY,
             idempotency_retention: DEFAULT_IDEMPOTENCY_RETENTION,
             library_cache_bytes: library::DEFAULT_CAPACITY_BYTES,
@@ -111,6 +115,7 @@ impl App {
                 db.clone(),
                 config.simulation,
                 config.job_lease,
+                config.storage_retry,
                 metrics.clone(),
             ),
             max_iterations_per_key: config.max_iterations_per_key,

@@ -60,7 +60,7 @@ macro_rules! from_json_text {
     };
 }
 
-from_json_text!(Vec<Name>, Vec<String>, Vec<i64>, serde_json::Value; Vec<Keyframe>, BTreeMap<String, f64>, serde_json::Value);
+from_json_text!(Vec<Name>, Vec<String>, Vec<i64>, serde_json::Value; Vec<Keyframe>, BTreeMap<String, f64>, serde_json::Value, super::jobs::StorageWait);
 
 /// A flag column (0 or 1); a row field decodes from it with `#[sqlx(try_from = "Flag")]`.
 #[derive(sqlx::Type)]

@@ -2,14 +2,15 @@
 //! report) and `experiment_jobs`, the simulation jobs each queued.
 //!
 //! An unfinished experiment is leased to the process orchestrating it, as a running job is
-//! ([`super::jobs`]): `owner` and `lease_expires_at` (unix milliseconds, the database's
-//! clock), which its heartbeat keeps extending. Every write of the orchestration applies only
-//! while the row still names it as owner and has not ended, so a cancelled experiment stays
+//! ([`super::leases`]): `owner`, `lease_token` and `lease_expires_at` (unix milliseconds, the
+//! database's clock), which its heartbeat keeps extending. Every write of the orchestration
+//! applies only while the row still names its [`Claim`] and has not ended, so a cancelled experiment stays
 //! cancelled and a deleted one stays gone. An experiment whose lease expired lost its
 //! orchestration with its process and is failed ([`fail_abandoned`]): nothing resumes it.
 //!
 //! Statuses are [`JobStatus`]'s spellings, bound, never quoted in the SQL.
 
+use super::leases::{Claim, millis};
 use super::{Connection, JsonText, Page, json_text};
 use profeasm_core::domain::JobStatus;
 use std::time::Duration;
@@ -42,6 +43,8 @@ pub struct Experiment {
     pub owner: Option<String>,
     /// Until when (unix ms) the owner holds it unless it renews the lease.
     pub lease_expires_at: Option<i64>,
+    /// Which claim of the row holds it (see [`Experiment::claim`]).
+    pub lease_token: i64,
     /// When it was created (RFC 3339, UTC, as the other times).
     pub created_at: String,
     /// When its orchestration started.
@@ -53,13 +56,8 @@ pub struct Experiment {
 /// The columns an [`Experiment`] is read from.
 macro_rules! columns {
     () => {
-        "id, robot_id, options, status, stage, done, total, report, error, owner, lease_expires_at, created_at, started_at, finished_at"
+        "id, robot_id, options, status, stage, done, total, report, error, owner, lease_expires_at, lease_token, created_at, started_at, finished_at"
     };
-}
-
-/// A lease's length as the SQL adds it to the database's clock.
-fn millis(lease: Duration) -> i64 {
-    i64::try_from(lease.as_millis()).unwrap_or(i64::MAX)
 }
 
 /// The statuses of an experiment that has not ended.
@@ -75,8 +73,8 @@ pub async fn insert(
     lease: Duration,
 ) -> Result<Experiment, sqlx::Error> {
     let sql = sql!(
-        "INSERT INTO experiments (robot_id, options, status, owner, lease_expires_at)
-         VALUES ($1, $2, $3, $4, " NOW_MS " + $5) RETURNING " [columns!()]
+        "INSERT INTO experiments (robot_id, options, status, owner, lease_token, lease_expires_at)
+         VALUES ($1, $2, $3, $4, 1, " NOW_MS " + $5) RETURNING " [columns!()]
     );
     sqlx::query_as(sql.of(conn))
         .bind(robot_id)
@@ -158,41 +156,42 @@ pub async fn latest(
     .await
 }
 
-/// Marks a queued experiment of `owner` running; false when it is no longer queued or no
-/// longer `owner`'s (cancelled, or deleted with its robot).
+/// Marks a queued experiment `claim` holds running; false when it is no longer queued or no
+/// longer the claim's (cancelled, or deleted with its robot).
 pub async fn start(
     conn: &mut Connection,
     id: i64,
-    owner: &str,
+    claim: &Claim,
     lease: Duration,
 ) -> Result<bool, sqlx::Error> {
     let sql = sql!(
         "UPDATE experiments SET status = $1, started_at = " NOW ", lease_expires_at = " NOW_MS
-        " + $2 WHERE id = $3 AND owner = $4 AND status = $5"
+        " + $2 WHERE id = $3 AND owner = $4 AND lease_token = $6 AND status = $5"
     );
     let done = sqlx::query(sql.of(conn))
         .bind(JobStatus::Running.as_str())
         .bind(millis(lease))
         .bind(id)
-        .bind(owner)
+        .bind(&claim.owner)
         .bind(JobStatus::Queued.as_str())
+        .bind(claim.token)
         .execute(conn)
         .await?;
     Ok(done.rows_affected() == 1)
 }
 
-/// Records where a running experiment of `owner` is, renewing its lease; false when it is no
-/// longer running or no longer `owner`'s.
+/// Records where a running experiment `claim` holds is, renewing its lease; false when it is
+/// no longer running or no longer the claim's.
 pub async fn progress(
     conn: &mut Connection,
     id: i64,
-    owner: &str,
+    claim: &Claim,
     (stage, done, total): (&str, i64, i64),
     lease: Duration,
 ) -> Result<bool, sqlx::Error> {
     let sql = sql!(
         "UPDATE experiments SET stage = $1, done = $2, total = $3, lease_expires_at = " NOW_MS
-        " + $4 WHERE id = $5 AND owner = $6 AND status = $7"
+        " + $4 WHERE id = $5 AND owner = $6 AND lease_token = $8 AND status = $7"
     );
     let updated = sqlx::query(sql.of(conn))
         .bind(stage)
@@ -200,43 +199,45 @@ pub async fn progress(
         .bind(total)
         .bind(millis(lease))
         .bind(id)
-        .bind(owner)
+        .bind(&claim.owner)
         .bind(JobStatus::Running.as_str())
+        .bind(claim.token)
         .execute(conn)
         .await?;
     Ok(updated.rows_affected() == 1)
 }
 
-/// Extends the lease of an unfinished experiment of `owner`; false when it ended or is no
-/// longer `owner`'s.
+/// Extends the lease of an unfinished experiment `claim` holds; false when it ended or is no
+/// longer the claim's.
 pub async fn renew(
     conn: &mut Connection,
     id: i64,
-    owner: &str,
+    claim: &Claim,
     lease: Duration,
 ) -> Result<bool, sqlx::Error> {
     let sql = sql!(
         "UPDATE experiments SET lease_expires_at = " NOW_MS " + $1
-         WHERE id = $2 AND owner = $3 AND status IN ($4, $5)"
+         WHERE id = $2 AND owner = $3 AND lease_token = $6 AND status IN ($4, $5)"
     );
     let done = sqlx::query(sql.of(conn))
         .bind(millis(lease))
         .bind(id)
-        .bind(owner)
+        .bind(&claim.owner)
         .bind(UNFINISHED[0].as_str())
         .bind(UNFINISHED[1].as_str())
+        .bind(claim.token)
         .execute(conn)
         .await?;
     Ok(done.rows_affected() == 1)
 }
 
-/// Ends an unfinished experiment of `owner` as succeeded (with its report) or failed (with
+/// Ends an unfinished experiment `claim` holds as succeeded (with its report) or failed (with
 /// why) and releases its lease; false (nothing changes) when it ended already or is no longer
-/// `owner`'s.
+/// the claim's.
 pub async fn finish(
     conn: &mut Connection,
     id: i64,
-    owner: &str,
+    claim: &Claim,
     status: JobStatus,
     report: Option<&serde_json::Value>,
     error: Option<&str>,
@@ -244,16 +245,17 @@ pub async fn finish(
     let sql = sql!(
         "UPDATE experiments SET status = $1, report = $2, error = $3, owner = NULL,
                 lease_expires_at = NULL, finished_at = " NOW "
-         WHERE id = $4 AND owner = $5 AND status IN ($6, $7)"
+         WHERE id = $4 AND owner = $5 AND lease_token = $8 AND status IN ($6, $7)"
     );
     let done = sqlx::query(sql.of(conn))
         .bind(status.as_str())
         .bind(report.map(json_text))
         .bind(error)
         .bind(id)
-        .bind(owner)
+        .bind(&claim.owner)
         .bind(UNFINISHED[0].as_str())
         .bind(UNFINISHED[1].as_str())
+        .bind(claim.token)
         .execute(conn)
         .await?;
     Ok(done.rows_affected() == 1)
@@ -298,6 +300,16 @@ pub async fn fail_abandoned(
         .bind(owner)
         .fetch_all(conn)
         .await
+}
+
+impl Experiment {
+    /// The claim its orchestrating process holds on it as it was read: None once it ended.
+    pub fn claim(&self) -> Option<Claim> {
+        self.owner.clone().map(|owner| Claim {
+            owner,
+            token: self.lease_token,
+        })
+    }
 }
 
 /// Links jobs an experiment queued to it.

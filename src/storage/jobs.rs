@@ -2,21 +2,27 @@
 //! never held in a transaction while they run: claim, simulate, store each iteration in a
 //! short transaction.
 //!
-//! Several processes may serve one database file, so a claimed job is leased: it records its
-//! owner (the claiming process's instance id) and when the lease expires (unix milliseconds,
-//! the database's clock), which the owner's heartbeat keeps extending ([`renew`]). Only a job whose
-//! lease has expired goes back to the queue ([`requeue_expired`]), and every write a worker
-//! makes for a running job (counting an iteration, finishing, re-queueing) applies only while
-//! the row still names it as owner. Claims and stores are ordered by SQLite's write lock, or
-//! on PostgreSQL by the job row's lock (each of those writes is one UPDATE of the row, and a
-//! claim passes over rows being claimed with `FOR UPDATE SKIP LOCKED`), so a job re-queued
-//! after its lease expired resumes exactly after the last iteration its old owner stored, and
-//! the old owner can store no more.
+//! Several processes, and several runners of one process, may serve one database, so a claimed
+//! job is leased ([`super::leases`]): it records its owner (the claiming process's instance
+//! id), the claim's token and when the lease expires (unix milliseconds, the database's clock),
+//! which the claim's heartbeat keeps extending ([`renew`]). Only a job whose lease has expired
+//! goes back to the queue ([`requeue_expired`]), and every write a runner makes for a running
+//! job (counting an iteration, finishing, re-queueing) applies only while the row still names
+//! its [`Claim`]. Claims and stores are ordered by SQLite's write lock, or on PostgreSQL by the
+//! job row's lock (each of those writes is one UPDATE of the row, and a claim passes over rows
+//! being claimed with `FOR UPDATE SKIP LOCKED`), so a job re-queued after its lease expired
+//! resumes exactly after the last iteration its old claim stored, and the old claim can store
+//! no more, whichever process or runner holds it.
 //!
 //! Statuses are bound from [`JobStatus`], never quoted in the SQL.
 
+use super::leases::{Claim, millis};
 use super::{Connection, JsonText, Page, json_text};
 use profeasm_core::domain::{JobKind, JobStatus, Name};
+use serde::{Deserialize, Serialize};
+use sqlx::Any;
+use sqlx::any::AnyArguments;
+use sqlx::query::Query;
 use std::time::Duration;
 
 /// A stored job.
@@ -54,8 +60,36 @@ pub struct Job {
     pub owner: Option<String>,
     /// Until when (unix milliseconds) the owner holds the job unless it renews the lease.
     pub lease_expires_at: Option<i64>,
-    /// Attempts to store an iteration that failed; the job was re-queued after each.
+    /// Attempts to store an iteration that failed, each tried again.
     pub attempts: i64,
+    /// Which claim of the job holds it (see [`Job::claim`]).
+    pub lease_token: i64,
+    /// While the running job's store keeps failing with an error that passes: why, and when it
+    /// is tried next.
+    #[sqlx(try_from = "JsonText")]
+    pub storage_wait: Option<StorageWait>,
+}
+
+impl Job {
+    /// The claim a runner holds on the job as it was read: None unless it has an owner.
+    pub fn claim(&self) -> Option<Claim> {
+        self.owner.clone().map(|owner| Claim {
+            owner,
+            token: self.lease_token,
+        })
+    }
+}
+
+/// A running job whose store failed with an error that may pass (a full disk, a lost
+/// connection, a lock that timed out); its runner keeps the iteration and tries again.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct StorageWait {
+    /// When the first of the failures in a row happened (RFC 3339, UTC).
+    pub since: String,
+    /// The last failure, as the database reported it.
+    pub last_error: String,
+    /// When the store is tried next (RFC 3339, UTC).
+    pub next_attempt_at: String,
 }
 
 /// What a new job is given; it starts queued.
@@ -73,13 +107,8 @@ pub struct NewJob {
 /// The columns a [`Job`] is read from.
 macro_rules! columns {
     () => {
-        "id, robot_id, kind, primitives, iterations, completed, seed, status, error, created_at, started_at, finished_at, owner, lease_expires_at, attempts"
+        "id, robot_id, kind, primitives, iterations, completed, seed, status, error, created_at, started_at, finished_at, owner, lease_expires_at, attempts, lease_token, storage_wait"
     };
-}
-
-/// A lease's length as the SQL adds it to the database's clock (`NOW_MS` of the `sql!` macro).
-fn millis(lease: Duration) -> i64 {
-    i64::try_from(lease.as_millis()).unwrap_or(i64::MAX)
 }
 
 /// The statuses of a job that has not ended, bound to `status IN ($a, $b)`.
@@ -235,6 +264,7 @@ async fn claim_as(
 ) -> Result<Option<Job>, sqlx::Error> {
     let sql = sql!(
         "UPDATE jobs SET status = $1, owner = $3, lease_expires_at = " NOW_MS " + $4,
+                lease_token = lease_token + 1, storage_wait = NULL,
                 started_at = coalesce(started_at, " NOW ")
          WHERE id = (SELECT id FROM jobs WHERE status = $2 AND (retry_at IS NULL OR retry_at <= "
         NOW_MS ") ORDER BY id LIMIT 1" SKIP_LOCKED ")
@@ -249,109 +279,120 @@ async fn claim_as(
         .await
 }
 
-/// Puts a job `owner` runs back in the queue, not to be claimed before `delay` from now, counting
-/// a failed store attempt and saying why in its error; false when the job is no longer running
-/// or no longer `owner`'s.
-pub async fn retry_later(
+/// The condition every write of a claim adds: the job still runs under that claim. Its
+/// parameters are the job's id, then the claim's owner and token, then `running`.
+macro_rules! held {
+    ($id:literal, $owner:literal, $token:literal, $running:literal) => {
+        concat!(
+            " WHERE id = $",
+            $id,
+            " AND owner = $",
+            $owner,
+            " AND lease_token = $",
+            $token,
+            " AND status = $",
+            $running
+        )
+    };
+}
+
+/// Runs an UPDATE of a job whose last parameters are [`held!`]'s, binding them; whether it
+/// changed the job (which then still ran under `claim`).
+async fn update_held<'q>(
     conn: &mut Connection,
+    query: Query<'q, Any, AnyArguments>,
     id: i64,
-    owner: &str,
-    error: &str,
-    delay: Duration,
+    claim: &'q Claim,
 ) -> Result<bool, sqlx::Error> {
-    let sql = sql!(
-        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL,
-                attempts = attempts + 1, error = $2, retry_at = " NOW_MS " + $3
-         WHERE id = $4 AND owner = $5 AND status = $6"
-    );
-    let done = sqlx::query(sql.of(conn))
-        .bind(JobStatus::Queued.as_str())
-        .bind(error)
-        .bind(millis(delay))
+    let done = query
         .bind(id)
-        .bind(owner)
+        .bind(&claim.owner)
+        .bind(claim.token)
         .bind(JobStatus::Running.as_str())
         .execute(conn)
         .await?;
     Ok(done.rows_affected() == 1)
 }
 
-/// Extends the lease of a job `owner` runs to `lease` from now; false when the job is no
-/// longer running or no longer `owner`'s (cancelled, or re-queued after its lease expired),
-/// in which case the owner must stop it.
+/// Extends the lease of a job `claim` runs to `lease` from now; false when the job no longer
+/// runs under that claim (cancelled, or re-queued after its lease expired and perhaps claimed
+/// again), in which case the claim's runner must stop it.
 pub async fn renew(
     conn: &mut Connection,
     id: i64,
-    owner: &str,
+    claim: &Claim,
     lease: Duration,
 ) -> Result<bool, sqlx::Error> {
-    let sql = sql!(
-        "UPDATE jobs SET lease_expires_at = " NOW_MS " + $1
-         WHERE id = $2 AND owner = $3 AND status = $4"
-    );
-    let done = sqlx::query(sql.of(conn))
-        .bind(millis(lease))
-        .bind(id)
-        .bind(owner)
-        .bind(JobStatus::Running.as_str())
-        .execute(conn)
-        .await?;
-    Ok(done.rows_affected() == 1)
+    let sql = sql!("UPDATE jobs SET lease_expires_at = " NOW_MS " + $1" [held!(2, 3, 4, 5)]);
+    let query = sqlx::query(sql.of(conn)).bind(millis(lease));
+    update_held(conn, query, id, claim).await
 }
 
-/// Counts one more finished iteration of a job `owner` runs; false when the job is no longer
-/// running or no longer `owner`'s (it was cancelled, or re-queued after its lease expired), in
-/// which case the caller rolls back what it stored in the same transaction.
+/// Says, for a job `claim` runs, that storing its iteration failed with an error that may
+/// pass and when it is tried next, with `attempts` failed attempts in all; false when the job
+/// no longer runs under that claim.
+pub async fn wait_for_storage(
+    conn: &mut Connection,
+    id: i64,
+    claim: &Claim,
+    wait: &StorageWait,
+    attempts: i64,
+) -> Result<bool, sqlx::Error> {
+    let query = sqlx::query(concat!(
+        "UPDATE jobs SET storage_wait = $1, attempts = $2",
+        held!(3, 4, 5, 6)
+    ))
+    .bind(json_text(wait))
+    .bind(attempts);
+    update_held(conn, query, id, claim).await
+}
+
+/// Counts one more finished iteration of a job `claim` runs, with `attempts` failed store
+/// attempts in all, and ends any wait for storage; false when the job no longer runs under
+/// that claim (it was cancelled, or re-queued after its lease expired), in which case the
+/// caller rolls back what it stored in the same transaction.
 ///
 /// An expired lease that nobody has taken over still counts as held: claims and stores are
-/// ordered by SQLite's write lock or the job row's lock, and re-queueing clears the owner, so whoever claims the job
-/// next resumes after the iterations counted here.
+/// ordered by SQLite's write lock or the job row's lock, and re-queueing clears the owner, so
+/// whoever claims the job next resumes after the iterations counted here.
 pub async fn count_iteration(
     conn: &mut Connection,
     id: i64,
-    owner: &str,
+    claim: &Claim,
+    attempts: i64,
 ) -> Result<bool, sqlx::Error> {
-    let done = sqlx::query(
-        "UPDATE jobs SET completed = completed + 1 WHERE id = $1 AND owner = $2 AND status = $3",
-    )
-    .bind(id)
-    .bind(owner)
-    .bind(JobStatus::Running.as_str())
-    .execute(conn)
-    .await?;
-    Ok(done.rows_affected() == 1)
+    let query = sqlx::query(concat!(
+        "UPDATE jobs SET completed = completed + 1, attempts = $1, storage_wait = NULL",
+        held!(2, 3, 4, 5)
+    ))
+    .bind(attempts);
+    update_held(conn, query, id, claim).await
 }
 
-/// Ends a job `owner` runs as succeeded or failed and releases its lease; false (and nothing
-/// changes) when the job is no longer running or no longer `owner`'s (a cancelled job stays
-/// cancelled, a job another process took over stays its).
+/// Ends a job `claim` runs as succeeded or failed and releases its lease; false (and nothing
+/// changes) when the job no longer runs under that claim (a cancelled job stays cancelled, a
+/// job another claim took over stays its).
 pub async fn finish(
     conn: &mut Connection,
     id: i64,
-    owner: &str,
+    claim: &Claim,
     status: JobStatus,
     error: Option<&str>,
 ) -> Result<bool, sqlx::Error> {
     let sql = sql!(
         "UPDATE jobs SET status = $1, error = $2, owner = NULL, lease_expires_at = NULL,
-                finished_at = " NOW " WHERE id = $3 AND owner = $4 AND status = $5"
+                storage_wait = NULL, finished_at = " NOW [held!(3, 4, 5, 6)]
     );
-    let done = sqlx::query(sql.of(conn))
-        .bind(status.as_str())
-        .bind(error)
-        .bind(id)
-        .bind(owner)
-        .bind(JobStatus::Running.as_str())
-        .execute(conn)
-        .await?;
-    Ok(done.rows_affected() == 1)
+    let query = sqlx::query(sql.of(conn)).bind(status.as_str()).bind(error);
+    update_held(conn, query, id, claim).await
 }
 
 /// Cancels a job that has not ended and returns it as it is afterwards; None when the job is
 /// unknown or had ended already.
 pub async fn cancel(conn: &mut Connection, id: i64) -> Result<Option<Job>, sqlx::Error> {
     let sql = sql!(
-        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL, finished_at = " NOW
+        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL, storage_wait = NULL,
+                finished_at = " NOW
         " WHERE id = $2 AND status IN ($3, $4) RETURNING " [columns!()]
     );
     sqlx::query_as(sql.of(conn))
@@ -369,7 +410,7 @@ pub async fn cancel(conn: &mut Connection, id: i64) -> Result<Option<Job>, sqlx:
 /// iterations are kept, so the jobs resume where they were. Returns their ids.
 pub async fn requeue_interrupted(conn: &mut Connection) -> Result<Vec<i64>, sqlx::Error> {
     let sql = sql!(
-        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL
+        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL, storage_wait = NULL
          WHERE status = $2 AND (owner IS NULL OR lease_expires_at IS NULL OR lease_expires_at <= "
         NOW_MS ") RETURNING id"
     );
@@ -380,11 +421,12 @@ pub async fn requeue_interrupted(conn: &mut Connection) -> Result<Vec<i64>, sqlx
         .await
 }
 
-/// Puts back in the queue the running jobs whose lease has expired: their owner stopped
-/// renewing it (it crashed, was killed, or cannot reach the database). Returns their ids.
+/// Puts back in the queue the running jobs whose lease has expired: their claim stopped
+/// renewing it (its process crashed, was killed or paused, or cannot reach the database).
+/// Returns their ids.
 pub async fn requeue_expired(conn: &mut Connection) -> Result<Vec<i64>, sqlx::Error> {
     let sql = sql!(
-        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL
+        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL, storage_wait = NULL
          WHERE status = $2 AND lease_expires_at <= " NOW_MS " RETURNING id"
     );
     sqlx::query_scalar(sql.of(conn))
@@ -394,24 +436,19 @@ pub async fn requeue_expired(conn: &mut Connection) -> Result<Vec<i64>, sqlx::Er
         .await
 }
 
-/// Puts a job `owner` runs back in the queue at once and releases its lease (this process is
-/// shutting down); nothing changes when the job is no longer `owner`'s.
+/// Puts a job `claim` runs back in the queue at once and releases its lease (its process is
+/// shutting down); false (nothing changes) when the job no longer runs under that claim.
 pub async fn requeue_interrupted_job(
     conn: &mut Connection,
     id: i64,
-    owner: &str,
-) -> Result<(), sqlx::Error> {
-    sqlx::query(
-        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL
-         WHERE id = $2 AND owner = $3 AND status = $4",
-    )
-    .bind(JobStatus::Queued.as_str())
-    .bind(id)
-    .bind(owner)
-    .bind(JobStatus::Running.as_str())
-    .execute(conn)
-    .await?;
-    Ok(())
+    claim: &Claim,
+) -> Result<bool, sqlx::Error> {
+    let query = sqlx::query(concat!(
+        "UPDATE jobs SET status = $1, owner = NULL, lease_expires_at = NULL, storage_wait = NULL",
+        held!(2, 3, 4, 5)
+    ))
+    .bind(JobStatus::Queued.as_str());
+    update_held(conn, query, id, claim).await
 }
 
 #[cfg(test)]
@@ -451,24 +488,36 @@ mod tests {
 
     const LONG: Duration = Duration::from_secs(60);
 
+    /// A claim of `owner` on the job with another token than its own.
+    fn stranger(job: &Job, owner: &str) -> Claim {
+        Claim {
+            owner: owner.to_string(),
+            token: job.lease_token,
+        }
+    }
+
     #[tokio::test]
-    async fn only_the_owner_counts_renews_finishes_or_requeues_its_job() {
+    async fn only_the_claim_counts_renews_finishes_or_requeues_its_job() {
         let mut conn = queue(2).await;
         let job = claim(&mut conn, "a", LONG).await.unwrap().unwrap();
-        assert_eq!(job.owner.as_deref(), Some("a"));
+        let a = job.claim().unwrap();
+        assert_eq!(a.owner, "a");
         assert!(job.lease_expires_at.is_some());
-        assert!(count_iteration(&mut conn, job.id, "a").await.unwrap());
-        assert!(!count_iteration(&mut conn, job.id, "b").await.unwrap());
-        assert!(renew(&mut conn, job.id, "a", LONG).await.unwrap());
-        assert!(!renew(&mut conn, job.id, "b", LONG).await.unwrap());
+        let b = stranger(&job, "b");
+        assert!(count_iteration(&mut conn, job.id, &a, 0).await.unwrap());
+        assert!(!count_iteration(&mut conn, job.id, &b, 0).await.unwrap());
+        assert!(renew(&mut conn, job.id, &a, LONG).await.unwrap());
+        assert!(!renew(&mut conn, job.id, &b, LONG).await.unwrap());
         assert!(
-            !finish(&mut conn, job.id, "b", JobStatus::Failed, None)
+            !finish(&mut conn, job.id, &b, JobStatus::Failed, None)
                 .await
                 .unwrap()
         );
-        requeue_interrupted_job(&mut conn, job.id, "b")
-            .await
-            .unwrap();
+        assert!(
+            !requeue_interrupted_job(&mut conn, job.id, &b)
+                .await
+                .unwrap()
+        );
         assert_eq!(
             get(&mut conn, job.id).await.unwrap().unwrap().status,
             JobStatus::Running
@@ -482,29 +531,32 @@ mod tests {
         assert!(claim(&mut conn, "b", LONG).await.unwrap().is_none());
 
         assert!(
-            finish(&mut conn, job.id, "a", JobStatus::Succeeded, None)
+            finish(&mut conn, job.id, &a, JobStatus::Succeeded, None)
                 .await
                 .unwrap()
         );
         let done = get(&mut conn, job.id).await.unwrap().unwrap();
         assert_eq!((done.status, done.completed), (JobStatus::Succeeded, 1));
         assert_eq!((done.owner, done.lease_expires_at), (None, None));
-        assert!(!renew(&mut conn, job.id, "a", LONG).await.unwrap());
+        assert!(!renew(&mut conn, job.id, &a, LONG).await.unwrap());
     }
 
     #[tokio::test]
-    async fn an_expired_lease_goes_back_to_the_queue_and_its_old_owner_stores_nothing() {
+    async fn an_expired_lease_goes_back_to_the_queue_and_its_old_claim_stores_nothing() {
         let mut conn = queue(1).await;
         let job = claim(&mut conn, "a", Duration::from_millis(30))
             .await
             .unwrap()
             .unwrap();
-        assert!(count_iteration(&mut conn, job.id, "a").await.unwrap());
+        let first = job.claim().unwrap();
+        assert!(count_iteration(&mut conn, job.id, &first, 0).await.unwrap());
         tokio::time::sleep(Duration::from_millis(60)).await;
-        // Expired but not taken over: still the owner's.
-        assert!(count_iteration(&mut conn, job.id, "a").await.unwrap());
+        // Expired but not taken over: still the claim's.
+        assert!(count_iteration(&mut conn, job.id, &first, 0).await.unwrap());
         assert_eq!(requeue_expired(&mut conn).await.unwrap(), [job.id]);
-        let resumed = claim(&mut conn, "b", LONG).await.unwrap().unwrap();
+        // Claimed again by the same process (a sibling runner, while the first was paused).
+        let resumed = claim(&mut conn, "a", LONG).await.unwrap().unwrap();
+        let second = resumed.claim().unwrap();
         assert_eq!(
             (resumed.id, resumed.completed),
             (job.id, 2),
@@ -514,14 +566,44 @@ mod tests {
             resumed.started_at, job.started_at,
             "a re-queued job keeps its start"
         );
-        assert!(!count_iteration(&mut conn, job.id, "a").await.unwrap());
-        assert!(!renew(&mut conn, job.id, "a", LONG).await.unwrap());
+        assert_eq!(second.owner, first.owner);
+        assert_ne!(second.token, first.token, "each claim has its own token");
+        assert!(!count_iteration(&mut conn, job.id, &first, 0).await.unwrap());
+        assert!(!renew(&mut conn, job.id, &first, LONG).await.unwrap());
+        let wait = StorageWait {
+            since: "2026-01-01T00:00:00.000Z".into(),
+            last_error: "disk full".into(),
+            next_attempt_at: "2026-01-01T00:00:01.000Z".into(),
+        };
         assert!(
-            !finish(&mut conn, job.id, "a", JobStatus::Succeeded, None)
+            !wait_for_storage(&mut conn, job.id, &first, &wait, 1)
                 .await
                 .unwrap()
         );
-        assert!(count_iteration(&mut conn, job.id, "b").await.unwrap());
+        assert!(
+            !finish(&mut conn, job.id, &first, JobStatus::Succeeded, None)
+                .await
+                .unwrap()
+        );
+        assert!(
+            !requeue_interrupted_job(&mut conn, job.id, &first)
+                .await
+                .unwrap()
+        );
+        assert!(
+            wait_for_storage(&mut conn, job.id, &second, &wait, 1)
+                .await
+                .unwrap()
+        );
+        let waiting = get(&mut conn, job.id).await.unwrap().unwrap();
+        assert_eq!((waiting.storage_wait, waiting.attempts), (Some(wait), 1));
+        assert!(
+            count_iteration(&mut conn, job.id, &second, 1)
+                .await
+                .unwrap()
+        );
+        let counted = get(&mut conn, job.id).await.unwrap().unwrap();
+        assert_eq!((counted.storage_wait, counted.completed), (None, 3));
         assert!(requeue_expired(&mut conn).await.unwrap().is_empty());
     }
 
@@ -533,7 +615,12 @@ mod tests {
             (unowned.owner.clone(), unowned.lease_expires_at),
             (None, None)
         );
-        assert!(!count_iteration(&mut conn, unowned.id, "a").await.unwrap());
+        assert!(unowned.claim().is_none());
+        assert!(
+            !count_iteration(&mut conn, unowned.id, &stranger(&unowned, "a"), 0)
+                .await
+                .unwrap()
+        );
         let expired = claim(&mut conn, "a", Duration::from_millis(1))
             .await
             .unwrap()
@@ -555,7 +642,8 @@ mod tests {
         let cancelled = cancel(&mut conn, live.id).await.unwrap().unwrap();
         assert_eq!(cancelled.status, JobStatus::Cancelled);
         assert_eq!((cancelled.owner, cancelled.lease_expires_at), (None, None));
-        assert!(!renew(&mut conn, live.id, "b", LONG).await.unwrap());
-        assert!(!count_iteration(&mut conn, live.id, "b").await.unwrap());
+        let b = live.claim().unwrap();
+        assert!(!renew(&mut conn, live.id, &b, LONG).await.unwrap());
+        assert!(!count_iteration(&mut conn, live.id, &b, 0).await.unwrap());
     }
 }

@@ -61,6 +61,7 @@ pub mod evaluations;
 pub mod experiments;
 pub mod idempotency;
 pub mod jobs;
+pub mod leases;
 pub mod primitives;
 pub mod recordings;
 pub mod robots;
@@ -348,7 +349,9 @@ pub fn is_transient(error: &sqlx::Error) -> bool {
                 // intervention: statement_timeout's 57014, shutdowns), lock_timeout (55P03),
                 // the idle-in-transaction timeout (25P03), serialization and deadlock (40xxx).
                 let code = database_error.code().unwrap_or_default();
-                ["08", "53", "57", "40"].iter().any(|class| code.starts_with(class))
+                ["08", "53", "57", "40"]
+                    .iter()
+                    .any(|class| code.starts_with(class))
                     || code == "55P03"
                     || code == "25P03"
             } else {

@@ -442,3 +442,55 @@ fn the_jobs_of_a_killed_process_resume_elsewhere_after_its_lease_expires() {
     drop(servers);
     eprintln!("one killed: {:?}", started.elapsed());
 }
+
+#[test]
+fn a_process_that_cannot_hand_its_jobs_back_at_shutdown_says_how_many_and_fails() {
+    // The outage is another connection holding SQLite's write lock past the busy timeout.
+    if crate::helpers::sqlite_only("a_process_that_cannot_hand_its_jobs_back") {
+        return;
+    }
+    let db = TestDb::blocking("leases-unreturned");
+    let mut server = start(&db);
+    arm_library(&server, 1);
+    server
+        .call(
+            Method::POST,
+            "/v1/robots/nao/simulations",
+            Some(json!({"kind": "single", "primitive": "Raise0", "iterations": 20})),
+        )
+        .expect(202);
+    wait_for(&server, "a job running midway", |jobs| {
+        running_midway(jobs).is_some()
+    });
+    let runtime = tokio::runtime::Runtime::new().unwrap();
+    let (pool, lock) = runtime.block_on(async {
+        let pool = profeasm::storage::open(&db.location).await.unwrap();
+        let mut lock = pool.acquire().await.unwrap();
+        sqlx::raw_sql("BEGIN IMMEDIATE")
+            .execute(&mut *lock)
+            .await
+            .unwrap();
+        (pool, lock)
+    });
+    server.signal("TERM");
+    let stopped = Instant::now();
+    let status = loop {
+        if let Some(status) = server.child.try_wait().unwrap() {
+            break status;
+        }
+        assert!(stopped.elapsed() < PATIENCE, "still running after SIGTERM");
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    runtime.block_on(async {
+        drop(lock);
+        pool.close().await;
+    });
+    assert_eq!(status.code(), Some(1), "{status}");
+    let failed = logged(&[&server.log], "profeasm failed");
+    assert_eq!(failed.len(), 1, "{:#?}", server.log.lock().unwrap());
+    let error = failed[0].1["error"].as_str().unwrap();
+    assert!(
+        error.starts_with("1 running job(s) could not be handed back"),
+        "{error}"
+    );
+}

@@ -2,6 +2,7 @@
 //! against `openapi.yaml`; plus the real binary over TCP.
 
 mod backends;
+mod claims;
 mod compose;
 mod contract;
 mod errors;

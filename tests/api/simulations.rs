@@ -7,10 +7,10 @@ use profeasm::http::ServiceConfig;
 use profeasm::worker::Ran;
 use serde_json::{Value, json};
 
-const ROBOT: &str = "sim-nao";
+pub(crate) const ROBOT: &str = "sim-nao";
 
 /// A robot with two gentle, short arm motions.
-async fn gentle_library(app: &TestApp) {
+pub(crate) async fn gentle_library(app: &TestApp) {
     app.create_robot(ROBOT).await;
     for (name, joints) in [
         (
@@ -34,7 +34,7 @@ async fn queue(app: &TestApp, body: Value) -> Value {
 }
 
 /// Queues one `single` job of `primitive`; its id.
-async fn queue_single(app: &TestApp, primitive: &str, iterations: u32) -> Value {
+pub(crate) async fn queue_single(app: &TestApp, primitive: &str, iterations: u32) -> Value {
     let queued = queue(
         app,
         json!({"kind": "single", "primitive": primitive, "iterations": iterations}),
@@ -47,7 +47,7 @@ fn jobs_of(answer: &Value) -> Vec<Value> {
     answer["jobs"].as_array().expect("jobs").clone()
 }
 
-async fn job(app: &TestApp, id: &Value) -> Value {
+pub(crate) async fn job(app: &TestApp, id: &Value) -> Value {
     app.get(&format!("/v1/jobs/{id}")).await.expect(200)
 }
 
@@ -635,16 +635,12 @@ async fn a_trials_body_angles_download_as_a_ros_bag() {
 }
 
 #[tokio::test]
-async fn a_job_whose_store_fails_is_retried_later_from_where_it_stopped() {
+async fn a_job_whose_store_fails_with_an_error_that_repeats_fails_at_once() {
     let app = TestApp::new().await;
     gentle_library(&app).await;
-    let queued = queue(
-        &app,
-        json!({"kind": "single", "primitive": "RaiseLeft", "iterations": 2, "seed": 7}),
-    )
-    .await;
-    let id = jobs_of(&queued)[0]["id"].clone();
-    // Another connection makes every recording insert fail, as a full disk would.
+    let id = queue_single(&app, "RaiseLeft", 2).await;
+    // Another connection makes every recording insert fail, as a broken constraint would:
+    // trying again cannot help (errors that pass are retried: tests/api/claims.rs).
     let db = app.pool().await;
     let refuse = if crate::helpers::on_postgres() {
         "CREATE FUNCTION refuse() RETURNS TRIGGER LANGUAGE plpgsql AS
@@ -656,33 +652,13 @@ async fn a_job_whose_store_fails_is_retried_later_from_where_it_stopped() {
          BEGIN SELECT RAISE(ABORT, 'no room'); END"
     };
     sqlx::raw_sql(refuse).execute(&db).await.unwrap();
-    assert_eq!(app.drain_jobs().await, 1);
-    let retried = job(&app, &id).await;
-    assert_eq!(retried["status"], "queued", "{retried}");
-    assert_eq!(retried["attempts"], 1, "{retried}");
-    assert_eq!(retried["completed"], 0, "{retried}");
-    assert!(
-        retried["error"]
-            .as_str()
-            .unwrap()
-            .contains("retrying in 1 s"),
-        "{retried}"
-    );
-    // Not claimed again before its retry time.
-    assert_eq!(app.drain_jobs().await, 0);
-
-    let allow = if crate::helpers::on_postgres() {
-        "DROP TRIGGER refuse_recordings ON recordings"
-    } else {
-        "DROP TRIGGER refuse_recordings"
-    };
-    sqlx::query(allow).execute(&db).await.unwrap();
     db.close().await;
-    tokio::time::sleep(std::time::Duration::from_millis(1100)).await;
     assert_eq!(app.drain_jobs().await, 1);
-    let done = job(&app, &id).await;
-    assert_eq!(done["status"], "succeeded", "{done}");
-    assert_eq!(done["completed"], 2, "{done}");
-    assert_eq!(done["attempts"], 1, "{done}");
-    assert_eq!(done["error"], Value::Null, "{done}");
+    let failed = job(&app, &id).await;
+    assert_eq!(failed["status"], "failed", "{failed}");
+    assert_eq!(failed["attempts"], 0, "{failed}");
+    assert_eq!(failed["completed"], 0, "{failed}");
+    let error = failed["error"].as_str().unwrap();
+    assert!(error.starts_with("storing an iteration failed"), "{failed}");
+    assert!(error.contains("no room"), "{failed}");
 }
