@@ -19,6 +19,8 @@ trap 'rm -rf "$scratch"' EXIT
 "$generator" generate --path "$repo/openapi.yaml" --config "$here/openapi-python-client.yaml" \
   --meta none --output-path "$scratch/profeasm_client" > "$scratch/log" 2>&1 \
   || { cat "$scratch/log" >&2; exit 2; }
+# With --meta none the generator writes no PEP 561 marker; the package is typed, so say so.
+touch "$scratch/profeasm_client/py.typed"
 
 if [ "${1:-}" = --check ]; then
   if ! diff -r "$here/profeasm_client" "$scratch/profeasm_client" > "$scratch/diff"; then

@@ -14,7 +14,10 @@
 #                 current), then pip install ./clients/python into the venv
 #   walkthrough   walkthrough.py drives the documented walk-throughs through that client
 #   pytest        the package's own tests (clients/python/tests) against the same server
-#   readme        the example of clients/python/README.md, run against it
+#   mypy          mypy --strict over the package's hand-written half and its tests, and over
+#                 the README example against the installed package (py.typed shipped)
+#   readme        the example of clients/python/README.md, run against it from an empty
+#                 directory (it must need no file of the repository)
 #   browser       browser.py: the web page and /docs in headless Chromium (Selenium and
 #                 Debian's chromium-driver), screenshots kept in $SCREENSHOTS
 #   schemathesis  schemathesis.sh against a second, fresh server (seeded by seed.py)
@@ -130,14 +133,27 @@ package_tests() {
     "$venv/bin/python" -m pytest -q -p no:cacheprovider clients/python/tests)
 }
 
-readme_example() {  # the python block of clients/python/README.md, run from the repository's root
-  "$venv/bin/python" - "$repo/clients/python/README.md" > "$work/readme_example.py" <<'PY'
+extract_readme_example() {  # the python block of clients/python/README.md, into $work/readme/
+  mkdir -p "$work/readme"
+  "$venv/bin/python" - "$repo/clients/python/README.md" > "$work/readme/example.py" <<'PY'
 import re, sys
 blocks = re.findall(r"```python\n(.*?)```", open(sys.argv[1]).read(), re.S)
 assert len(blocks) == 1, f"{len(blocks)} python blocks"
 print(blocks[0])
 PY
-  (cd "$repo" && PROFEASM_URL="$base_url" PROFEASM_TOKEN="$token" "$venv/bin/python" "$work/readme_example.py")
+}
+
+type_check() {
+  # The package's own half and tests, importing the generated half from the source tree...
+  (cd "$repo/clients/python" && "$venv/bin/mypy" --strict --cache-dir "$work/mypy-cache" profeasm tests)
+  # ...and the README example against the installed package: both halves must ship py.typed.
+  extract_readme_example
+  (cd "$work/readme" && "$venv/bin/mypy" --strict --cache-dir "$work/mypy-cache-installed" example.py)
+}
+
+readme_example() {  # run from an empty directory: it must need no file of the repository
+  extract_readme_example
+  (cd "$work/readme" && PROFEASM_URL="$base_url" PROFEASM_TOKEN="$token" "$venv/bin/python" example.py)
 }
 
 browser_test() {
@@ -158,6 +174,7 @@ run_all() {
   stage package package || return 1
   stage walkthrough walkthrough || true
   stage pytest package_tests || true
+  stage mypy type_check || true
   stage readme readme_example || true
   stage browser browser_test || true
   stage server2 start_server schemathesis || return 1

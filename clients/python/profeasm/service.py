@@ -7,12 +7,12 @@ import json
 import time
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 from urllib.parse import quote
 
 import httpx
 
-from profeasm_client import AuthenticatedClient, Client
+from profeasm_client import AuthenticatedClient
 from profeasm_client.api.jobs import get_job
 from profeasm_client.api.predictions import predict_falls, search_safest
 from profeasm_client.models import (
@@ -70,7 +70,10 @@ def _problem(response: httpx.Response | Response[Any]) -> ProblemError:
     return ProblemError(int(response.status_code), body)
 
 
-def _parsed(response: Response[Any], status: int, model: type) -> Any:
+Model = TypeVar("Model")
+
+
+def _parsed(response: Response[Any], status: int, model: type[Model]) -> Model:
     """The parsed model of a generated call's answer, or the problem raised."""
     if response.status_code != status or not isinstance(response.parsed, model):
         raise _problem(response)
@@ -90,11 +93,11 @@ class Service:
     def __init__(self, base_url: str, token: str | None = None, timeout_s: float = 120.0) -> None:
         # Long-polls wait up to LONG_POLL_S; the timeout must outlast them.
         timeout = httpx.Timeout(max(timeout_s, LONG_POLL_S + 10))
-        self.client: Client | AuthenticatedClient = (
-            AuthenticatedClient(base_url=base_url, token=token, timeout=timeout)
-            if token
-            else Client(base_url=base_url, timeout=timeout)
-        )
+        # Always an AuthenticatedClient, the type every generated function takes. Without a
+        # token it gets its own httpx client, so it sends no Authorization header at all.
+        self.client = AuthenticatedClient(base_url=base_url, token=token or "", timeout=timeout)
+        if not token:
+            self.client.set_httpx_client(httpx.Client(base_url=base_url, timeout=timeout))
 
     @property
     def http(self) -> httpx.Client:
@@ -104,9 +107,10 @@ class Service:
     def _post_file(self, path: str, params: dict[str, Any], body: bytes, headers: dict[str, str]) -> dict[str, Any]:
         response = self.http.post(path, params={k: v for k, v in params.items() if v is not None},
                                   content=body, headers=headers)
-        if response.status_code != 201:
+        created = response.json() if response.status_code == 201 else None
+        if not isinstance(created, dict):
             raise _problem(response)
-        return response.json()
+        return created
 
     def upload_log(
         self,

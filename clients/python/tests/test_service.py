@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 import os
 import secrets
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -18,7 +19,7 @@ from profeasm import JobFailed, ProblemError, Service
 from profeasm_client.api.robots import create_robot, delete_robot
 from profeasm_client.api.simulations import queue_simulations
 from profeasm_client.api.trials import create_trial, export_trial_bag
-from profeasm_client.models import Model, NewRobot, NewTrial, QueuedJobs, SimulationRequest
+from profeasm_client.models import Job, Model, NewRobot, NewTrial, QueuedJobs, SimulationRequest, Trial
 
 FIXTURES = Path(__file__).resolve().parents[3] / "tests" / "fixtures" / "webots"
 
@@ -32,7 +33,7 @@ def service() -> Service:
 
 
 @pytest.fixture()
-def robot(service: Service):
+def robot(service: Service) -> Iterator[str]:
     name = f"py-{secrets.token_hex(3)}"
     created = create_robot.sync_detailed(client=service.client, body=NewRobot(
         name=name, model=Model.NAO_H25, sample_rate_hz=100))
@@ -68,6 +69,7 @@ def test_a_trials_bag_uploads_back_as_a_recording(service: Service, robot: str, 
     angles = [0.01 * math.sin(k / 5) for k in range(40)]
     trial = create_trial.sync_detailed(robot, client=service.client, body=NewTrial(
         sequence=[primitive.name], fell=False, angle_x=angles, angle_y=angles))
+    assert isinstance(trial.parsed, Trial), trial.content
     bag = export_trial_bag.sync_detailed(robot, trial.parsed.id, client=service.client)
     path = tmp_path / "trial.mcap"
     path.write_bytes(bag.content)
@@ -83,7 +85,7 @@ def test_jobs_are_waited_for_with_progress_then_predicted_and_searched(service: 
     queued = queue_simulations.sync_detailed(robot, client=service.client, body=SimulationRequest.from_dict(
         {"fill": "missing", "iterations": 1, "seed": 3}))
     assert queued.status_code == 202 and isinstance(queued.parsed, QueuedJobs)
-    seen = []
+    seen: list[Job] = []
     for job in queued.parsed.jobs:
         done = service.wait_for_job(job.id, progress=seen.append, timeout_s=300)
         assert done.completed == done.iterations == 1
@@ -95,6 +97,7 @@ def test_jobs_are_waited_for_with_progress_then_predicted_and_searched(service: 
     # A cancelled job is not waited for forever.
     queued = queue_simulations.sync_detailed(robot, client=service.client, body=SimulationRequest.from_dict(
         {"kind": "sequence", "sequence": ["Up", "Down"], "iterations": 100}))
+    assert isinstance(queued.parsed, QueuedJobs), queued.content
     job = queued.parsed.jobs[0]
     service.http.delete(f"/v1/jobs/{job.id}").raise_for_status()
     with pytest.raises(JobFailed):
