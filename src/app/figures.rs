@@ -100,7 +100,8 @@ pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<
 }
 
 /// Fig. 3: the precision–recall curve of an evaluation, points labelled with their multiplier
-/// (points where precision or recall is undefined are left out, as in the paper).
+/// (points where precision or recall is undefined are left out, as in the paper) and the
+/// recommended multiplier marked.
 #[tracing::instrument(skip(app))]
 pub async fn evaluation(app: &App, robot: &str, id: i64, title: Option<String>) -> Result<String> {
     let mut conn = app.db.acquire().await?;
@@ -124,7 +125,8 @@ pub async fn evaluation(app: &App, robot: &str, id: i64, title: Option<String>) 
             evaluation.report.robot
         )
     });
-    app.run_cpu(move || figures::precision_recall_figure(&title, &points))
+    let recommended = evaluation.report.recommended_inertial_multiplier;
+    app.run_cpu(move || figures::precision_recall_figure(&title, &points, recommended))
         .await?
         .map_err(Error::internal)
 }
