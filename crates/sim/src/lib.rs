@@ -7,7 +7,9 @@
 //! - [`simulate`]`(setup, execution, seed, settings, cancelled) -> Result<`[`Trace`]`, `[`SimError`]`>`:
 //!   places the robot, settles it, runs the execution and samples the body angles.
 //!   `cancelled` is polled every [`Settings::cancel_check_steps`] physics steps; when it returns
-//!   true the call ends with [`SimError::Cancelled`].
+//!   true the call ends with [`SimError::Cancelled`]. A run whose physics blows up (a state
+//!   that is not finite, or the torso turning faster than [`MAX_TORSO_SPEED`]) ends with
+//!   [`SimError::Diverged`], never with a trace.
 //!
 //! # Executions (paper, Section 3.2)
 //! "Placed in a pose" means: the initial pose overlaid with the keyframes up to that point (a
@@ -30,7 +32,7 @@
 //! AngleX (roll) and AngleY (pitch) of the torso relative to gravity, as NAO's inertial unit
 //! reports them (AngleY > 0 leaning forward, AngleX > 0 leaning right), sampled at
 //! `sample_rate_hz` from time 0: b = ⌈d·f⌉ + 1 samples for a motion of d seconds (d·f + 1 when
-//! d·f is whole). A fall is the first sample whose |angle| exceeds
+//! d·f is whole), each wrapped to (−π, π]. A fall is the first sample whose |angle| exceeds
 //! [`Settings::fallen_threshold`] on [`Settings::fall_axis`]; the recording stops
 //! [`Settings::stop_after_fall_s`] later, so a fallen trace can be shorter than b.
 //!
@@ -386,9 +388,62 @@ pub enum SimError {
     /// rapier refused the robot as built: a bug in the model, not in the input.
     #[error("model error: {0}")]
     Model(String),
+    /// The physics blew up: what it would have recorded is not a robot's motion, so it is
+    /// not returned as data. `at_s` is the simulated time (negative while settling).
+    #[error("the simulation diverged {at_s:.3} s into the execution: {cause}")]
+    Diverged {
+        /// When it was noticed, from time 0.
+        at_s: f64,
+        /// What was out of bounds.
+        cause: Divergence,
+    },
     /// `cancelled` returned true.
     #[error("cancelled")]
     Cancelled,
+}
+
+/// How a simulation's state left what a NAO can do.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Divergence {
+    /// A body's pose or a joint's velocity became infinite or NaN.
+    #[error("a body's pose or velocity is not a finite number")]
+    NonFinite,
+    /// The torso turned faster than [`MAX_TORSO_SPEED`] (the speed, rad/s).
+    #[error("the torso turns at {0:.1} rad/s, beyond the {MAX_TORSO_SPEED} rad/s a NAO can reach")]
+    TooFast(f64),
+}
+
+/// The fastest the torso may turn (rad/s, world frame) before the simulation counts as
+/// diverged. The torso turns relative to the floor by at most the rate of the six leg joints
+/// between a sole and it plus the rate of the foot itself. At their motors' no-load speeds
+/// (NAO V4 joint-side figures: AnkleRoll, HipRoll, HipYawPitch 4.318 rad/s; AnklePitch,
+/// KneePitch, HipPitch 6.643 rad/s) the joints give 32.9 rad/s; a whole robot toppling over
+/// a sole edge, a 0.573 m rod pivoting at one end, reaches √(3g/L) = 7.2 rad/s when it lies
+/// flat. So a sound run stays under 40 rad/s; twice that leaves room for the short spikes of
+/// a hard impact, while a solver that blows up passes it by orders of magnitude.
+pub const MAX_TORSO_SPEED: f64 = 80.0;
+
+/// Whether the state after a physics step is one a NAO can be in; see [`SimError::Diverged`].
+fn check_state((torso_speed, finite): (f64, bool), at_s: f64) -> Result<(), SimError> {
+    let cause = if !finite || !torso_speed.is_finite() {
+        Divergence::NonFinite
+    } else if torso_speed > MAX_TORSO_SPEED {
+        Divergence::TooFast(torso_speed)
+    } else {
+        return Ok(());
+    };
+    Err(SimError::Diverged { at_s, cause })
+}
+
+/// `angle` wrapped to (−π, π], as the inertial unit reports angles.
+pub(crate) fn wrap_angle(angle: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let wrapped = angle - TAU * (angle / TAU).round();
+    if wrapped <= -PI {
+        wrapped + TAU
+    } else {
+        wrapped
+    }
 }
 
 /// Draws of one run, in a fixed order so a seed always means the same perturbation.
@@ -475,7 +530,8 @@ fn check(setup: &RobotSetup, settings: &Settings) -> Result<(), SimError> {
 ///
 /// # Errors
 ///
-/// [`SimError`]: an unsupported model, a bad setup, settings or keyframes, or cancellation.
+/// [`SimError`]: an unsupported model, a bad setup, settings or keyframes, a run that
+/// diverged, or cancellation.
 pub fn simulate(
     setup: &RobotSetup,
     execution: &Execution<'_>,
@@ -532,7 +588,9 @@ pub(crate) fn run(
     for s in 0..settle_steps {
         robot.step();
         tick(&mut steps)?;
-        observe((s + 1) as f64 * dt - settings.settle_s, &robot);
+        let t = (s + 1) as f64 * dt - settings.settle_s;
+        check_state(robot.motion_state(), t)?;
+        observe(t, &robot);
     }
 
     let f = setup.sample_rate_hz;
@@ -549,8 +607,9 @@ pub(crate) fn run(
         simulated_s: 0.0,
     };
     let mut record = |trace: &mut Trace, t: f64, (x, y): (f64, f64)| {
-        let x = x + d.imu_sigma * d.imu.normal();
-        let y = y + d.imu_sigma * d.imu.normal();
+        // Noise cannot carry a sample out of the inertial unit's range.
+        let x = wrap_angle(x + d.imu_sigma * d.imu.normal());
+        let y = wrap_angle(y + d.imu_sigma * d.imu.normal());
         trace.angle_x.push(x);
         trace.angle_y.push(y);
         if trace.fell {
@@ -585,6 +644,7 @@ pub(crate) fn run(
         robot.command(&pos, &vel);
         robot.step();
         tick(&mut steps)?;
+        check_state(robot.motion_state(), t1)?;
         observe(t1, &robot);
         let now = robot.body_angles();
         let t0 = k as f64 * dt;
@@ -596,7 +656,9 @@ pub(crate) fn run(
                 break;
             }
             let w = ((ts - t0) / dt).clamp(0.0, 1.0);
-            let angles = (prev.0 + w * (now.0 - prev.0), prev.1 + w * (now.1 - prev.1));
+            // The short way round: a roll through ±π between two steps stays near ±π.
+            let between = |a: f64, b: f64| a + w * wrap_angle(b - a);
+            let angles = (between(prev.0, now.0), between(prev.1, now.1));
             record(&mut trace, ts, angles);
         }
         prev = now;

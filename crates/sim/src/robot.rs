@@ -474,6 +474,33 @@ impl World {
         body_angles(*self.world.bodies[self.torso].rotation())
     }
 
+    /// The torso's angular speed (rad/s, world frame) and whether every generalized velocity
+    /// and body pose is finite: what [`super::check_state`] judges divergence by. The speed
+    /// is the free root joint's (its angular part follows the linear one), as the solver left
+    /// it after the step.
+    pub(crate) fn motion_state(&self) -> (f64, bool) {
+        let (mb, _) = self.world.multibody_joints.get(self.handle).expect("robot");
+        let v = mb.generalized_velocity();
+        let poses_finite = self.world.bodies.iter().all(|(_, body)| {
+            let pose = body.position();
+            pose.translation.is_finite() && pose.rotation.is_finite()
+        });
+        let finite = poses_finite && v.iter().all(|x| x.is_finite());
+        let spin = Vec3::new(v[3], v[4], v[5]).length();
+        (spin as f64, finite)
+    }
+
+    /// For the divergence tests: the torso set spinning at `angvel` (rad/s, world frame).
+    #[cfg(test)]
+    pub(crate) fn spin_torso(&mut self, angvel: Vec3) {
+        let (mb, _) = self
+            .world
+            .multibody_joints
+            .get_mut(self.handle)
+            .expect("robot");
+        mb.generalized_velocity_mut().as_mut_slice()[3..6].copy_from_slice(&angvel.to_array());
+    }
+
     /// How far the centre of mass lies behind the front edge and ahead of the back edge of
     /// the soles on the floor (m), along the robot's forward axis (+X after [`World::place`]).
     pub(crate) fn support_margins(&self) -> (f64, f64) {

@@ -22,6 +22,19 @@ fn h25() -> RobotSetup {
     RobotSetup::new(Model::NaoH25)
 }
 
+/// Motions at full speed, recorded until 2 s after a fall: the robot ends on the floor.
+fn to_the_floor() -> (RobotSetup, Settings) {
+    let setup = RobotSetup {
+        velocity_fraction: 1.0,
+        ..h25()
+    };
+    let settings = Settings {
+        stop_after_fall_s: 2.0,
+        ..quiet()
+    };
+    (setup, settings)
+}
+
 #[test]
 fn stands_in_stand_init_for_10_s_without_tilting_or_sliding() {
     let hold = [pose(10.0, &[])];
@@ -58,14 +71,7 @@ fn stands_in_stand_init_for_10_s_without_tilting_or_sliding() {
 #[test]
 fn violent_hip_swing_falls_and_angle_y_points_where_it_fell() {
     let violent = hip_whip();
-    let setup = RobotSetup {
-        velocity_fraction: 1.0,
-        ..h25()
-    };
-    let settings = Settings {
-        stop_after_fall_s: 2.0,
-        ..quiet()
-    };
+    let (setup, settings) = to_the_floor();
     let mut last = None;
     let trace = run(
         &setup,
@@ -644,4 +650,99 @@ fn static_balance_of_stand_init_matches_the_kinematic_derivation() {
     let lean = static_balance(Model::NaoH25, &leaning).unwrap();
     let moved = 0.0717 - lean.toe_margin_m;
     assert!((0.02..0.035).contains(&moved), "{lean:?}");
+}
+
+#[test]
+fn angles_wrap_into_minus_pi_to_pi_keeping_their_direction() {
+    use std::f64::consts::{PI, TAU};
+    assert_eq!(wrap_angle(PI), PI);
+    assert_eq!(wrap_angle(-PI), PI, "−π is π: the range is half-open at −π");
+    assert_eq!(wrap_angle(0.25), 0.25);
+    // A sweep over ±5,100 rad (the reported 5,093 rad included), steps not commensurate with π.
+    for k in -200_000..=200_000 {
+        let angle = k as f64 * 0.025_5;
+        let wrapped = wrap_angle(angle);
+        assert!(-PI < wrapped && wrapped <= PI, "{angle} -> {wrapped}");
+        let turns = (angle - wrapped) / TAU;
+        assert!((turns - turns.round()).abs() < 1e-9, "{angle} -> {wrapped}");
+    }
+}
+
+#[test]
+fn falls_report_angles_in_range_and_turn_the_torso_well_under_the_divergence_bound() {
+    let (setup, settings) = to_the_floor();
+    for (motion, name) in [(hip_whip(), "hip whip"), (lean_back(), "lean back")] {
+        let mut fastest: f64 = 0.0;
+        let trace = run(
+            &setup,
+            &Execution::Single(&motion),
+            1,
+            &settings,
+            &never,
+            &mut |_, robot| fastest = fastest.max(robot.motion_state().0),
+        )
+        .unwrap();
+        assert!(trace.fell, "{name}");
+        for angle in trace.angle_x.iter().chain(&trace.angle_y) {
+            assert!(
+                -std::f64::consts::PI < *angle && *angle <= std::f64::consts::PI,
+                "{name}: {angle}"
+            );
+        }
+        // The fall and the impact stay within the 40 rad/s MAX_TORSO_SPEED's comment argues.
+        println!("{name}: the torso turned at up to {fastest:.1} rad/s");
+        assert!(fastest < MAX_TORSO_SPEED / 2.0, "{name}: {fastest} rad/s");
+    }
+}
+
+#[test]
+fn a_state_beyond_what_a_nao_can_do_is_an_error_naming_its_cause() {
+    assert_eq!(check_state((MAX_TORSO_SPEED, true), 0.5), Ok(()));
+    let too_fast = check_state((MAX_TORSO_SPEED * 3.0, true), 0.5).unwrap_err();
+    assert_eq!(
+        too_fast,
+        SimError::Diverged {
+            at_s: 0.5,
+            cause: Divergence::TooFast(MAX_TORSO_SPEED * 3.0)
+        }
+    );
+    assert_eq!(
+        too_fast.to_string(),
+        "the simulation diverged 0.500 s into the execution: the torso turns at 240.0 rad/s, \
+         beyond the 80 rad/s a NAO can reach"
+    );
+    for state in [(f64::NAN, true), (f64::INFINITY, true), (1.0, false)] {
+        assert_eq!(
+            check_state(state, -0.1),
+            Err(SimError::Diverged {
+                at_s: -0.1,
+                cause: Divergence::NonFinite
+            }),
+            "{state:?}"
+        );
+    }
+    assert!(
+        check_state((1.0, false), 2.0)
+            .unwrap_err()
+            .to_string()
+            .contains("not a finite number")
+    );
+
+    // A robot set spinning shows it after the next step: the state check reads the solver's.
+    let settings = quiet();
+    let mut robot = World::new(Model::NaoH25, &settings, &Variation::NOMINAL).unwrap();
+    robot.place(&motion::initial_pose(Model::NaoH25, &Default::default()).unwrap());
+    robot.step();
+    assert_eq!(check_state(robot.motion_state(), 0.0), Ok(()));
+    robot.spin_torso(rapier3d::glamx::Vec3::new(0.0, 500.0, 0.0));
+    robot.step();
+    let (speed, finite) = robot.motion_state();
+    assert!(finite && speed > MAX_TORSO_SPEED, "{speed} rad/s");
+    assert!(matches!(
+        check_state((speed, finite), 0.01),
+        Err(SimError::Diverged {
+            cause: Divergence::TooFast(_),
+            ..
+        })
+    ));
 }
