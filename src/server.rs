@@ -340,7 +340,15 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
     let worker_tasks = start_workers(&workers, worker_count, &args.database.db).await?;
     let app = http::router(state);
     let listener = TcpListener::bind(args.addr).await?;
-    tracing::info!(addr = %listener.local_addr()?, db = %args.database.db, "listening");
+    let addr = listener.local_addr()?;
+    let root = browsable_root(addr);
+    tracing::info!(
+        %addr,
+        db = %args.database.db,
+        page = %root,
+        docs = %format!("{root}docs"),
+        "listening: the web page is at {root}, the API reference at {root}docs"
+    );
     let limits = ConnectionLimits {
         header_timeout: std::time::Duration::from_secs(args.header_timeout_seconds),
         max_connections: args.max_connections,
@@ -519,9 +527,32 @@ pub fn healthcheck(url: &str) -> Result<(), Box<dyn std::error::Error>> {
     }
 }
 
+/// The service's root URL as a browser on this machine reaches it: a wildcard address
+/// (`0.0.0.0`, `::`) is not one a browser can open, so loopback stands for it.
+fn browsable_root(addr: SocketAddr) -> String {
+    let ip = match addr.ip() {
+        std::net::IpAddr::V4(ip) if ip.is_unspecified() => std::net::Ipv4Addr::LOCALHOST.into(),
+        std::net::IpAddr::V6(ip) if ip.is_unspecified() => std::net::Ipv6Addr::LOCALHOST.into(),
+        ip => ip,
+    };
+    format!("http://{}/", SocketAddr::new(ip, addr.port()))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_logged_root_is_one_a_browser_opens() {
+        for (bound, root) in [
+            ("127.0.0.1:8080", "http://127.0.0.1:8080/"),
+            ("0.0.0.0:9000", "http://127.0.0.1:9000/"),
+            ("[::]:80", "http://[::1]:80/"),
+            ("192.168.1.5:8080", "http://192.168.1.5:8080/"),
+        ] {
+            assert_eq!(browsable_root(bound.parse().unwrap()), root, "{bound}");
+        }
+    }
 
     #[test]
     fn cors_origins_are_scheme_host_and_port_or_a_star() {

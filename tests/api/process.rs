@@ -288,6 +288,12 @@ fn json_logs_carry_the_request_id_the_response_has() {
 fn serves_over_tcp_and_finishes_in_flight_requests_on_sigterm() {
     let db = TestDb::blocking("tcp");
     let mut server = Server::start(&db);
+    // The line that says it listens gives a newcomer the page and the docs to open.
+    let listening = server.log.lock().unwrap()[0].clone();
+    let root = format!("http://{}/", server.addr);
+    for url in [root.clone(), format!("{root}docs")] {
+        assert!(listening.contains(&url), "{url} in {listening}");
+    }
     assert_eq!(
         server.call(Method::GET, "/healthz", None).expect(200),
         json!({"status": "ok"})
