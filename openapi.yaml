@@ -1190,7 +1190,14 @@ paths:
               description: A ROS 2 bag in MCAP with a `sensor_msgs/msg/Imu` topic (see above).
       responses:
         '201':
-          description: The recording was stored as the next iteration of its key.
+          description: |
+            The recording was stored as the next iteration of its key. Its `warnings` say
+            what the caller should know about the samples: a `single` or `start_single`
+            recording whose angle passes the default fall threshold (1 rad on angle Y,
+            predictions' `fallen_threshold` and `axis` defaults) is stored, as it may be what
+            the robot does, with a warning that the primitive falls on its own (the paper
+            records only primitives that stand alone) and every sequence through it will be
+            predicted to fall.
           headers:
             Location:
               $ref: '#/components/headers/Location'
@@ -1592,7 +1599,9 @@ paths:
         - bearer: []
         - {}
       description: |
-        Queues simulation jobs and answers 202 with them at once; the simulations run in the
+        Queues simulation jobs and answers 202 with them at once, with their overall
+        `progress` and `jobs_url`, the list of exactly these jobs, whose `progress` follows
+        them as they run (a fill's overall progress); the simulations run in the
         background (see Simulation in the introduction). Follow a job with
         `GET /v1/jobs/{id}`. The robot must be of a model the simulator knows (`nao-h25` or
         `nao-h21`); an `other` robot gets 422. A request is one of two forms:
@@ -1603,8 +1612,8 @@ paths:
           recordings already stored plus the iterations that queued or running jobs of the
           robot will still record, and queues one job per key that falls short, for the
           difference. Keys involving a primitive without keyframes are skipped: it cannot
-          be simulated. `jobs` is empty when nothing is missing. A fill names no
-          primitives.
+          be simulated. When nothing is missing the answer is 200 with no jobs and a
+          `detail` that says so ("nothing to fill: ..."). A fill names no primitives.
         * `{"kind": ...}` queues one job of that kind: `single` or `start_single` names
           `primitive`; `interpolation` names `from` and `to` (two different primitives);
           `sequence` names `sequence`, 1 to 1000 primitives where none directly follows
@@ -1650,10 +1659,16 @@ paths:
       parameters:
         - $ref: '#/components/parameters/IdempotencyKey'
       responses:
-        '202':
+        '200':
           description: |
-            The jobs were queued, in queue order. A fill that finds nothing missing
-            answers with an empty `jobs`.
+            A fill found nothing missing: nothing was queued, `jobs` is empty and `detail`
+            says why.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/QueuedJobs'
+        '202':
+          description: The jobs were queued, in queue order.
           content:
             application/json:
               schema:
@@ -1692,13 +1707,38 @@ paths:
       security:
         - bearer: []
         - {}
-      description: Lists the robot's jobs of every status, in creation order (the order they run in).
+      description: |
+        Lists the robot's jobs, in creation order (the order they run in), with the overall
+        `progress` of every job the filters match (not only this page's). The filters
+        combine with AND: `status`, and the id range `first_job`..`last_job` (inclusive),
+        which a simulation request's `jobs_url` gives, so that a fill's overall progress is
+        one GET. An unknown `status` is 400.
       parameters:
+        - name: status
+          in: query
+          required: false
+          description: Only jobs in this status.
+          schema:
+            $ref: '#/components/schemas/JobStatus'
+        - name: first_job
+          in: query
+          required: false
+          description: Only jobs with this id or a later one.
+          schema:
+            type: integer
+            format: int64
+        - name: last_job
+          in: query
+          required: false
+          description: Only jobs with this id or an earlier one.
+          schema:
+            type: integer
+            format: int64
         - $ref: '#/components/parameters/Limit'
         - $ref: '#/components/parameters/Cursor'
       responses:
         '200':
-          description: One page of jobs, in creation order.
+          description: One page of jobs, in creation order, and the progress of all that match.
           content:
             application/json:
               schema:
@@ -3296,6 +3336,13 @@ components:
             for an uploaded one. Simulating with the same seed gives the same samples.
         created_at:
           $ref: '#/components/schemas/Timestamp'
+        warnings:
+          type: array
+          items:
+            type: string
+          description: |
+            Only in the answer of an upload (always there, possibly empty): sentences about
+            its samples, such as a primitive alone that falls.
       if:
         required: [kind]
         properties:
@@ -3392,15 +3439,17 @@ components:
     Coverage:
       type: object
       additionalProperties: false
-      required: [primitives, interpolations, missing, complete]
+      required: [primitives, interpolations, missing, falls_alone, complete]
       properties:
         primitives:
           type: array
-          description: Per primitive, how many `single` and `start_single` iterations are recorded.
+          description: |
+            Per primitive, how many `single` and `start_single` iterations are recorded, and
+            how many of them pass the default fall threshold (1 rad on angle Y) on their own.
           items:
             type: object
             additionalProperties: false
-            required: [name, single, start_single]
+            required: [name, single, start_single, single_falling, start_single_falling]
             properties:
               name:
                 $ref: '#/components/schemas/Name'
@@ -3408,6 +3457,12 @@ components:
                 type: integer
                 minimum: 0
               start_single:
+                type: integer
+                minimum: 0
+              single_falling:
+                type: integer
+                minimum: 0
+              start_single_falling:
                 type: integer
                 minimum: 0
         interpolations:
@@ -3430,6 +3485,28 @@ components:
           description: Every key without any recording.
           items:
             $ref: '#/components/schemas/RecordingKey'
+        falls_alone:
+          type: array
+          description: |
+            Every `single` and `start_single` recording whose angle passes the default fall
+            threshold, in the library's order, each with the warning its upload answered:
+            the paper takes each primitive alone to stand, so these make every sequence
+            through their primitive be predicted to fall.
+          items:
+            type: object
+            additionalProperties: false
+            required: [id, kind, primitive, warning]
+            properties:
+              id:
+                type: integer
+                format: int64
+              kind:
+                type: string
+                enum: [single, start_single]
+              primitive:
+                $ref: '#/components/schemas/Name'
+              warning:
+                type: string
         complete:
           type: boolean
           description: True when `missing` is empty.
@@ -3869,7 +3946,7 @@ components:
     JobPage:
       type: object
       additionalProperties: false
-      required: [items, next_cursor]
+      required: [items, next_cursor, progress]
       properties:
         items:
           type: array
@@ -3878,16 +3955,54 @@ components:
         next_cursor:
           type: [string, 'null']
           description: Pass this as `cursor` to get the next page; null on the last page.
+        progress:
+          $ref: '#/components/schemas/JobsProgress'
+          description: Over every job the filters match, not only this page's.
     QueuedJobs:
       type: object
       additionalProperties: false
-      required: [jobs]
+      required: [jobs, progress, jobs_url]
       properties:
         jobs:
           type: array
           description: The jobs just queued, each with status `queued`. Possibly empty.
           items:
             $ref: '#/components/schemas/Job'
+        progress:
+          $ref: '#/components/schemas/JobsProgress'
+        jobs_url:
+          type: [string, 'null']
+          description: |
+            `GET` it for exactly these jobs (by `first_job` and `last_job`: a request's jobs
+            are queued together, so their ids are a range of the robot's) and their overall
+            `progress` as they run; null when nothing was queued.
+          examples:
+            - /v1/robots/nao/jobs?first_job=12&last_job=41
+        detail:
+          type: string
+          description: Only when nothing was queued, why (a fill with nothing missing).
+    JobsProgress:
+      type: object
+      additionalProperties: false
+      description: How far a set of jobs got, summed over all of them.
+      required: [jobs, completed, iterations, fraction]
+      properties:
+        jobs:
+          type: integer
+          minimum: 0
+        completed:
+          type: integer
+          minimum: 0
+          description: Iterations stored.
+        iterations:
+          type: integer
+          minimum: 0
+          description: Iterations asked for.
+        fraction:
+          type: number
+          minimum: 0
+          maximum: 1
+          description: completed / iterations; 1 when there is nothing to do.
     NewTrial:
       type: object
       additionalProperties: false

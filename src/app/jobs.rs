@@ -241,13 +241,85 @@ impl JobWatch {
     }
 }
 
-/// A page of a robot's jobs, oldest first.
+/// How far a set of jobs got, over all of them: a fill's overall progress.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct JobsProgress {
+    /// How many jobs.
+    pub jobs: i64,
+    /// Iterations stored, summed over the jobs.
+    pub completed: i64,
+    /// Iterations asked for, summed over the jobs.
+    pub iterations: i64,
+    /// completed / iterations; 1 when there is nothing to do.
+    pub fraction: f64,
+}
+
+impl JobsProgress {
+    /// The progress of `jobs` jobs with these sums.
+    pub fn new(jobs: i64, completed: i64, iterations: i64) -> Self {
+        JobsProgress {
+            jobs,
+            completed,
+            iterations,
+            fraction: if iterations == 0 {
+                1.0
+            } else {
+                completed as f64 / iterations as f64
+            },
+        }
+    }
+
+    /// The progress of these jobs.
+    pub fn of(jobs: &[JobView]) -> Self {
+        JobsProgress::new(
+            jobs.len() as i64,
+            jobs.iter().map(|j| j.completed).sum(),
+            jobs.iter().map(|j| j.iterations).sum(),
+        )
+    }
+}
+
+/// Which of a robot's jobs a list shows; every filter given must match.
+#[derive(Debug, Default)]
+pub struct JobFilter {
+    /// Only jobs in this status.
+    pub status: Option<JobStatus>,
+    /// Only jobs with this id or a later one (a fill's first job).
+    pub first: Option<i64>,
+    /// Only jobs with this id or an earlier one (a fill's last job).
+    pub last: Option<i64>,
+}
+
+/// A page of a robot's jobs and the progress of every job the filter matches.
+pub struct JobList {
+    /// The page, oldest first.
+    pub page: Page<JobView>,
+    /// Over every job the filter matches, not only this page's.
+    pub progress: JobsProgress,
+}
+
+/// A page of a robot's jobs that match the filter, oldest first, with their overall progress.
 #[tracing::instrument(skip(app))]
-pub async fn list(app: &App, robot: &str, after: i64, limit: u32) -> Result<Page<JobView>> {
+pub async fn list(
+    app: &App,
+    robot: &str,
+    filter: &JobFilter,
+    after: i64,
+    limit: u32,
+) -> Result<JobList> {
+    let filter = storage::jobs::Filter {
+        status: filter.status.map(JobStatus::as_str),
+        first: filter.first,
+        last: filter.last,
+    };
     let mut conn = app.db.acquire().await?;
     let robot = find_robot(&mut conn, robot).await?;
-    let page = storage::jobs::list(&mut conn, robot.id, after, limit).await?;
-    Ok(page.map(|job| JobView::new(job, &robot.name)))
+    let page = storage::jobs::list_filtered(&mut conn, robot.id, filter, after, limit).await?;
+    let (jobs, completed, iterations) = storage::jobs::totals(&mut conn, robot.id, filter).await?;
+    Ok(JobList {
+        page: page.map(|job| JobView::new(job, &robot.name)),
+        progress: JobsProgress::new(jobs, completed, iterations),
+    })
 }
 
 /// Cancels a queued or running job; a running simulation stops at its next check and the

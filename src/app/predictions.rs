@@ -299,7 +299,7 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
                     .iterations
                     .unwrap_or(simulations::DEFAULT_ITERATIONS);
                 let jobs = simulations::queue_missing(app, &robot, &missing, iterations).await?;
-                Ok(Prediction::Queued(QueuedJobs { jobs }))
+                Ok(Prediction::Queued(QueuedJobs::new(&robot, jobs, None)))
             }
         };
     }

@@ -10,7 +10,9 @@ use crate::storage::primitives::Primitive;
 use crate::storage::recordings::{NewRecording, Recording, Summary};
 use crate::storage::robots::Robot;
 use crate::storage::{self, Page};
-use profeasm_core::domain::{Name, RecordingKey, RecordingKind, Source};
+use profeasm_core::algorithms::Params;
+use profeasm_core::domain::{Axis, Name, RecordingKey, RecordingKind, Source};
+use profeasm_core::falls::{RecordedFall, first_fall};
 use profeasm_formats::imu::ImuTrace;
 use profeasm_formats::{imu_csv, ros_bag};
 use serde::{Deserialize, Serialize};
@@ -372,14 +374,56 @@ impl JsonUpload {
     }
 }
 
-/// Stores one iteration of a recording at the robot's rate.
+/// A stored recording as its upload answers it: the summary, and what the caller should know
+/// about the samples.
+#[derive(Debug, Serialize)]
+pub struct Uploaded {
+    /// The recording.
+    #[serde(flatten)]
+    pub summary: SummaryView,
+    /// Sentences about the samples; empty when there is nothing to say.
+    pub warnings: Vec<String>,
+}
+
+/// The fall threshold and axis a recording is checked against: a prediction's defaults
+/// (`fallen_threshold` 1 rad on angle Y, the paper's), as a robot has no threshold of its own.
+fn default_fall_check() -> (f64, Axis) {
+    (Params::default().fallen_threshold, Axis::default())
+}
+
+/// Whether a recording of `kind` is of a primitive alone, which the paper takes to be stable.
+fn of_a_primitive_alone(kind: RecordingKind) -> bool {
+    matches!(kind, RecordingKind::Single | RecordingKind::StartSingle)
+}
+
+/// The warning for a recording of a primitive alone whose angle passes the fall threshold.
+fn falls_alone_warning(key: &RecordingKey, fall: &RecordedFall, rate: f64) -> String {
+    let (threshold, _) = default_fall_check();
+    let (kind, primitive) = match key {
+        RecordingKey::Single { primitive } => ("single", primitive),
+        RecordingKey::StartSingle { primitive } => ("start_single", primitive),
+        RecordingKey::Interpolation { from, .. } => ("interpolation", from),
+    };
+    format!(
+        "this {kind} recording of {primitive} falls on its own: angle {} reaches {:.3} rad at {:.2} s, \
+         beyond the {threshold} rad fall threshold predictions use by default; the primitive alone \
+         should stand (the paper records only primitives that do), and every sequence through it \
+         will be predicted to fall",
+        if fall.axis == Axis::X { "X" } else { "Y" },
+        fall.angle,
+        fall.sample as f64 / rate,
+    )
+}
+
+/// Stores one iteration of a recording at the robot's rate; a recording of a primitive alone
+/// that falls is stored too (it may be what the robot does), with a warning.
 #[tracing::instrument(skip(app, target, samples))]
 pub async fn upload<B: AsRef<[u8]> + Send + 'static>(
     app: &App,
     robot: &str,
     target: Target,
     samples: Samples<B>,
-) -> Result<SummaryView> {
+) -> Result<Uploaded> {
     let given_rate = target.sample_rate_hz;
     let delimiter = target.delimiter.map(CsvDelimiter::byte);
     let topic = target.topic.clone();
@@ -433,7 +477,17 @@ pub async fn upload<B: AsRef<[u8]> + Send + 'static>(
         .await?
         .expect("inserted in this transaction");
     tx.commit().await?;
-    Ok(stored.summary.into())
+    let (threshold, axis) = default_fall_check();
+    let warnings = of_a_primitive_alone(key.kind())
+        .then(|| first_fall(&angle_x, &angle_y, axis, threshold))
+        .flatten()
+        .map(|fall| falls_alone_warning(&key, &fall, robot.sample_rate_hz))
+        .into_iter()
+        .collect();
+    Ok(Uploaded {
+        summary: stored.summary.into(),
+        warnings,
+    })
 }
 
 /// Which recordings a list shows; every filter given must match.
@@ -496,7 +550,7 @@ pub async fn delete(app: &App, robot: &str, id: i64) -> Result<()> {
     Ok(())
 }
 
-/// How many iterations a primitive's own recordings have.
+/// How many iterations a primitive's own recordings have, and how many of them fall.
 #[derive(Debug, Serialize)]
 pub struct PrimitiveCoverage {
     /// The primitive.
@@ -505,6 +559,10 @@ pub struct PrimitiveCoverage {
     pub single: i64,
     /// Iterations of start_single_P.
     pub start_single: i64,
+    /// Iterations of single_P whose angle passes the default fall threshold.
+    pub single_falling: i64,
+    /// Iterations of start_single_P whose angle passes the default fall threshold.
+    pub start_single_falling: i64,
 }
 
 /// How many iterations an ordered pair's interpolation has.
@@ -527,8 +585,23 @@ pub struct Coverage {
     pub interpolations: Vec<PairCoverage>,
     /// Every key without a single recording.
     pub missing: Vec<RecordingKey>,
+    /// Every recording of a primitive alone (single, start_single) that passes the default
+    /// fall threshold, which the paper takes never to happen.
+    pub falls_alone: Vec<FallingRecording>,
     /// Whether nothing is missing.
     pub complete: bool,
+}
+
+/// A recording of a primitive alone that falls.
+#[derive(Debug, Serialize)]
+pub struct FallingRecording {
+    /// Its id.
+    pub id: i64,
+    /// What it records.
+    #[serde(flatten)]
+    pub key: RecordingKey,
+    /// The sentence its upload answered with.
+    pub warning: String,
 }
 
 /// Iteration counts per recording key, over every primitive and ordered pair of distinct primitives.
@@ -552,6 +625,11 @@ pub(super) async fn coverage_of(
         .collect();
     let count = |key: RecordingKey<i64>| counts.get(&key).copied().unwrap_or(0);
     let name_of: HashMap<i64, &Name> = primitives.iter().map(|p| (p.id, &p.name)).collect();
+    let falls_alone = falling_alone(conn, robot_id, primitives, &name_of).await?;
+    let falling = |key: RecordingKey<i64>| {
+        let key = key.map(|id| name_of[id].clone());
+        falls_alone.iter().filter(|f| f.key == key).count() as i64
+    };
     let mut missing = Vec::new();
     let mut note_missing = |key: RecordingKey<i64>, n: i64| {
         if n == 0 {
@@ -568,6 +646,8 @@ pub(super) async fn coverage_of(
             name: p.name.clone(),
             single,
             start_single,
+            single_falling: falling(RecordingKey::Single { primitive: p.id }),
+            start_single_falling: falling(RecordingKey::StartSingle { primitive: p.id }),
         });
     }
     let mut pairs = Vec::new();
@@ -591,6 +671,46 @@ pub(super) async fn coverage_of(
         primitives: per_primitive,
         interpolations: pairs,
         missing,
+        falls_alone,
         complete,
     })
+}
+
+/// The recordings of primitives alone that pass the default fall threshold, in the order of
+/// the library and then of iterations. Reads only those recordings, and only the watched axis.
+async fn falling_alone(
+    conn: &mut Connection,
+    robot_id: i64,
+    primitives: &[Primitive],
+    name_of: &HashMap<i64, &Name>,
+) -> Result<Vec<FallingRecording>> {
+    let (threshold, axis) = default_fall_check();
+    let keys: Vec<RecordingKey<i64>> = primitives
+        .iter()
+        .flat_map(|p| {
+            [
+                RecordingKey::Single { primitive: p.id },
+                RecordingKey::StartSingle { primitive: p.id },
+            ]
+        })
+        .collect();
+    let rate = storage::robots::get(conn, robot_id)
+        .await?
+        .map_or(1.0, |robot| robot.sample_rate_hz);
+    let mut recordings =
+        storage::recordings::samples_of(conn, robot_id, &keys, axis.into()).await?;
+    recordings.sort_by_key(|r| keys.iter().position(|k| *k == r.key));
+    Ok(recordings
+        .into_iter()
+        .filter_map(|r| {
+            let fall = first_fall(&r.angle_x, &r.angle_y, axis, threshold)?;
+            let key = r.key.map(|id| name_of[id].clone());
+            let warning = falls_alone_warning(&key, &fall, rate);
+            Some(FallingRecording {
+                id: r.id,
+                key,
+                warning,
+            })
+        })
+        .collect())
 }

@@ -2,7 +2,7 @@
 //! the fill planning that predictions share.
 
 use super::error::{Error, FieldError, Result};
-use super::jobs::JobView;
+use super::jobs::{JobView, JobsProgress};
 use super::sequences::check_sequence;
 use super::{App, find_robot, present};
 use crate::storage;
@@ -75,6 +75,34 @@ pub struct SimulationRequest {
 pub struct QueuedJobs {
     /// In the order they run.
     pub jobs: Vec<JobView>,
+    /// Their overall progress as queued (nothing stored yet).
+    pub progress: JobsProgress,
+    /// The list of exactly these jobs, whose `progress` is their overall progress as they
+    /// run; null when nothing was queued.
+    pub jobs_url: Option<String>,
+    /// Why nothing was queued: a fill that found nothing missing.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub detail: Option<String>,
+}
+
+impl QueuedJobs {
+    /// These jobs of `robot`, just queued; `detail` says why there are none, if so.
+    pub(super) fn new(robot: &Robot, jobs: Vec<JobView>, detail: Option<String>) -> Self {
+        // A request's jobs are inserted in one write transaction, so their ids are a range of
+        // the robot's.
+        let jobs_url = jobs.first().zip(jobs.last()).map(|(first, last)| {
+            format!(
+                "/v1/robots/{}/jobs?first_job={}&last_job={}",
+                robot.name, first.id, last.id
+            )
+        });
+        QueuedJobs {
+            progress: JobsProgress::of(&jobs),
+            jobs,
+            jobs_url,
+            detail,
+        }
+    }
 }
 
 /// Checks an iterations count of a request.
@@ -321,12 +349,17 @@ pub async fn simulate(app: &App, robot: &str, request: SimulationRequest) -> Res
     let mut tx = storage::begin_write(&app.db).await?;
     let robot = find_robot(&mut tx, robot).await?;
     let primitives = storage::primitives::all(&mut tx, robot.id).await?;
+    let mut detail = None;
     let jobs = match (&request.fill, request.kind) {
         (Some(Fill::Missing), None) => {
             check_no_target(&request)?;
             check_model(&robot)?;
             check_fill_target(app, iterations)?;
-            queue_fill(&mut tx, &robot, &primitives, iterations, seed, |_| true).await?
+            let jobs = queue_fill(&mut tx, &robot, &primitives, iterations, seed, |_| true).await?;
+            if jobs.is_empty() {
+                detail = Some(nothing_to_fill(&robot, &primitives, iterations));
+            }
+            jobs
         }
         (None, Some(kind)) => {
             let names = job_primitives(&request, kind)?;
@@ -358,7 +391,34 @@ pub async fn simulate(app: &App, robot: &str, request: SimulationRequest) -> Res
     };
     tx.commit().await?;
     app.workers.wake();
-    Ok(QueuedJobs { jobs })
+    Ok(QueuedJobs::new(&robot, jobs, detail))
+}
+
+/// Why a fill queued nothing: every key it could simulate has its iterations.
+fn nothing_to_fill(robot: &Robot, primitives: &[Primitive], iterations: i64) -> String {
+    let without: Vec<&str> = primitives
+        .iter()
+        .filter(|p| p.keyframes.is_none())
+        .map(|p| p.name.as_str())
+        .collect();
+    let mut detail = if primitives.len() == without.len() {
+        format!(
+            "nothing to fill: robot {} has no primitive with keyframes to simulate",
+            robot.name
+        )
+    } else {
+        format!(
+            "nothing to fill: every recording of robot {}'s primitives with keyframes has {iterations} iterations recorded or queued",
+            robot.name
+        )
+    };
+    if !without.is_empty() && without.len() < primitives.len() {
+        detail.push_str(&format!(
+            "; {} without keyframes cannot be simulated",
+            without.join(", ")
+        ));
+    }
+    detail
 }
 
 fn check_no_target(request: &SimulationRequest) -> Result<()> {

@@ -136,6 +136,68 @@ pub async fn list(
     .await
 }
 
+/// Which of a robot's jobs a filtered list shows; every filter given must match.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Filter<'a> {
+    /// Only jobs in this status.
+    pub status: Option<&'a str>,
+    /// Only jobs with this id or a later one.
+    pub first: Option<i64>,
+    /// Only jobs with this id or an earlier one.
+    pub last: Option<i64>,
+}
+
+/// The filter's condition on `jobs`, its parameters from `$2` on.
+macro_rules! filtered {
+    () => {
+        "robot_id = $1 AND ($2 IS NULL OR status = $2)
+         AND ($3 IS NULL OR id >= $3) AND ($4 IS NULL OR id <= $4)"
+    };
+}
+
+/// A page of the robot's jobs that match the filter, in creation (id) order.
+pub async fn list_filtered(
+    conn: &mut Connection,
+    robot_id: i64,
+    filter: Filter<'_>,
+    after: i64,
+    limit: u32,
+) -> Result<Page<Job>, sqlx::Error> {
+    let query = sqlx::query_as(concat!(
+        "SELECT ",
+        columns!(),
+        " FROM jobs WHERE ",
+        filtered!(),
+        " AND id > $5 ORDER BY id LIMIT $6"
+    ))
+    .bind(robot_id)
+    .bind(filter.status)
+    .bind(filter.first)
+    .bind(filter.last)
+    .bind(after);
+    super::fetch_page(conn, query, limit, |j: &Job| j.id).await
+}
+
+/// How many jobs match the filter, and their iterations stored and asked for in all.
+pub async fn totals(
+    conn: &mut Connection,
+    robot_id: i64,
+    filter: Filter<'_>,
+) -> Result<(i64, i64, i64), sqlx::Error> {
+    sqlx::query_as(concat!(
+        "SELECT count(*), CAST(coalesce(sum(completed), 0) AS BIGINT),
+                CAST(coalesce(sum(iterations), 0) AS BIGINT)
+         FROM jobs WHERE ",
+        filtered!()
+    ))
+    .bind(robot_id)
+    .bind(filter.status)
+    .bind(filter.first)
+    .bind(filter.last)
+    .fetch_one(conn)
+    .await
+}
+
 /// The robot's `limit` latest jobs, newest first.
 pub async fn latest(
     conn: &mut Connection,

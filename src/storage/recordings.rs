@@ -47,6 +47,8 @@ pub struct Recording {
 /// The samples of one recording, addressed by primitive row ids, for prediction.
 #[derive(Debug, Clone)]
 pub struct KeyedSamples {
+    /// The recording's row id.
+    pub id: i64,
     /// What it is a recording of, by primitive row id.
     pub key: RecordingKey<i64>,
     /// As [`Recording::angle_x`].
@@ -441,6 +443,7 @@ pub async fn samples_of(
                 .ok_or(sqlx::Error::RowNotFound)?; // one snapshot: cannot happen
             let (angle_x, angle_y) = angles.decode()?;
             samples.push(KeyedSamples {
+                id: recording.id,
                 key: recording.key,
                 angle_x,
                 angle_y,

@@ -246,7 +246,13 @@ async fn figures_are_svg_holding_their_curves() {
         ))
         .await,
     );
-    for label in ["90", "400", "recall", "precision"] {
+    // 90 and 400 score alike here, so they share one label; the recommendation is named.
+    for label in [
+        "90–400",
+        "recall",
+        "precision",
+        "recommended inertialMultiplier: 90",
+    ] {
         assert!(texts.iter().any(|t| t == label), "{label} in {texts:?}");
     }
     assert!(

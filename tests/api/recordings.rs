@@ -620,8 +620,9 @@ async fn coverage_lists_counts_and_what_is_missing() {
     let coverage = app.get("/v1/robots/nao/coverage").await.expect(200);
     assert_eq!(
         coverage["primitives"][0],
-        json!({"name": "A", "single": 2, "start_single": 0})
+        json!({"name": "A", "single": 2, "start_single": 0, "single_falling": 0, "start_single_falling": 0})
     );
+    assert_eq!(coverage["falls_alone"], json!([]));
     assert_eq!(
         coverage["interpolations"].as_array().unwrap().len(),
         6,
@@ -788,5 +789,65 @@ async fn iterations_per_key_are_capped_for_uploads_and_simulations() {
     assert!(
         problem["detail"].as_str().unwrap().contains("single K"),
         "{problem}"
+    );
+}
+
+#[tokio::test]
+async fn a_primitive_that_falls_on_its_own_is_stored_with_a_warning_and_shown_in_coverage() {
+    let app = TestApp::new().await;
+    library(&app).await;
+    let standing = app
+        .record(
+            "nao",
+            json!({"kind": "single", "primitive": "A"}),
+            &[0.0, 1.5, 0.0],
+            &[0.1, 0.5, 1.0],
+        )
+        .await;
+    assert_eq!(
+        standing["warnings"],
+        json!([]),
+        "1 rad is not beyond the threshold, and angle X is not watched"
+    );
+    let falling = app
+        .record(
+            "nao",
+            json!({"kind": "start_single", "primitive": "A"}),
+            &[0.0, 0.0, 0.0, 0.0],
+            &[0.1, 0.6, -1.25, -1.5],
+        )
+        .await;
+    let warnings = falling["warnings"].as_array().unwrap();
+    assert_eq!(warnings.len(), 1, "{falling}");
+    let warning = warnings[0].as_str().unwrap();
+    for part in [
+        "start_single recording of A falls on its own",
+        "-1.250 rad at 0.02 s",
+        "1 rad",
+    ] {
+        assert!(warning.contains(part), "{part} in {warning}");
+    }
+    // An interpolation may fall: the paper does not take those to stand.
+    let interpolation = app
+        .record(
+            "nao",
+            json!({"kind": "interpolation", "from": "A", "to": "B"}),
+            &[0.0, 0.0],
+            &[0.0, 2.0],
+        )
+        .await;
+    assert_eq!(interpolation["warnings"], json!([]));
+    // Lists do not carry the upload's warnings.
+    let listed = app.get("/v1/robots/nao/recordings").await.expect(200);
+    assert!(listed["items"][0].get("warnings").is_none(), "{listed}");
+
+    let coverage = app.get("/v1/robots/nao/coverage").await.expect(200);
+    assert_eq!(
+        coverage["primitives"][0],
+        json!({"name": "A", "single": 1, "start_single": 1, "single_falling": 0, "start_single_falling": 1})
+    );
+    assert_eq!(
+        coverage["falls_alone"],
+        json!([{"id": falling["id"], "kind": "start_single", "primitive": "A", "warning": warning}])
     );
 }

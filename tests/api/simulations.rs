@@ -43,6 +43,26 @@ async fn queue_single(app: &TestApp, primitive: &str, iterations: u32) -> Value 
     jobs_of(&queued)[0]["id"].clone()
 }
 
+/// Asks for a fill when nothing is missing: 200, no jobs, and a detail saying so.
+async fn fill_finds_nothing(app: &TestApp) {
+    let answer = app
+        .post(
+            &format!("/v1/robots/{ROBOT}/simulations"),
+            json!({"fill": "missing", "iterations": 2}),
+        )
+        .await
+        .expect(200);
+    assert_eq!(jobs_of(&answer).len(), 0, "{answer}");
+    assert!(
+        answer["detail"]
+            .as_str()
+            .unwrap()
+            .starts_with("nothing to fill: every recording of robot sim-nao's primitives"),
+        "{answer}"
+    );
+    assert_eq!(answer["jobs_url"], Value::Null);
+}
+
 fn jobs_of(answer: &Value) -> Vec<Value> {
     answer["jobs"].as_array().expect("jobs").clone()
 }
@@ -66,13 +86,38 @@ async fn fill_missing_records_every_key_by_simulation() {
         jobs.iter()
             .all(|j| j["status"] == "queued" && j["iterations"] == 2 && j["completed"] == 0)
     );
-    // What is queued counts: asking again queues nothing.
     assert_eq!(
-        jobs_of(&queue(&app, json!({"fill": "missing", "iterations": 2})).await).len(),
-        0
+        queued["progress"],
+        json!({"jobs": 6, "completed": 0, "iterations": 12, "fraction": 0.0})
     );
+    // What is queued counts: asking again queues nothing, and says so.
+    fill_finds_nothing(&app).await;
+    // A sequence job queued after the fill is not part of its progress.
+    queue(
+        &app,
+        json!({"kind": "sequence", "sequence": ["RaiseLeft", "RaiseRight"], "iterations": 1}),
+    )
+    .await;
 
-    assert_eq!(app.drain_jobs().await, 6);
+    assert_eq!(app.drain_jobs().await, 7);
+    let fill = app
+        .get(queued["jobs_url"].as_str().unwrap())
+        .await
+        .expect(200);
+    assert_eq!(
+        fill["progress"],
+        json!({"jobs": 6, "completed": 12, "iterations": 12, "fraction": 1.0})
+    );
+    let ids = |page: &Value| -> Vec<Value> {
+        jobs_of(&json!({"jobs": page["items"]}))
+            .iter()
+            .map(|j| j["id"].clone())
+            .collect()
+    };
+    assert_eq!(
+        ids(&fill),
+        jobs.iter().map(|j| j["id"].clone()).collect::<Vec<_>>()
+    );
     for queued in &jobs {
         let done = job(&app, &queued["id"]).await;
         assert_eq!(done["status"], "succeeded", "{done}");
@@ -102,10 +147,7 @@ async fn fill_missing_records_every_key_by_simulation() {
         items[0]["seed"], items[1]["seed"],
         "every iteration is perturbed differently"
     );
-    assert_eq!(
-        jobs_of(&queue(&app, json!({"fill": "missing", "iterations": 2})).await).len(),
-        0
-    );
+    fill_finds_nothing(&app).await;
     let answer = app
         .post(
             &format!("/v1/robots/{ROBOT}/predictions"),
@@ -685,4 +727,56 @@ async fn a_job_whose_store_fails_is_retried_later_from_where_it_stopped() {
     assert_eq!(done["completed"], 2, "{done}");
     assert_eq!(done["attempts"], 1, "{done}");
     assert_eq!(done["error"], Value::Null, "{done}");
+}
+
+#[tokio::test]
+async fn jobs_list_by_status_with_their_overall_progress() {
+    let app = TestApp::new().await;
+    gentle_library(&app).await;
+    let first = queue_single(&app, "RaiseLeft", 2).await;
+    assert_eq!(app.drain_jobs().await, 1);
+    queue_single(&app, "RaiseRight", 3).await;
+    let list = |query: &'static str| {
+        let app = &app;
+        async move {
+            app.get(&format!("/v1/robots/{ROBOT}/jobs{query}"))
+                .await
+                .expect(200)
+        }
+    };
+    let done = list("?status=succeeded").await;
+    assert_eq!(done["items"].as_array().unwrap().len(), 1);
+    assert_eq!(done["items"][0]["id"], first);
+    assert_eq!(
+        done["progress"],
+        json!({"jobs": 1, "completed": 2, "iterations": 2, "fraction": 1.0})
+    );
+    let waiting = list("?status=queued").await;
+    assert_eq!(waiting["items"][0]["primitives"], json!(["RaiseRight"]));
+    assert_eq!(
+        waiting["progress"],
+        json!({"jobs": 1, "completed": 0, "iterations": 3, "fraction": 0.0})
+    );
+    // The progress counts every job that matches, not only the page's.
+    let page = list("?limit=1").await;
+    assert_eq!(page["items"].as_array().unwrap().len(), 1);
+    assert_eq!(
+        page["progress"],
+        json!({"jobs": 2, "completed": 2, "iterations": 5, "fraction": 0.4})
+    );
+    assert_eq!(
+        list("?status=failed").await["progress"],
+        json!({"jobs": 0, "completed": 0, "iterations": 0, "fraction": 1.0})
+    );
+    let refused = app
+        .get(&format!("/v1/robots/{ROBOT}/jobs?status=finished"))
+        .await
+        .problem(400);
+    assert!(
+        refused["detail"]
+            .as_str()
+            .unwrap()
+            .contains("unknown variant"),
+        "{refused}"
+    );
 }

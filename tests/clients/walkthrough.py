@@ -507,11 +507,12 @@ def s_sim_fill(ctx: Ctx) -> str:
     recs = expect(list_recordings.sync_detailed(ctx.nao, client=ctx.client), 200, RecordingPage)
     check(len(recs.items) == 18 and all(r.source == Source.SIMULATED and r.seed is not None for r in recs.items),
           f"{len(recs.items)} recordings after the fill")
-    # the same request again queues nothing: everything is filled
+    # the same request again queues nothing: everything is filled, and the answer says so
     again = expect(queue_simulations.sync_detailed(ctx.nao, client=ctx.client,
                                                    body=SimulationRequest(fill="missing", iterations=3, seed=42)),
-                   202, QueuedJobs)
-    check(again.jobs == [], f"a second fill queued {len(again.jobs)} jobs")
+                   200, QueuedJobs)
+    check(again.jobs == [] and str(again.detail).startswith("nothing to fill"),
+          f"a second fill answered {again.to_dict()}")
     return f"{len(jobs)} jobs, 18 recordings in {time.monotonic() - t0:.1f} s"
 
 

@@ -6,6 +6,7 @@
 //! - [`nao`]: the NAO's joint table.
 //! - [`algorithms`]: the paper's Algorithms 2–5 and sequence generation.
 //! - [`batch`]: Algorithm 1 over a robot's keyed recordings, for a batch of sequences.
+//! - [`falls`]: where a recorded trace itself passes the fall threshold.
 //! - [`scoring`]: precision and recall of predictions against trials (Fig. 3).
 //! - [`figures`]: the paper's Fig. 2 and Fig. 3 as SVG.
 #![warn(missing_docs)]
@@ -13,6 +14,7 @@
 pub mod algorithms;
 pub mod batch;
 pub mod domain;
+pub mod falls;
 pub mod figures;
 pub mod nao;
 pub mod scoring;

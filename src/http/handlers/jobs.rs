@@ -1,6 +1,9 @@
 //! `/v1/jobs/{id}`, a robot's `/jobs`, and their changes as server-sent events.
 
-use crate::app::{self, App, jobs::JobView};
+use crate::app::{
+    self, App,
+    jobs::{JobFilter, JobView, JobsProgress},
+};
 use crate::http::helpers::error::{ApiError, ApiResult};
 use crate::http::helpers::extract::{PageBody, PageQuery, Path, Query};
 use crate::http::helpers::limits::RequestTimeout;
@@ -8,7 +11,8 @@ use axum::Json;
 use axum::extract::State;
 use axum::response::sse::{Event, KeepAlive, Sse};
 use futures_util::Stream;
-use serde::Deserialize;
+use profeasm_core::domain::JobStatus;
+use serde::{Deserialize, Serialize};
 use std::convert::Infallible;
 use std::time::Duration;
 
@@ -43,16 +47,46 @@ pub async fn get(
     Ok(Json(app::jobs::wait(&app, id, wait).await?))
 }
 
-/// A page of a robot's jobs.
+/// The filters and page of a job list.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ListQuery {
+    status: Option<JobStatus>,
+    first_job: Option<i64>,
+    last_job: Option<i64>,
+    limit: Option<u32>,
+    cursor: Option<String>,
+}
+
+/// A page of jobs, with the progress of every job the filters match.
+#[derive(Debug, Serialize)]
+pub struct JobPage {
+    #[serde(flatten)]
+    page: PageBody<JobView>,
+    progress: JobsProgress,
+}
+
+/// A page of a robot's jobs, filtered, with their overall progress.
 pub async fn list(
     State(app): State<App>,
     Path(robot): Path<String>,
-    Query(page): Query<PageQuery>,
-) -> ApiResult<Json<PageBody<JobView>>> {
-    let (after, limit) = page.resolve()?;
-    Ok(Json(
-        app::jobs::list(&app, &robot, after, limit).await?.into(),
-    ))
+    Query(query): Query<ListQuery>,
+) -> ApiResult<Json<JobPage>> {
+    let (after, limit) = PageQuery {
+        limit: query.limit,
+        cursor: query.cursor,
+    }
+    .resolve()?;
+    let filter = JobFilter {
+        status: query.status,
+        first: query.first_job,
+        last: query.last_job,
+    };
+    let list = app::jobs::list(&app, &robot, &filter, after, limit).await?;
+    Ok(Json(JobPage {
+        page: list.page.into(),
+        progress: list.progress,
+    }))
 }
 
 /// The robot's jobs as they change, as server-sent events: first every unfinished job, then

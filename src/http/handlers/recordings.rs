@@ -41,7 +41,7 @@ pub async fn create(
             } => (query, Samples::Log { format, body }),
         };
     let stored = app::recordings::upload(&app, &robot, target, samples).await?;
-    let location = format!("/v1/robots/{robot}/recordings/{}", stored.id);
+    let location = format!("/v1/robots/{robot}/recordings/{}", stored.summary.id);
     Ok(created(location, stored))
 }
 
