@@ -335,16 +335,14 @@ fn append_call(tokens: &[Token], i: usize) -> Option<(&'static str, usize)> {
         _ => return None,
     };
     let after_dot = i > 0 && tokens.get(i - 1).is_some_and(|t| t.tok == Tok::Punct('.'));
-    let call = [
-        Tok::Punct('.'),
-        Tok::Ident("append".into()),
-        Tok::Punct('('),
-    ];
-    let matches = tokens
-        .get(i + 1..i + 4)?
-        .iter()
-        .map(|t| &t.tok)
-        .eq(call.iter());
+    let matches = matches!(
+        tokens.get(i + 1..i + 4)?,
+        [
+            Token { tok: Tok::Punct('.'), .. },
+            Token { tok: Tok::Ident(append), .. },
+            Token { tok: Tok::Punct('('), .. },
+        ] if append == "append"
+    );
     (matches && !after_dot).then_some((list, i + 4))
 }
 
@@ -372,7 +370,7 @@ fn function_def(tokens: &[Token], i: usize) -> Option<String> {
 /// Whether `names = …` (new lists for a new export) starts at token `i`.
 fn names_assigned(tokens: &[Token], i: usize) -> bool {
     let tok = |j: usize| tokens.get(j).map(|t| &t.tok);
-    tok(i) == Some(&Tok::Ident("names".into()))
+    matches!(tok(i), Some(Tok::Ident(name)) if name == "names")
         && (i == 0 || tok(i - 1) != Some(&Tok::Punct('.')))
         && tok(i + 1) == Some(&Tok::Punct('='))
         && tok(i + 2) != Some(&Tok::Punct('='))

@@ -59,25 +59,54 @@ fn sniff(header: &str) -> u8 {
     DELIMITERS[most]
 }
 
-/// The 1-based line of the record the reader places at `byte`: the reader's position is
-/// just past the previous record's first terminator character, before any further line
-/// breaks (a CRLF's `\n`, blank lines), so those are skipped first. `\n`, `\r\n` and a
-/// lone `\r` each end a line.
-fn line_at(text: &str, byte: u64) -> usize {
-    let bytes = text.as_bytes();
-    let mut start = usize::try_from(byte)
-        .unwrap_or(bytes.len())
-        .min(bytes.len());
-    while bytes.get(start).is_some_and(|b| matches!(b, b'\r' | b'\n')) {
-        start += 1;
+/// The 1-based lines of the records the reader places at byte offsets: the reader's position
+/// is just past the previous record's first terminator character, before any further line
+/// breaks (a CRLF's `\n`, blank lines), so those are skipped first. `\n`, `\r\n` and a lone
+/// `\r` each end a line.
+///
+/// Records come in file order, so the breaks are counted from where the previous record's
+/// were, not from the start of the text: reading every line number costs one pass in all.
+struct Lines<'t> {
+    bytes: &'t [u8],
+    /// Where counting stopped, and the line breaks before it.
+    counted: usize,
+    breaks: usize,
+}
+
+impl<'t> Lines<'t> {
+    fn new(text: &'t str) -> Self {
+        Lines {
+            bytes: text.as_bytes(),
+            counted: 0,
+            breaks: 0,
+        }
     }
-    let before = &bytes[..start];
-    let breaks = before
-        .iter()
-        .enumerate()
-        .filter(|&(i, &b)| b == b'\n' || (b == b'\r' && before.get(i + 1) != Some(&b'\n')))
-        .count();
-    breaks + 1
+
+    /// The line of the record at `byte`.
+    fn at(&mut self, byte: u64) -> usize {
+        let bytes = self.bytes;
+        let mut start = usize::try_from(byte)
+            .unwrap_or(bytes.len())
+            .min(bytes.len());
+        while bytes.get(start).is_some_and(|b| matches!(b, b'\r' | b'\n')) {
+            start += 1;
+        }
+        if start < self.counted {
+            // Not in file order (the reader never does this): count again from the start.
+            (self.counted, self.breaks) = (0, 0);
+        }
+        // A `\r` ends a line unless a `\n` follows; the byte at `start` is neither, so a
+        // `\r` just before it counts as the whole text would count it.
+        self.breaks += bytes[self.counted..start]
+            .iter()
+            .enumerate()
+            .filter(|&(i, &b)| {
+                b == b'\n' || (b == b'\r' && bytes.get(self.counted + i + 1) != Some(&b'\n'))
+            })
+            .count();
+        self.counted = start;
+        self.breaks + 1
+    }
 }
 
 /// A cell as a number: a spreadsheet that separates with `;` or tabs may write decimals with
@@ -125,6 +154,7 @@ pub fn parse(
                 .unwrap_or(""),
         )
     });
+    let mut lines = Lines::new(text);
     let mut records = csv::ReaderBuilder::new()
         .delimiter(delimiter)
         .has_headers(false)
@@ -136,11 +166,11 @@ pub fn parse(
         .map(|record| {
             record
                 .map(|r| {
-                    let line = line_at(text, r.position().map_or(0, csv::Position::byte));
+                    let line = lines.at(r.position().map_or(0, csv::Position::byte));
                     (r, line)
                 })
                 .map_err(|e| {
-                    let line = line_at(text, e.position().map_or(0, csv::Position::byte));
+                    let line = lines.at(e.position().map_or(0, csv::Position::byte));
                     FormatError::at(line, format!("not CSV: {e}"))
                 })
         });
@@ -413,6 +443,21 @@ mod tests {
         );
         assert_eq!(sniff("\"a;b\",c,d"), b',');
         assert_eq!(sniff("t"), b',');
+    }
+
+    #[test]
+    fn lines_are_counted_once_in_file_order() {
+        // Records at 0, after "a\r\n" (the reader stops past the `\r`), after blank lines and
+        // a lone `\r`.
+        let text = "a\r\nb\n\n\nc\rd\n";
+        let mut lines = Lines::new(text);
+        assert_eq!(lines.at(0), 1);
+        assert_eq!(lines.at(2), 2);
+        assert_eq!(lines.at(6), 5);
+        assert_eq!(lines.at(9), 6);
+        assert_eq!(lines.at(11), 7);
+        // Asked out of order, it counts again from the start.
+        assert_eq!(lines.at(2), 2);
     }
 
     #[test]

@@ -66,7 +66,11 @@ pub fn parse(text: &str, timeline: Option<&str>) -> Result<Vec<Pose>, ImportErro
     }
     let doc = Document::parse(text)
         .map_err(|e| FormatError::at(e.pos().row as usize, format!("not well-formed XML: {e}")))?;
-    let line = |node: Node<'_, '_>| doc.text_pos_at(node.range().start).row as usize;
+    // roxmltree's `text_pos_at` counts the lines from the start of the text at every call,
+    // which made a file of many keys quadratic: the line breaks are found once instead, and a
+    // node's line is the breaks before it (roxmltree's rows, which count `\n` alone).
+    let breaks: Vec<usize> = text.match_indices('\n').map(|(at, _)| at).collect();
+    let line = |node: Node<'_, '_>| breaks.partition_point(|&at| at < node.range().start) + 1;
     let root = doc.root_element();
     let motions: Vec<Node<'_, '_>> = doc
         .descendants()
