@@ -2759,7 +2759,7 @@ components:
             status: 409
             detail: experiment 3 has succeeded already
     PayloadTooLarge:
-      description: The body is larger than the server accepts (16 MiB by default, see PROFEASM_MAX_BODY_BYTES).
+      description: The body is larger than the server accepts (16 MiB by default, see PROFEASM_MAX_BODY_BYTES); the detail states the limit in bytes.
       content:
         application/problem+json:
           schema:
@@ -2768,7 +2768,7 @@ components:
             type: urn:profeasm:problem:payload-too-large
             title: Payload Too Large
             status: 413
-            detail: the request body is larger than the server accepts (see PROFEASM_MAX_BODY_BYTES)
+            detail: the request body is larger than the 16777216 bytes this server accepts, counted decompressed (--max-body-bytes, PROFEASM_MAX_BODY_BYTES)
     UnsupportedMediaType:
       description: |
         The body's Content-Type is not accepted. JSON endpoints need `application/json`;
@@ -2837,7 +2837,7 @@ components:
     UriTooLong:
       description: |
         The request's path and query are longer than 8 KiB. (Past the HTTP parser's own
-        limit, about 400 KiB, the connection is answered 414 without a body.)
+        limit, 64 KiB, the connection is answered 414 without a body.)
       content:
         application/problem+json:
           schema:
@@ -2850,8 +2850,8 @@ components:
     RequestHeaderFieldsTooLarge:
       description: |
         The request has more than 64 header fields or more than 32 KiB of them. (Past the
-        HTTP parser's own limits, 100 fields or about 400 KiB, the connection is answered
-        431 without a body.)
+        HTTP parser's own limits, 24,576 fields or a head of 1 MiB, the connection is
+        answered 431 without a body.)
       content:
         application/problem+json:
           schema:

@@ -426,8 +426,12 @@ async fn serve_connections(
     let slots = std::sync::Arc::new(tokio::sync::Semaphore::new(limits.max_connections.max(1)));
     let graceful = hyper_util::server::graceful::GracefulShutdown::new();
     let mut http = hyper::server::conn::http1::Builder::new();
+    // Heads past the service's own limits are answered by it, as problem+json: hyper's buffer
+    // and field count, past which it would answer bare, are set far beyond them.
     http.timer(hyper_util::rt::TokioTimer::new())
-        .header_read_timeout(limits.header_timeout);
+        .header_read_timeout(limits.header_timeout)
+        .max_buf_size(http::helpers::limits::TRANSPORT_HEAD_BYTES)
+        .max_headers(http::helpers::limits::TRANSPORT_HEADER_FIELDS);
     tokio::pin!(stop);
     loop {
         // A slot first: at the cap, the next connection is not even accepted.

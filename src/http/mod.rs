@@ -285,6 +285,10 @@ pub fn router(state: AppState) -> Router {
         ))
         // The limit applies to the body as handlers read it, decompressed: a gzip bomb is 413.
         .layer(DefaultBodyLimit::max(state.config.max_body_bytes))
+        .layer(axum::middleware::from_fn_with_state(
+            state.config.max_body_bytes,
+            limits::name_the_body_limit,
+        ))
         .layer(RequestDecompressionLayer::new())
         .layer(axum::middleware::from_fn(limits::check_content_encoding))
         .layer(axum::middleware::from_fn_with_state(

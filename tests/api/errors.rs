@@ -211,6 +211,30 @@ async fn health_and_contract_are_served() {
 }
 
 #[tokio::test]
+async fn a_413_states_the_limit_in_bytes() {
+    let app = TestApp::with_config(ServiceConfig {
+        max_body_bytes: 4096,
+        ..ServiceConfig::default()
+    })
+    .await;
+    app.create_robot("nao").await;
+    let csv = format!("t,angle_x,angle_y\n{}", "0,0.1,0.1\n".repeat(500));
+    let problem = app
+        .post_raw(
+            "/v1/robots/nao/recordings?kind=single&primitive=A",
+            Some("text/csv"),
+            csv,
+        )
+        .await
+        .problem(413);
+    assert_eq!(problem["type"], "urn:profeasm:problem:payload-too-large");
+    assert_eq!(
+        problem["detail"],
+        "the request body is larger than the 4096 bytes this server accepts, counted decompressed (--max-body-bytes, PROFEASM_MAX_BODY_BYTES)"
+    );
+}
+
+#[tokio::test]
 async fn oversized_request_heads_are_414_and_431_as_problems() {
     let app = TestApp::new().await;
     let long = format!("/v1/robots?cursor={}", "9".repeat(9000));

@@ -713,3 +713,31 @@ fn large_uploads_wait_for_a_slot_small_requests_do_not() {
     });
     drop(server);
 }
+
+#[test]
+fn heads_past_the_limits_are_431_problems_at_any_size_the_transport_buffers() {
+    let db = TestDb::blocking("heads");
+    let server = Server::start(&db);
+    let one_large = format!("X-Filler: {}\r\n", "x".repeat(600 * 1024));
+    let many_small: String = (0..20_000).map(|i| format!("X-F{i}: 1\r\n")).collect();
+    // Far past the service's 32 KiB and 64 fields, past hyper's defaults (about 400 KiB, 100
+    // fields, which answered bare), within the transport's 1 MiB and 24,576 fields.
+    for (what, extra) in [("600 KB header", one_large), ("20,000 fields", many_small)] {
+        let response = server.call_with(Method::GET, "/v1/robots", None, &extra);
+        assert_eq!(response.status, 431, "{what}");
+        assert_eq!(
+            response.content_type().as_deref(),
+            Some("application/problem+json"),
+            "{what}"
+        );
+        let problem = response.json();
+        assert!(
+            problem["detail"]
+                .as_str()
+                .unwrap()
+                .contains("this server reads at most 64 fields of 32768 bytes"),
+            "{what}: {problem}"
+        );
+    }
+    drop(server);
+}

@@ -177,22 +177,16 @@ fn error_chain(error: &(dyn std::error::Error + 'static)) -> String {
     text
 }
 
-/// Turns an axum extractor rejection into our format, keeping its status and its message.
-fn rejected(status: StatusCode, body_text: String) -> ApiError {
-    let detail = if status == StatusCode::PAYLOAD_TOO_LARGE {
-        "the request body is larger than the server accepts (see PROFEASM_MAX_BODY_BYTES)"
-            .to_string()
-    } else {
-        body_text
-    };
-    ApiError::Client { status, detail }
-}
-
+/// Turns an axum extractor rejection into our format, keeping its status and its message (a
+/// 413's is completed with the limit by `limits::name_the_body_limit`).
 macro_rules! from_rejection {
     ($($rejection:ty),+) => {
         $(impl From<$rejection> for ApiError {
             fn from(rejection: $rejection) -> Self {
-                rejected(rejection.status(), rejection.body_text())
+                ApiError::Client {
+                    status: rejection.status(),
+                    detail: rejection.body_text(),
+                }
             }
         })+
     };

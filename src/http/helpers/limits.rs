@@ -1,12 +1,13 @@
-//! Limits on a request's head and time, answered as problem+json. hyper refuses heads past its own
-//! buffer with bare 414 and 431 answers; these lower limits come first, so a client that
+//! Limits on a request's head, body and time, answered as problem+json. hyper refuses heads past
+//! its own buffer with bare 414 and 431 answers; these lower limits come first, and hyper's are
+//! set far beyond them ([`TRANSPORT_HEAD_BYTES`], [`TRANSPORT_HEADER_FIELDS`]), so a client that
 //! overdoes it learns why in the API's format.
 
 use super::error::ApiError;
 use axum::extract::{Request, State};
 use axum::http::StatusCode;
 use axum::middleware::Next;
-use axum::response::Response;
+use axum::response::{IntoResponse, Response};
 
 /// The longest path and query a request may have, in bytes.
 pub const MAX_URI_BYTES: usize = 8 * 1024;
@@ -14,6 +15,15 @@ pub const MAX_URI_BYTES: usize = 8 * 1024;
 pub const MAX_HEADER_FIELDS: usize = 64;
 /// The most bytes a request's header fields may hold, names and values.
 pub const MAX_HEADER_BYTES: usize = 32 * 1024;
+
+/// The request head hyper buffers (its `max_buf_size`): a head past it is refused by hyper
+/// with a bare 431 and the connection closed. Anything shorter reaches [`check_head`]. Each
+/// connection's buffer grows to this only while such a head arrives.
+pub const TRANSPORT_HEAD_BYTES: usize = 1024 * 1024;
+/// The header fields hyper parses (its `max_headers`; past it, a bare 431). The most a
+/// `HeaderMap` holds, which hyper fills without checking (past it, hyper panics and the
+/// connection drops without an answer): 3/4 of its 32,768 slots.
+pub const TRANSPORT_HEADER_FIELDS: usize = 24 * 1024;
 
 /// Answers 414 or 431 for a request head past the limits; passes every other request on.
 pub async fn check_head(request: Request, next: Next) -> Result<Response, ApiError> {
@@ -65,6 +75,27 @@ pub async fn check_content_encoding(request: Request, next: Next) -> Result<Resp
             encodings.join(", ")
         ))),
     }
+}
+
+/// Says the body limit, in bytes, in every 413: the extractors that refuse a body past it
+/// (axum's `DefaultBodyLimit`, set to `limit` around the routes) know only that it was too
+/// large, and every 413 of the service is theirs.
+pub async fn name_the_body_limit(
+    State(limit): State<usize>,
+    request: Request,
+    next: Next,
+) -> Response {
+    let response = next.run(request).await;
+    if response.status() != StatusCode::PAYLOAD_TOO_LARGE {
+        return response;
+    }
+    ApiError::Client {
+        status: StatusCode::PAYLOAD_TOO_LARGE,
+        detail: format!(
+            "the request body is larger than the {limit} bytes this server accepts, counted decompressed (--max-body-bytes, PROFEASM_MAX_BODY_BYTES)"
+        ),
+    }
+    .into_response()
 }
 
 /// A body declared longer than this (or of undeclared length) is large: it waits for one of
