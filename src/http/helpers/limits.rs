@@ -22,7 +22,9 @@ pub const MAX_HEADER_BYTES: usize = 32 * 1024;
 pub const TRANSPORT_HEAD_BYTES: usize = 1024 * 1024;
 /// The header fields hyper parses (its `max_headers`; past it, a bare 431). The most a
 /// `HeaderMap` holds, which hyper fills without checking (past it, hyper panics and the
-/// connection drops without an answer): 3/4 of its 32,768 slots.
+/// connection drops without an answer): 3/4 of its 32,768 slots. The price: hyper allocates
+/// room for that many fields (1.5 MB, never touched) for every head it parses, instead of 100
+/// on its stack, which costs about 12–23 µs a request on the 2-core machine (two `mmap`s).
 pub const TRANSPORT_HEADER_FIELDS: usize = 24 * 1024;
 
 /// Answers 414 or 431 for a request head past the limits; passes every other request on.
