@@ -3953,22 +3953,25 @@ components:
             running the job shows it even when the database cannot take it; another replica
             shows it once the database has it.
           oneOf:
+            - $ref: '#/components/schemas/StorageWait'
             - type: 'null'
-            - type: object
-              additionalProperties: false
-              required: [since, last_error, next_attempt_at]
-              properties:
-                since:
-                  type: string
-                  format: date-time
-                  description: When the first of the failures in a row happened.
-                last_error:
-                  type: string
-                  description: The last failure, as the database reported it.
-                next_attempt_at:
-                  type: string
-                  format: date-time
-                  description: When the store is tried next.
+    StorageWait:
+      type: object
+      additionalProperties: false
+      description: A running job's store that fails with an error that may pass, tried again.
+      required: [since, last_error, next_attempt_at]
+      properties:
+        since:
+          type: string
+          format: date-time
+          description: When the first of the failures in a row happened.
+        last_error:
+          type: string
+          description: The last failure, as the database reported it.
+        next_attempt_at:
+          type: string
+          format: date-time
+          description: When the store is tried next.
     JobPage:
       type: object
       additionalProperties: false

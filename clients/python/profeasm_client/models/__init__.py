@@ -3,6 +3,8 @@
 from .clamp import Clamp
 from .clamp_reason import ClampReason
 from .coverage import Coverage
+from .coverage_falls_alone_item import CoverageFallsAloneItem
+from .coverage_falls_alone_item_kind import CoverageFallsAloneItemKind
 from .coverage_interpolations_item import CoverageInterpolationsItem
 from .coverage_primitives_item import CoveragePrimitivesItem
 from .effective_evaluation_params import EffectiveEvaluationParams
@@ -42,6 +44,7 @@ from .job import Job
 from .job_kind import JobKind
 from .job_page import JobPage
 from .job_status import JobStatus
+from .jobs_progress import JobsProgress
 from .keyframe import Keyframe
 from .keyframe_joints import KeyframeJoints
 from .log_in_web_body import LogInWebBody
@@ -81,6 +84,7 @@ from .sequence_truth import SequenceTruth
 from .simulation_request import SimulationRequest
 from .single_runs import SingleRuns
 from .source import Source
+from .storage_wait import StorageWait
 from .timeline_candidate import TimelineCandidate
 from .topic_candidate import TopicCandidate
 from .trial import Trial
@@ -93,6 +97,8 @@ __all__ = (
     "Clamp",
     "ClampReason",
     "Coverage",
+    "CoverageFallsAloneItem",
+    "CoverageFallsAloneItemKind",
     "CoverageInterpolationsItem",
     "CoveragePrimitivesItem",
     "EffectiveEvaluationParams",
@@ -131,6 +137,7 @@ __all__ = (
     "Job",
     "JobKind",
     "JobPage",
+    "JobsProgress",
     "JobStatus",
     "Keyframe",
     "KeyframeJoints",
@@ -171,6 +178,7 @@ __all__ = (
     "SimulationRequest",
     "SingleRuns",
     "Source",
+    "StorageWait",
     "TimelineCandidate",
     "TopicCandidate",
     "Trial",

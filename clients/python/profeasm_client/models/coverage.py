@@ -11,6 +11,7 @@ from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
+  from ..models.coverage_falls_alone_item import CoverageFallsAloneItem
   from ..models.coverage_interpolations_item import CoverageInterpolationsItem
   from ..models.coverage_primitives_item import CoveragePrimitivesItem
   from ..models.recording_key_type_0 import RecordingKeyType0
@@ -29,16 +30,23 @@ class Coverage:
     """ 
         Attributes:
             primitives (list[CoveragePrimitivesItem]): Per primitive, how many `single` and `start_single` iterations are
-                recorded.
+                recorded, and
+                how many of them pass the default fall threshold (1 rad on angle Y) on their own.
             interpolations (list[CoverageInterpolationsItem]): Per ordered pair of distinct primitives, how many
                 interpolation iterations are recorded.
             missing (list[RecordingKeyType0 | RecordingKeyType1]): Every key without any recording.
+            falls_alone (list[CoverageFallsAloneItem]): Every `single` and `start_single` recording whose angle passes the
+                default fall
+                threshold, in the library's order, each with the warning its upload answered:
+                the paper takes each primitive alone to stand, so these make every sequence
+                through their primitive be predicted to fall.
             complete (bool): True when `missing` is empty.
      """
 
     primitives: list[CoveragePrimitivesItem]
     interpolations: list[CoverageInterpolationsItem]
     missing: list[RecordingKeyType0 | RecordingKeyType1]
+    falls_alone: list[CoverageFallsAloneItem]
     complete: bool
 
 
@@ -46,6 +54,7 @@ class Coverage:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.coverage_falls_alone_item import CoverageFallsAloneItem # noqa: PLC0415
         from ..models.coverage_interpolations_item import CoverageInterpolationsItem # noqa: PLC0415
         from ..models.coverage_primitives_item import CoveragePrimitivesItem # noqa: PLC0415
         from ..models.recording_key_type_0 import RecordingKeyType0 # noqa: PLC0415
@@ -76,6 +85,13 @@ class Coverage:
 
 
 
+        falls_alone = []
+        for falls_alone_item_data in self.falls_alone:
+            falls_alone_item = falls_alone_item_data.to_dict()
+            falls_alone.append(falls_alone_item)
+
+
+
         complete = self.complete
 
 
@@ -85,6 +101,7 @@ class Coverage:
             "primitives": primitives,
             "interpolations": interpolations,
             "missing": missing,
+            "falls_alone": falls_alone,
             "complete": complete,
         })
 
@@ -94,6 +111,7 @@ class Coverage:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.coverage_falls_alone_item import CoverageFallsAloneItem # noqa: PLC0415
         from ..models.coverage_interpolations_item import CoverageInterpolationsItem # noqa: PLC0415
         from ..models.coverage_primitives_item import CoveragePrimitivesItem # noqa: PLC0415
         from ..models.recording_key_type_0 import RecordingKeyType0 # noqa: PLC0415
@@ -146,12 +164,23 @@ class Coverage:
             missing.append(missing_item)
 
 
+        falls_alone = []
+        _falls_alone = d.pop("falls_alone")
+        for falls_alone_item_data in (_falls_alone):
+            falls_alone_item = CoverageFallsAloneItem.from_dict(falls_alone_item_data)
+
+
+
+            falls_alone.append(falls_alone_item)
+
+
         complete = d.pop("complete")
 
         coverage = cls(
             primitives=primitives,
             interpolations=interpolations,
             missing=missing,
+            falls_alone=falls_alone,
             complete=complete,
         )
 

@@ -25,11 +25,15 @@ class CoveragePrimitivesItem:
             name (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
             single (int):
             start_single (int):
+            single_falling (int):
+            start_single_falling (int):
      """
 
     name: str
     single: int
     start_single: int
+    single_falling: int
+    start_single_falling: int
 
 
 
@@ -42,6 +46,10 @@ class CoveragePrimitivesItem:
 
         start_single = self.start_single
 
+        single_falling = self.single_falling
+
+        start_single_falling = self.start_single_falling
+
 
         field_dict: dict[str, Any] = {}
 
@@ -49,6 +57,8 @@ class CoveragePrimitivesItem:
             "name": name,
             "single": single,
             "start_single": start_single,
+            "single_falling": single_falling,
+            "start_single_falling": start_single_falling,
         })
 
         return field_dict
@@ -64,10 +74,16 @@ class CoveragePrimitivesItem:
 
         start_single = d.pop("start_single")
 
+        single_falling = d.pop("single_falling")
+
+        start_single_falling = d.pop("start_single_falling")
+
         coverage_primitives_item = cls(
             name=name,
             single=single,
             start_single=start_single,
+            single_falling=single_falling,
+            start_single_falling=start_single_falling,
         )
 
         return coverage_primitives_item

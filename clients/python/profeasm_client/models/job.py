@@ -13,6 +13,8 @@ from ..models.job_status import JobStatus
 from typing import cast
 import datetime
 
+if TYPE_CHECKING:
+  from ..models.storage_wait import StorageWait
 
 
 
@@ -46,9 +48,17 @@ class Job:
             created_at (datetime.datetime): UTC with millisecond precision, such as 2024-05-01T12:34:56.789Z.
             started_at (datetime.datetime | None): When a worker first took the job; null while it has never run.
             finished_at (datetime.datetime | None): When the job succeeded, failed or was cancelled; null before.
-            attempts (int): How many times storing an iteration failed (a full disk, say). After each the job
-                goes back to the queue, to be retried 1, 2, 4, 8 s later from its last stored
-                iteration, with `error` saying why; the fifth failure fails the job.
+            attempts (int): How many times storing an iteration failed (a full disk, say). A failure that may
+                pass (disk full, connection lost, a lock or statement timeout, a serialization
+                failure) is tried again 1, 2, 4 … s later, at most a minute apart, with the
+                simulated iteration kept, while the job's lease holds and for at most the server's
+                `--storage-retry-seconds` (an hour by default) from the first failure in a row;
+                `waiting_for_storage` says so meanwhile. Any other failure fails the job at once.
+            waiting_for_storage (None | StorageWait): While the running job's store keeps failing with an error that may
+                pass: since
+                when, the last error, and when it is tried next; null otherwise. The process
+                running the job shows it even when the database cannot take it; another replica
+                shows it once the database has it.
      """
 
     id: int
@@ -65,12 +75,14 @@ class Job:
     started_at: datetime.datetime | None
     finished_at: datetime.datetime | None
     attempts: int
+    waiting_for_storage: None | StorageWait
 
 
 
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.storage_wait import StorageWait # noqa: PLC0415
         id = self.id
 
         robot = self.robot
@@ -110,6 +122,12 @@ class Job:
 
         attempts = self.attempts
 
+        waiting_for_storage: dict[str, Any] | None
+        if isinstance(self.waiting_for_storage, StorageWait):
+            waiting_for_storage = self.waiting_for_storage.to_dict()
+        else:
+            waiting_for_storage = self.waiting_for_storage
+
 
         field_dict: dict[str, Any] = {}
 
@@ -128,6 +146,7 @@ class Job:
             "started_at": started_at,
             "finished_at": finished_at,
             "attempts": attempts,
+            "waiting_for_storage": waiting_for_storage,
         })
 
         return field_dict
@@ -136,6 +155,7 @@ class Job:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.storage_wait import StorageWait # noqa: PLC0415
         d = dict(src_dict)
         id = d.pop("id")
 
@@ -213,6 +233,24 @@ class Job:
 
         attempts = d.pop("attempts")
 
+        def _parse_waiting_for_storage(data: object) -> None | StorageWait:
+            if data is None:
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                waiting_for_storage_type_0 = StorageWait.from_dict(data)
+
+
+
+                return waiting_for_storage_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | StorageWait, data)
+
+        waiting_for_storage = _parse_waiting_for_storage(d.pop("waiting_for_storage"))
+
+
         job = cls(
             id=id,
             robot=robot,
@@ -228,6 +266,7 @@ class Job:
             started_at=started_at,
             finished_at=finished_at,
             attempts=attempts,
+            waiting_for_storage=waiting_for_storage,
         )
 
         return job

@@ -12,6 +12,7 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.job import Job
+  from ..models.jobs_progress import JobsProgress
 
 
 
@@ -27,10 +28,12 @@ class JobPage:
         Attributes:
             items (list[Job]):
             next_cursor (None | str): Pass this as `cursor` to get the next page; null on the last page.
+            progress (JobsProgress): How far a set of jobs got, summed over all of them.
      """
 
     items: list[Job]
     next_cursor: None | str
+    progress: JobsProgress
 
 
 
@@ -38,6 +41,7 @@ class JobPage:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.job import Job # noqa: PLC0415
+        from ..models.jobs_progress import JobsProgress # noqa: PLC0415
         items = []
         for items_item_data in self.items:
             items_item = items_item_data.to_dict()
@@ -48,12 +52,15 @@ class JobPage:
         next_cursor: None | str
         next_cursor = self.next_cursor
 
+        progress = self.progress.to_dict()
+
 
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
             "items": items,
             "next_cursor": next_cursor,
+            "progress": progress,
         })
 
         return field_dict
@@ -63,6 +70,7 @@ class JobPage:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.job import Job # noqa: PLC0415
+        from ..models.jobs_progress import JobsProgress # noqa: PLC0415
         d = dict(src_dict)
         items = []
         _items = d.pop("items")
@@ -82,9 +90,15 @@ class JobPage:
         next_cursor = _parse_next_cursor(d.pop("next_cursor"))
 
 
+        progress = JobsProgress.from_dict(d.pop("progress"))
+
+
+
+
         job_page = cls(
             items=items,
             next_cursor=next_cursor,
+            progress=progress,
         )
 
         return job_page

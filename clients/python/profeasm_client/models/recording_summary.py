@@ -45,6 +45,8 @@ class RecordingSummary:
             primitive (str | Unset): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
             from_ (str | Unset): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
             to (str | Unset): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
+            warnings (list[str] | Unset): Only in the answer of an upload (always there, possibly empty): sentences about
+                its samples, such as a primitive alone that falls.
      """
 
     id: int
@@ -59,6 +61,7 @@ class RecordingSummary:
     primitive: str | Unset = UNSET
     from_: str | Unset = UNSET
     to: str | Unset = UNSET
+    warnings: list[str] | Unset = UNSET
 
 
 
@@ -90,6 +93,12 @@ class RecordingSummary:
 
         to = self.to
 
+        warnings: list[str] | Unset = UNSET
+        if not isinstance(self.warnings, Unset):
+            warnings = self.warnings
+
+
+
 
         field_dict: dict[str, Any] = {}
 
@@ -110,6 +119,8 @@ class RecordingSummary:
             field_dict["from"] = from_
         if to is not UNSET:
             field_dict["to"] = to
+        if warnings is not UNSET:
+            field_dict["warnings"] = warnings
 
         return field_dict
 
@@ -157,6 +168,9 @@ class RecordingSummary:
 
         to = d.pop("to", UNSET)
 
+        warnings = cast(list[str], d.pop("warnings", UNSET))
+
+
         recording_summary = cls(
             id=id,
             kind=kind,
@@ -170,6 +184,7 @@ class RecordingSummary:
             primitive=primitive,
             from_=from_,
             to=to,
+            warnings=warnings,
         )
 
         return recording_summary

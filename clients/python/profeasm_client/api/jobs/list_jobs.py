@@ -9,6 +9,7 @@ from ...types import Response, UNSET
 from ... import errors
 
 from ...models.job_page import JobPage
+from ...models.job_status import JobStatus
 from ...models.problem import Problem
 from ...types import UNSET, Unset
 from typing import cast
@@ -18,6 +19,9 @@ from typing import cast
 def _get_kwargs(
     robot: str,
     *,
+    status: JobStatus | Unset = UNSET,
+    first_job: int | Unset = UNSET,
+    last_job: int | Unset = UNSET,
     limit: int | Unset = 100,
     cursor: str | Unset = UNSET,
 
@@ -27,6 +31,16 @@ def _get_kwargs(
     
 
     params: dict[str, Any] = {}
+
+    json_status: str | Unset = UNSET
+    if not isinstance(status, Unset):
+        json_status = status.value
+
+    params["status"] = json_status
+
+    params["first_job"] = first_job
+
+    params["last_job"] = last_job
 
     params["limit"] = limit
 
@@ -123,16 +137,29 @@ def sync_detailed(
     robot: str,
     *,
     client: AuthenticatedClient,
+    status: JobStatus | Unset = UNSET,
+    first_job: int | Unset = UNSET,
+    last_job: int | Unset = UNSET,
     limit: int | Unset = 100,
     cursor: str | Unset = UNSET,
 
 ) -> Response[JobPage | Problem]:
     """ List a robot's simulation jobs
 
-     Lists the robot's jobs of every status, in creation order (the order they run in).
+     Lists the robot's jobs, in creation order (the order they run in), with the overall
+    `progress` of every job the filters match (not only this page's). The filters
+    combine with AND: `status`, and the id range `first_job`..`last_job` (inclusive),
+    which a simulation request's `jobs_url` gives, so that a fill's overall progress is
+    one GET. An unknown `status` is 400.
 
     Args:
         robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
+        status (JobStatus | Unset): A job's life: `queued` → `running` → `succeeded` or `failed`.
+            A queued or running
+            job can become `cancelled`. A running job interrupted by a shutdown or crash goes
+            back to `queued`.
+        first_job (int | Unset):
+        last_job (int | Unset):
         limit (int | Unset):  Default: 100.
         cursor (str | Unset):
 
@@ -147,6 +174,9 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         robot=robot,
+status=status,
+first_job=first_job,
+last_job=last_job,
 limit=limit,
 cursor=cursor,
 
@@ -162,16 +192,29 @@ def sync(
     robot: str,
     *,
     client: AuthenticatedClient,
+    status: JobStatus | Unset = UNSET,
+    first_job: int | Unset = UNSET,
+    last_job: int | Unset = UNSET,
     limit: int | Unset = 100,
     cursor: str | Unset = UNSET,
 
 ) -> JobPage | Problem | None:
     """ List a robot's simulation jobs
 
-     Lists the robot's jobs of every status, in creation order (the order they run in).
+     Lists the robot's jobs, in creation order (the order they run in), with the overall
+    `progress` of every job the filters match (not only this page's). The filters
+    combine with AND: `status`, and the id range `first_job`..`last_job` (inclusive),
+    which a simulation request's `jobs_url` gives, so that a fill's overall progress is
+    one GET. An unknown `status` is 400.
 
     Args:
         robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
+        status (JobStatus | Unset): A job's life: `queued` → `running` → `succeeded` or `failed`.
+            A queued or running
+            job can become `cancelled`. A running job interrupted by a shutdown or crash goes
+            back to `queued`.
+        first_job (int | Unset):
+        last_job (int | Unset):
         limit (int | Unset):  Default: 100.
         cursor (str | Unset):
 
@@ -187,6 +230,9 @@ def sync(
     return sync_detailed(
         robot=robot,
 client=client,
+status=status,
+first_job=first_job,
+last_job=last_job,
 limit=limit,
 cursor=cursor,
 
@@ -196,16 +242,29 @@ async def asyncio_detailed(
     robot: str,
     *,
     client: AuthenticatedClient,
+    status: JobStatus | Unset = UNSET,
+    first_job: int | Unset = UNSET,
+    last_job: int | Unset = UNSET,
     limit: int | Unset = 100,
     cursor: str | Unset = UNSET,
 
 ) -> Response[JobPage | Problem]:
     """ List a robot's simulation jobs
 
-     Lists the robot's jobs of every status, in creation order (the order they run in).
+     Lists the robot's jobs, in creation order (the order they run in), with the overall
+    `progress` of every job the filters match (not only this page's). The filters
+    combine with AND: `status`, and the id range `first_job`..`last_job` (inclusive),
+    which a simulation request's `jobs_url` gives, so that a fill's overall progress is
+    one GET. An unknown `status` is 400.
 
     Args:
         robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
+        status (JobStatus | Unset): A job's life: `queued` → `running` → `succeeded` or `failed`.
+            A queued or running
+            job can become `cancelled`. A running job interrupted by a shutdown or crash goes
+            back to `queued`.
+        first_job (int | Unset):
+        last_job (int | Unset):
         limit (int | Unset):  Default: 100.
         cursor (str | Unset):
 
@@ -220,6 +279,9 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         robot=robot,
+status=status,
+first_job=first_job,
+last_job=last_job,
 limit=limit,
 cursor=cursor,
 
@@ -235,16 +297,29 @@ async def asyncio(
     robot: str,
     *,
     client: AuthenticatedClient,
+    status: JobStatus | Unset = UNSET,
+    first_job: int | Unset = UNSET,
+    last_job: int | Unset = UNSET,
     limit: int | Unset = 100,
     cursor: str | Unset = UNSET,
 
 ) -> JobPage | Problem | None:
     """ List a robot's simulation jobs
 
-     Lists the robot's jobs of every status, in creation order (the order they run in).
+     Lists the robot's jobs, in creation order (the order they run in), with the overall
+    `progress` of every job the filters match (not only this page's). The filters
+    combine with AND: `status`, and the id range `first_job`..`last_job` (inclusive),
+    which a simulation request's `jobs_url` gives, so that a fill's overall progress is
+    one GET. An unknown `status` is 400.
 
     Args:
         robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
+        status (JobStatus | Unset): A job's life: `queued` → `running` → `succeeded` or `failed`.
+            A queued or running
+            job can become `cancelled`. A running job interrupted by a shutdown or crash goes
+            back to `queued`.
+        first_job (int | Unset):
+        last_job (int | Unset):
         limit (int | Unset):  Default: 100.
         cursor (str | Unset):
 
@@ -260,6 +335,9 @@ async def asyncio(
     return (await asyncio_detailed(
         robot=robot,
 client=client,
+status=status,
+first_job=first_job,
+last_job=last_job,
 limit=limit,
 cursor=cursor,
 

@@ -48,6 +48,13 @@ def _get_kwargs(
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Problem | QueuedJobs | None:
+    if response.status_code == 200:
+        response_200 = QueuedJobs.from_dict(response.json())
+
+
+
+        return response_200
+
     if response.status_code == 202:
         response_202 = QueuedJobs.from_dict(response.json())
 
@@ -164,7 +171,9 @@ def sync_detailed(
 ) -> Response[Problem | QueuedJobs]:
     """ Queue simulations of recordings or of whole sequences
 
-     Queues simulation jobs and answers 202 with them at once; the simulations run in the
+     Queues simulation jobs and answers 202 with them at once, with their overall
+    `progress` and `jobs_url`, the list of exactly these jobs, whose `progress` follows
+    them as they run (a fill's overall progress); the simulations run in the
     background (see Simulation in the introduction). Follow a job with
     `GET /v1/jobs/{id}`. The robot must be of a model the simulator knows (`nao-h25` or
     `nao-h21`); an `other` robot gets 422. A request is one of two forms:
@@ -175,8 +184,8 @@ def sync_detailed(
       recordings already stored plus the iterations that queued or running jobs of the
       robot will still record, and queues one job per key that falls short, for the
       difference. Keys involving a primitive without keyframes are skipped: it cannot
-      be simulated. `jobs` is empty when nothing is missing. A fill names no
-      primitives.
+      be simulated. When nothing is missing the answer is 200 with no jobs and a
+      `detail` that says so ("nothing to fill: ..."). A fill names no primitives.
     * `{"kind": ...}` queues one job of that kind: `single` or `start_single` names
       `primitive`; `interpolation` names `from` and `to` (two different primitives);
       `sequence` names `sequence`, 1 to 1000 primitives where none directly follows
@@ -237,7 +246,9 @@ def sync(
 ) -> Problem | QueuedJobs | None:
     """ Queue simulations of recordings or of whole sequences
 
-     Queues simulation jobs and answers 202 with them at once; the simulations run in the
+     Queues simulation jobs and answers 202 with them at once, with their overall
+    `progress` and `jobs_url`, the list of exactly these jobs, whose `progress` follows
+    them as they run (a fill's overall progress); the simulations run in the
     background (see Simulation in the introduction). Follow a job with
     `GET /v1/jobs/{id}`. The robot must be of a model the simulator knows (`nao-h25` or
     `nao-h21`); an `other` robot gets 422. A request is one of two forms:
@@ -248,8 +259,8 @@ def sync(
       recordings already stored plus the iterations that queued or running jobs of the
       robot will still record, and queues one job per key that falls short, for the
       difference. Keys involving a primitive without keyframes are skipped: it cannot
-      be simulated. `jobs` is empty when nothing is missing. A fill names no
-      primitives.
+      be simulated. When nothing is missing the answer is 200 with no jobs and a
+      `detail` that says so ("nothing to fill: ..."). A fill names no primitives.
     * `{"kind": ...}` queues one job of that kind: `single` or `start_single` names
       `primitive`; `interpolation` names `from` and `to` (two different primitives);
       `sequence` names `sequence`, 1 to 1000 primitives where none directly follows
@@ -305,7 +316,9 @@ async def asyncio_detailed(
 ) -> Response[Problem | QueuedJobs]:
     """ Queue simulations of recordings or of whole sequences
 
-     Queues simulation jobs and answers 202 with them at once; the simulations run in the
+     Queues simulation jobs and answers 202 with them at once, with their overall
+    `progress` and `jobs_url`, the list of exactly these jobs, whose `progress` follows
+    them as they run (a fill's overall progress); the simulations run in the
     background (see Simulation in the introduction). Follow a job with
     `GET /v1/jobs/{id}`. The robot must be of a model the simulator knows (`nao-h25` or
     `nao-h21`); an `other` robot gets 422. A request is one of two forms:
@@ -316,8 +329,8 @@ async def asyncio_detailed(
       recordings already stored plus the iterations that queued or running jobs of the
       robot will still record, and queues one job per key that falls short, for the
       difference. Keys involving a primitive without keyframes are skipped: it cannot
-      be simulated. `jobs` is empty when nothing is missing. A fill names no
-      primitives.
+      be simulated. When nothing is missing the answer is 200 with no jobs and a
+      `detail` that says so ("nothing to fill: ..."). A fill names no primitives.
     * `{"kind": ...}` queues one job of that kind: `single` or `start_single` names
       `primitive`; `interpolation` names `from` and `to` (two different primitives);
       `sequence` names `sequence`, 1 to 1000 primitives where none directly follows
@@ -378,7 +391,9 @@ async def asyncio(
 ) -> Problem | QueuedJobs | None:
     """ Queue simulations of recordings or of whole sequences
 
-     Queues simulation jobs and answers 202 with them at once; the simulations run in the
+     Queues simulation jobs and answers 202 with them at once, with their overall
+    `progress` and `jobs_url`, the list of exactly these jobs, whose `progress` follows
+    them as they run (a fill's overall progress); the simulations run in the
     background (see Simulation in the introduction). Follow a job with
     `GET /v1/jobs/{id}`. The robot must be of a model the simulator knows (`nao-h25` or
     `nao-h21`); an `other` robot gets 422. A request is one of two forms:
@@ -389,8 +404,8 @@ async def asyncio(
       recordings already stored plus the iterations that queued or running jobs of the
       robot will still record, and queues one job per key that falls short, for the
       difference. Keys involving a primitive without keyframes are skipped: it cannot
-      be simulated. `jobs` is empty when nothing is missing. A fill names no
-      primitives.
+      be simulated. When nothing is missing the answer is 200 with no jobs and a
+      `detail` that says so ("nothing to fill: ..."). A fill names no primitives.
     * `{"kind": ...}` queues one job of that kind: `single` or `start_single` names
       `primitive`; `interpolation` names `from` and `to` (two different primitives);
       `sequence` names `sequence`, 1 to 1000 primitives where none directly follows
