@@ -44,6 +44,13 @@ pub enum Error {
         "the server's disk is full, so nothing was stored; reads still work. Free space on the database's volume (or delete recordings, trials or robots), then retry"
     )]
     InsufficientStorage,
+    /// The database failed in a way that may pass if the request is tried again: it could
+    /// not be reached, a lock or statement timed out, a transaction lost a race
+    /// ([`crate::storage::is_transient`]). Its cause is logged, never shown.
+    #[error(
+        "the database is unavailable right now; retry in a few seconds (a POST with an Idempotency-Key is safe to retry)"
+    )]
+    Unavailable(#[source] Box<dyn std::error::Error + Send + Sync>),
     /// Anything else: a database or thread-pool failure, a bug. Its cause is logged, never shown.
     #[error("internal error: {0}")]
     Internal(#[source] Box<dyn std::error::Error + Send + Sync>),
@@ -97,12 +104,75 @@ impl Error {
 }
 
 impl From<sqlx::Error> for Error {
+    /// Classifies a storage failure, wrapped with the operation that failed
+    /// ([`StorageFailure`]): where `?` met it, in which use case.
+    #[track_caller]
     fn from(error: sqlx::Error) -> Self {
-        if crate::storage::is_disk_full(&error) {
-            tracing::error!(%error, "the database's disk is full");
+        let failure = StorageFailure::here(error);
+        if crate::storage::is_disk_full(&failure.cause) {
+            tracing::error!(error = %failure, "the database's disk is full");
             Self::InsufficientStorage
+        } else if crate::storage::is_transient(&failure.cause) {
+            Self::Unavailable(Box::new(failure))
         } else {
-            Self::internal(error)
+            Self::Internal(Box::new(failure))
+        }
+    }
+}
+
+/// A storage result whose UNIQUE-constraint failure is the client's conflict (a name that is
+/// taken), told by `detail`; any other failure converts as `?` would.
+pub(crate) trait OrConflict<T> {
+    /// The result, with a unique violation as [`Error::Conflict`].
+    fn or_conflict(self, detail: impl FnOnce() -> String) -> Result<T>;
+}
+
+impl<T> OrConflict<T> for std::result::Result<T, sqlx::Error> {
+    #[track_caller]
+    fn or_conflict(self, detail: impl FnOnce() -> String) -> Result<T> {
+        match self {
+            Ok(value) => Ok(value),
+            Err(error) if crate::storage::is_unique_violation(&error) => {
+                Err(Error::Conflict(detail()))
+            }
+            Err(error) => Err(Error::from(error)),
+        }
+    }
+}
+
+/// A storage error with the operation that failed, for the log: the use case's span (each
+/// use case is `#[tracing::instrument]`ed, so its module and name) and the source line that
+/// met the error, which the conversion of `?` records, so no query needs wrapping by hand.
+/// Its text has the database's own (not as a `source`, so it is written once however the
+/// error is shown).
+#[derive(Debug, thiserror::Error)]
+#[error("storage failed in {operation} at {location}: {cause}")]
+pub struct StorageFailure {
+    /// The use case, as `module::function`, or "no use case" outside of one.
+    pub operation: String,
+    /// Where the error was met.
+    pub location: &'static std::panic::Location<'static>,
+    /// What the database said.
+    pub cause: sqlx::Error,
+}
+
+impl StorageFailure {
+    /// The failure, where the callers marked `#[track_caller]` were called from, in the
+    /// current span.
+    #[track_caller]
+    fn here(cause: sqlx::Error) -> Self {
+        let operation = tracing::Span::current().metadata().map_or_else(
+            || "no use case".to_string(),
+            |span| {
+                let module = span.module_path().unwrap_or_default();
+                let module = module.strip_prefix("profeasm::").unwrap_or(module);
+                format!("{module}::{}", span.name())
+            },
+        );
+        StorageFailure {
+            operation,
+            location: std::panic::Location::caller(),
+            cause,
         }
     }
 }

@@ -14,7 +14,7 @@
 //! robot deletes its experiments (and their jobs), and the orchestration stops at its next
 //! progress update or heartbeat.
 
-use super::error::{Error, FieldError, Result};
+use super::error::{Error, FieldError, OrConflict, Result};
 use super::experiment::{self, JobRunner, Library, Protocol, Stage};
 use super::simulations::{MAX_ITERATIONS, check_model, fresh_seed};
 use super::{App, Page, find_robot, present};
@@ -254,15 +254,11 @@ pub async fn start(app: &App, robot: &str, request: ExperimentRequest) -> Result
         workers.lease().duration,
     )
     .await
-    .map_err(|e| {
-        if storage::is_unique_violation(&e) {
-            Error::Conflict(format!(
-                "robot {} has an experiment that has not ended; wait for it or cancel it",
-                robot.name
-            ))
-        } else {
-            e.into()
-        }
+    .or_conflict(|| {
+        format!(
+            "robot {} has an experiment that has not ended; wait for it or cancel it",
+            robot.name
+        )
     })?;
     tx.commit().await?;
     let view = ExperimentView::new(stored, &robot.name);
@@ -371,7 +367,7 @@ async fn orchestrate(app: App, id: i64, robot: String, protocol: Protocol) {
             }
         }
         Ok(Err(_)) if progress.stopped.load(Ordering::Relaxed) => return,
-        Ok(Err(Error::Internal(cause))) => {
+        Ok(Err(Error::Internal(cause) | Error::Unavailable(cause))) => {
             tracing::error!(error = %cause, "the experiment failed");
             (JobStatus::Failed, None, Some(FAILED_ON_SERVER.to_string()))
         }

@@ -1,7 +1,7 @@
 //! Primitives: creating one from JSON or importing it from a keyframe file (fitted to the
 //! robot's model), reading, exporting as a Webots `.motion` file, listing and deleting.
 
-use super::error::{Error, FieldError, Result};
+use super::error::{Error, FieldError, OrConflict, Result};
 use super::{App, file_text, find_robot};
 use crate::storage::Connection;
 use crate::storage::{self, Page, primitives::Primitive};
@@ -347,16 +347,12 @@ async fn store(
         new.keyframes.as_deref(),
     )
     .await
-    .map_err(|e| {
-        if storage::is_unique_violation(&e) {
-            Error::Conflict(format!(
-                "robot {} has a primitive named {:?} already",
-                robot.name,
-                new.name.as_str()
-            ))
-        } else {
-            e.into()
-        }
+    .or_conflict(|| {
+        format!(
+            "robot {} has a primitive named {:?} already",
+            robot.name,
+            new.name.as_str()
+        )
     })?;
     tx.commit().await?;
     Ok(PrimitiveView {

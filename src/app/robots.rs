@@ -1,7 +1,7 @@
 //! Robots: registering one with its model, sample rate and simulation settings, reading,
 //! listing and deleting them.
 
-use super::error::{Error, FieldError, Result};
+use super::error::{Error, FieldError, OrConflict, Result};
 use super::primitives::check_joints;
 use super::{App, find_robot, present};
 use crate::storage::{self, Page, robots::Robot};
@@ -108,16 +108,7 @@ pub async fn register(app: &App, new: RegisterRobot) -> Result<RobotView> {
         },
     )
     .await
-    .map_err(|e| {
-        if storage::is_unique_violation(&e) {
-            Error::Conflict(format!(
-                "a robot named {:?} exists already",
-                new.name.as_str()
-            ))
-        } else {
-            e.into()
-        }
-    })?;
+    .or_conflict(|| format!("a robot named {:?} exists already", new.name.as_str()))?;
     Ok(robot.into())
 }
 

@@ -14,6 +14,10 @@ use serde::Serialize;
 /// The media type of every error answer.
 pub const PROBLEM_JSON: &str = "application/problem+json";
 
+/// The `Retry-After` of a 503: long enough for a lock wait or a reconnection to end, short
+/// enough that a client's retry is not held up needlessly.
+pub const RETRY_AFTER_SECONDS: &str = "5";
+
 /// Why a request failed, as the HTTP layer answers it.
 #[derive(Debug, thiserror::Error)]
 pub enum ApiError {
@@ -72,6 +76,10 @@ impl ApiError {
                 tracing::error!(error = %error_chain(source.as_ref()), "request failed");
                 "the server failed to answer; the cause is in its log".to_string()
             }
+            Self::App(error @ app::error::Error::Unavailable(source)) => {
+                tracing::warn!(error = %error_chain(source.as_ref()), "request failed: the database is unavailable");
+                error.to_string()
+            }
             other => other.to_string(),
         }
     }
@@ -87,6 +95,7 @@ impl ApiError {
                 StatusCode::UNPROCESSABLE_ENTITY
             }
             Self::App(E::Internal(_)) => StatusCode::INTERNAL_SERVER_ERROR,
+            Self::App(E::Unavailable(_)) => StatusCode::SERVICE_UNAVAILABLE,
             Self::App(E::InsufficientStorage) => StatusCode::INSUFFICIENT_STORAGE,
             Self::Unauthorized => StatusCode::UNAUTHORIZED,
             Self::MethodNotAllowed { .. } => StatusCode::METHOD_NOT_ALLOWED,
@@ -151,6 +160,13 @@ impl IntoResponse for ApiError {
         response
             .headers_mut()
             .insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
+        // Every 503 (the database unavailable, a request timed out) passes if retried.
+        if status == StatusCode::SERVICE_UNAVAILABLE {
+            response.headers_mut().insert(
+                header::RETRY_AFTER,
+                HeaderValue::from_static(RETRY_AFTER_SECONDS),
+            );
+        }
         if status == StatusCode::UNAUTHORIZED {
             response
                 .headers_mut()
