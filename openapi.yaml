@@ -460,10 +460,11 @@ paths:
       summary: Check that the service can do its work
       operationId: getReadiness
       description: |
-        Answers 200 when the database takes writes (its write lock can be taken), every
-        migration of this build is applied, and every simulation worker that was started
-        still runs; 503 with the same body otherwise. It needs no token. Unlike `/healthz`,
-        it may wait for a long write transaction of another process.
+        Answers 200 when the database takes writes (a real write, which takes the write lock
+        and commits within 2 s), every migration of this build is applied, and every
+        simulation worker that was started still runs; 503 with the same body otherwise. It
+        needs no token. Unlike `/healthz`, it fails while a stalled transaction holds the
+        write lock.
       responses:
         '200':
           description: The service can do its work.
@@ -2877,8 +2878,14 @@ components:
     ServiceUnavailable:
       description: |
         The request took longer than the server allows (`--request-timeout-seconds`, 60 by
-        default). Nothing is half-written: an open transaction rolls back, but a write that
-        had committed stays, so retry a POST with an `Idempotency-Key`.
+        default), or the database was unavailable (it could not be reached, a lock or a
+        statement timed out). Nothing is half-written: an open transaction rolls back, but a
+        write that had committed stays, so retry a POST with an `Idempotency-Key`, after the
+        seconds that `Retry-After` gives.
+      headers:
+        Retry-After:
+          description: Seconds to wait before retrying.
+          schema: {type: integer, minimum: 1}
       content:
         application/problem+json:
           schema:

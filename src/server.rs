@@ -160,15 +160,96 @@ pub struct DatabaseArgs {
     /// it); after a crash its jobs resume in another process once their lease expires.
     #[arg(long, env = "PROFEASM_LEASE_SECONDS", default_value_t = crate::worker::Lease::DEFAULT_SECONDS, value_parser = clap::value_parser!(u64).range(1..))]
     pub lease_seconds: u64,
+    /// How long to keep trying to reach a PostgreSQL server that does not answer at start-up
+    /// (0: one attempt of at most 5 s); then the process exits with status 1.
+    #[arg(
+        long,
+        env = "PROFEASM_DB_WAIT_SECONDS",
+        value_name = "SECONDS",
+        default_value_t = 0
+    )]
+    pub db_wait: u64,
+    /// PostgreSQL: the longest a statement may run, lock waits included (`statement_timeout`);
+    /// below --request-timeout-seconds.
+    #[arg(long, env = "PROFEASM_DB_STATEMENT_TIMEOUT_SECONDS", default_value_t = storage::SessionLimits::DEFAULT.statement_timeout.as_secs_f64(), value_parser = positive_seconds)]
+    pub db_statement_timeout_seconds: f64,
+    /// PostgreSQL: the longest a statement waits for a row lock or the write lock
+    /// (`lock_timeout`); below --request-timeout-seconds.
+    #[arg(long, env = "PROFEASM_DB_LOCK_TIMEOUT_SECONDS", default_value_t = storage::SessionLimits::DEFAULT.lock_timeout.as_secs_f64(), value_parser = positive_seconds)]
+    pub db_lock_timeout_seconds: f64,
+    /// PostgreSQL: a session that keeps a transaction open without a statement this long is
+    /// ended and its locks released (`idle_in_transaction_session_timeout`); below
+    /// --lease-seconds (default: a third of it).
+    #[arg(long, env = "PROFEASM_DB_IDLE_IN_TRANSACTION_SECONDS", value_parser = positive_seconds)]
+    pub db_idle_in_transaction_seconds: Option<f64>,
 }
+
+/// A number of seconds above zero, fractions allowed.
+fn positive_seconds(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(seconds) if seconds.is_finite() && seconds >= 0.001 => Ok(seconds),
+        _ => Err(format!(
+            "{text:?} is not a number of seconds of at least 0.001"
+        )),
+    }
+}
+
+/// A command line whose flags contradict each other; the process exits with status 2, as
+/// for any other bad command line.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct Usage(String);
 
 impl DatabaseArgs {
     /// Opens, checks and migrates the database.
     async fn open(&self) -> Result<storage::Pool, storage::OpenError> {
-        let checks = storage::OpenChecks {
+        let options = storage::OpenOptions {
             skip_integrity_check: self.skip_integrity_check,
+            wait: std::time::Duration::from_secs(self.db_wait),
+            sessions: self.sessions(),
         };
-        storage::open_checked(&self.db, checks).await
+        storage::open_with(&self.db, &options).await
+    }
+
+    /// The PostgreSQL session limits the flags give.
+    fn sessions(&self) -> storage::SessionLimits {
+        let seconds = std::time::Duration::from_secs_f64;
+        storage::SessionLimits {
+            statement_timeout: seconds(self.db_statement_timeout_seconds),
+            lock_timeout: seconds(self.db_lock_timeout_seconds),
+            idle_in_transaction_timeout: self
+                .db_idle_in_transaction_seconds
+                .map_or(self.lease().duration / 3, seconds),
+        }
+    }
+
+    /// Refuses limits that defeat their purpose: an idle transaction must end before its
+    /// jobs' lease does, and a statement or lock wait before the request that waits on it
+    /// times out (`request_timeout`, for `serve`).
+    fn check_limits(&self, request_timeout: Option<std::time::Duration>) -> Result<(), Usage> {
+        let sessions = self.sessions();
+        if sessions.idle_in_transaction_timeout >= self.lease().duration {
+            return Err(Usage(format!(
+                "--db-idle-in-transaction-seconds ({} s) must be below --lease-seconds ({} s)",
+                sessions.idle_in_transaction_timeout.as_secs_f64(),
+                self.lease_seconds
+            )));
+        }
+        if let Some(request_timeout) = request_timeout {
+            for (flag, limit) in [
+                ("--db-statement-timeout-seconds", sessions.statement_timeout),
+                ("--db-lock-timeout-seconds", sessions.lock_timeout),
+            ] {
+                if limit >= request_timeout {
+                    return Err(Usage(format!(
+                        "{flag} ({} s) must be below --request-timeout-seconds ({} s)",
+                        limit.as_secs_f64(),
+                        request_timeout.as_secs_f64()
+                    )));
+                }
+            }
+        }
+        Ok(())
     }
 
     fn lease(&self) -> crate::worker::Lease {
@@ -310,15 +391,21 @@ fn configured_token(
 /// Serves until SIGINT or SIGTERM, then stops accepting, lets in-flight requests finish (for
 /// at most `drain_seconds`), and closes the database so the WAL is checkpointed.
 pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let request_timeout = std::time::Duration::from_secs(args.request_timeout_seconds);
+    args.database.check_limits(Some(request_timeout))?;
     let token = configured_token(args.token, args.token_file.as_deref())?;
     if token.is_none() && !args.addr.ip().is_loopback() {
         tracing::warn!(addr = %args.addr, "listening beyond loopback without a token: anyone who reaches this address can write; set --token-file");
     }
     let db = args.database.open().await?;
+    // Before any worker claims a job: a busy port ends the process at once.
+    let listener = TcpListener::bind(args.addr)
+        .await
+        .map_err(|error| format!("cannot listen on {}: {error}", args.addr))?;
     let config = ServiceConfig {
         token,
         max_body_bytes: args.max_body_bytes,
-        request_timeout: std::time::Duration::from_secs(args.request_timeout_seconds),
+        request_timeout,
         max_large_uploads: args
             .max_large_uploads
             .unwrap_or_else(|| ServiceConfig::default().max_large_uploads),
@@ -339,7 +426,6 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
     let worker_count = args.simulation_workers.unwrap_or_else(app::cores);
     let worker_tasks = start_workers(&workers, worker_count, &args.database.db).await?;
     let app = http::router(state);
-    let listener = TcpListener::bind(args.addr).await?;
     tracing::info!(addr = %listener.local_addr()?, db = %args.database.db, "listening");
     let limits = ConnectionLimits {
         header_timeout: std::time::Duration::from_secs(args.header_timeout_seconds),
@@ -387,6 +473,7 @@ async fn stop_workers(
 /// Runs simulation jobs until SIGINT or SIGTERM, then interrupts the running ones, which go
 /// back to the queue at once (another worker resumes them after their last stored iteration).
 pub async fn work(args: WorkerArgs) -> Result<(), Box<dyn std::error::Error>> {
+    args.database.check_limits(None)?;
     let db = args.database.open().await?;
     // This process serves no `GET /metrics`: what its workers record is not scraped.
     let workers = crate::worker::Workers::new(

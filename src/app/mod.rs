@@ -215,7 +215,7 @@ impl App {
 pub struct Readiness {
     /// Every check below passed.
     pub ready: bool,
-    /// The database took its write lock.
+    /// The database took a real write in time (`storage::readiness`).
     pub database_writable: bool,
     /// Every migration of this build is applied.
     pub migrations_current: bool,

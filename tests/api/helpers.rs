@@ -372,6 +372,15 @@ impl TestApp {
         let db = profeasm::storage::open(location)
             .await
             .expect("database opens");
+        Self::on_pool(db, location, config)
+    }
+
+    /// An app on a pool the test opened itself (with its own limits), on `location`.
+    pub fn on_pool(
+        db: profeasm::storage::Pool,
+        location: &Location,
+        config: ServiceConfig,
+    ) -> Self {
         // No workers are started: tests drain the job queue themselves.
         let state = AppState::new(db, config);
         TestApp {

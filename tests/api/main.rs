@@ -21,6 +21,7 @@ mod recordings;
 mod robots;
 mod searches;
 mod simulations;
+mod stalls;
 mod telemetry;
 mod transport;
 mod web;

@@ -461,6 +461,127 @@ fn refused_start(db: impl AsRef<OsStr>, args: &[&str]) -> (Option<i32>, String) 
     )
 }
 
+/// A port on which nothing listens: bound, then let go.
+fn closed_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+#[test]
+fn an_unreachable_database_exits_1_naming_the_server_and_the_cause() {
+    let port = closed_port();
+    let url = format!("postgres://profeasm@127.0.0.1:{port}/profeasm");
+    for (wait, attempts) in [("0", "1 attempt(s)"), ("2", "3 attempt(s)")] {
+        let started = std::time::Instant::now();
+        let (code, stderr) = refused_start(&url, &["--db-wait", wait]);
+        let took = started.elapsed();
+        assert_eq!(code, Some(1), "{stderr}");
+        assert!(stderr.contains(&format!("127.0.0.1:{port}")), "{stderr}");
+        assert!(
+            stderr.to_lowercase().contains("refused"),
+            "the cause: {stderr}"
+        );
+        assert!(stderr.contains(attempts), "--db-wait {wait}: {stderr}");
+        let wait: u64 = wait.parse().unwrap();
+        assert!(
+            took >= Duration::from_secs(wait) && took < Duration::from_secs(wait + 4),
+            "--db-wait {wait} exited after {took:?}"
+        );
+    }
+}
+
+#[test]
+fn a_file_that_is_not_a_database_is_refused_at_once_saying_what_it_is() {
+    if sqlite_only("a_file_that_is_not_a_database_is_refused_at_once_saying_what_it_is") {
+        return;
+    }
+    let path = temp_db_path("not-a-db");
+    for (content, what) in [
+        (
+            &b"robot,angle\n1,0.5\n"[..],
+            "text beginning \"robot,angle\"",
+        ),
+        (&b"\x1f\x8b\x08\x00\x00\x00"[..], "gzip-compressed data"),
+        (
+            &[0xde, 0xad, 0xbe, 0xef, 0, 1, 2, 3, 4][..],
+            "bytes deadbeef00010203",
+        ),
+    ] {
+        std::fs::write(&path, content).unwrap();
+        let started = std::time::Instant::now();
+        let (code, stderr) = refused_start(&path, &[]);
+        assert_eq!(code, Some(3), "{stderr}");
+        assert!(stderr.contains("is not a SQLite database"), "{stderr}");
+        assert!(stderr.contains(what), "{what}: {stderr}");
+        assert!(
+            started.elapsed() < Duration::from_secs(3),
+            "{:?}",
+            started.elapsed()
+        );
+        assert_eq!(
+            std::fs::read(&path).unwrap(),
+            content,
+            "the file is left as it was"
+        );
+    }
+    remove_db(&path);
+}
+
+#[test]
+fn a_busy_port_is_named_in_the_start_up_error() {
+    let db = TestDb::blocking("busy-port");
+    let taken = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let addr = taken.local_addr().unwrap().to_string();
+    let output = Command::new(env!("CARGO_BIN_EXE_profeasm"))
+        .args([
+            "serve",
+            "--simulation-workers",
+            "0",
+            "--addr",
+            &addr,
+            "--db",
+        ])
+        .arg(&db)
+        .env_remove("PROFEASM_TOKEN")
+        .env_remove("PROFEASM_TOKEN_FILE")
+        .env("NO_COLOR", "1")
+        .output()
+        .expect("the binary runs");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains(&format!("cannot listen on {addr}")),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn limits_that_outlast_the_request_or_the_lease_are_a_bad_command_line() {
+    let db = TestDb::blocking("bad-limits");
+    for (args, says) in [
+        (
+            &["--db-lock-timeout-seconds", "60"][..],
+            "below --request-timeout-seconds",
+        ),
+        (
+            &[
+                "--lease-seconds",
+                "5",
+                "--db-idle-in-transaction-seconds",
+                "5",
+            ][..],
+            "below --lease-seconds",
+        ),
+    ] {
+        let (code, stderr) = refused_start(&db, args);
+        assert_eq!(code, Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains(says), "{args:?}: {stderr}");
+    }
+}
+
 #[tokio::test]
 async fn a_foreign_sqlite_file_is_refused_not_migrated() {
     if sqlite_only("a_foreign_sqlite_file_is_refused_not_migrated") {
