@@ -91,10 +91,11 @@ def sync_detailed(
 ) -> Response[Problem | Readiness]:
     """ Check that the service can do its work
 
-     Answers 200 when the database takes writes (its write lock can be taken), every
-    migration of this build is applied, and every simulation worker that was started
-    still runs; 503 with the same body otherwise. It needs no token. Unlike `/healthz`,
-    it may wait for a long write transaction of another process.
+     Answers 200 when the database takes writes (a real write, which takes the write lock
+    and commits within 2 s), every migration of this build is applied, and every
+    simulation worker that was started still runs; 503 with the same body otherwise. It
+    needs no token. Unlike `/healthz`, it fails while a stalled transaction holds the
+    write lock.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -122,10 +123,11 @@ def sync(
 ) -> Problem | Readiness | None:
     """ Check that the service can do its work
 
-     Answers 200 when the database takes writes (its write lock can be taken), every
-    migration of this build is applied, and every simulation worker that was started
-    still runs; 503 with the same body otherwise. It needs no token. Unlike `/healthz`,
-    it may wait for a long write transaction of another process.
+     Answers 200 when the database takes writes (a real write, which takes the write lock
+    and commits within 2 s), every migration of this build is applied, and every
+    simulation worker that was started still runs; 503 with the same body otherwise. It
+    needs no token. Unlike `/healthz`, it fails while a stalled transaction holds the
+    write lock.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -148,10 +150,11 @@ async def asyncio_detailed(
 ) -> Response[Problem | Readiness]:
     """ Check that the service can do its work
 
-     Answers 200 when the database takes writes (its write lock can be taken), every
-    migration of this build is applied, and every simulation worker that was started
-    still runs; 503 with the same body otherwise. It needs no token. Unlike `/healthz`,
-    it may wait for a long write transaction of another process.
+     Answers 200 when the database takes writes (a real write, which takes the write lock
+    and commits within 2 s), every migration of this build is applied, and every
+    simulation worker that was started still runs; 503 with the same body otherwise. It
+    needs no token. Unlike `/healthz`, it fails while a stalled transaction holds the
+    write lock.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -179,10 +182,11 @@ async def asyncio(
 ) -> Problem | Readiness | None:
     """ Check that the service can do its work
 
-     Answers 200 when the database takes writes (its write lock can be taken), every
-    migration of this build is applied, and every simulation worker that was started
-    still runs; 503 with the same body otherwise. It needs no token. Unlike `/healthz`,
-    it may wait for a long write transaction of another process.
+     Answers 200 when the database takes writes (a real write, which takes the write lock
+    and commits within 2 s), every migration of this build is applied, and every
+    simulation worker that was started still runs; 503 with the same body otherwise. It
+    needs no token. Unlike `/healthz`, it fails while a stalled transaction holds the
+    write lock.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
