@@ -460,10 +460,11 @@ paths:
       summary: Check that the service can do its work
       operationId: getReadiness
       description: |
-        Answers 200 when the database takes writes (its write lock can be taken), every
-        migration of this build is applied, and every simulation worker that was started
-        still runs; 503 with the same body otherwise. It needs no token. Unlike `/healthz`,
-        it may wait for a long write transaction of another process.
+        Answers 200 when the database takes writes (a real write, which takes the write lock
+        and commits within 2 s), every migration of this build is applied, and every
+        simulation worker that was started still runs; 503 with the same body otherwise. It
+        needs no token. Unlike `/healthz`, it fails while a stalled transaction holds the
+        write lock.
       responses:
         '200':
           description: The service can do its work.
@@ -1190,7 +1191,14 @@ paths:
               description: A ROS 2 bag in MCAP with a `sensor_msgs/msg/Imu` topic (see above).
       responses:
         '201':
-          description: The recording was stored as the next iteration of its key.
+          description: |
+            The recording was stored as the next iteration of its key. Its `warnings` say
+            what the caller should know about the samples: a `single` or `start_single`
+            recording whose angle passes the default fall threshold (1 rad on angle Y,
+            predictions' `fallen_threshold` and `axis` defaults) is stored, as it may be what
+            the robot does, with a warning that the primitive falls on its own (the paper
+            records only primitives that stand alone) and every sequence through it will be
+            predicted to fall.
           headers:
             Location:
               $ref: '#/components/headers/Location'
@@ -1592,7 +1600,9 @@ paths:
         - bearer: []
         - {}
       description: |
-        Queues simulation jobs and answers 202 with them at once; the simulations run in the
+        Queues simulation jobs and answers 202 with them at once, with their overall
+        `progress` and `jobs_url`, the list of exactly these jobs, whose `progress` follows
+        them as they run (a fill's overall progress); the simulations run in the
         background (see Simulation in the introduction). Follow a job with
         `GET /v1/jobs/{id}`. The robot must be of a model the simulator knows (`nao-h25` or
         `nao-h21`); an `other` robot gets 422. A request is one of two forms:
@@ -1603,8 +1613,8 @@ paths:
           recordings already stored plus the iterations that queued or running jobs of the
           robot will still record, and queues one job per key that falls short, for the
           difference. Keys involving a primitive without keyframes are skipped: it cannot
-          be simulated. `jobs` is empty when nothing is missing. A fill names no
-          primitives.
+          be simulated. When nothing is missing the answer is 200 with no jobs and a
+          `detail` that says so ("nothing to fill: ..."). A fill names no primitives.
         * `{"kind": ...}` queues one job of that kind: `single` or `start_single` names
           `primitive`; `interpolation` names `from` and `to` (two different primitives);
           `sequence` names `sequence`, 1 to 1000 primitives where none directly follows
@@ -1650,10 +1660,16 @@ paths:
       parameters:
         - $ref: '#/components/parameters/IdempotencyKey'
       responses:
-        '202':
+        '200':
           description: |
-            The jobs were queued, in queue order. A fill that finds nothing missing
-            answers with an empty `jobs`.
+            A fill found nothing missing: nothing was queued, `jobs` is empty and `detail`
+            says why.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/QueuedJobs'
+        '202':
+          description: The jobs were queued, in queue order.
           content:
             application/json:
               schema:
@@ -1692,13 +1708,38 @@ paths:
       security:
         - bearer: []
         - {}
-      description: Lists the robot's jobs of every status, in creation order (the order they run in).
+      description: |
+        Lists the robot's jobs, in creation order (the order they run in), with the overall
+        `progress` of every job the filters match (not only this page's). The filters
+        combine with AND: `status`, and the id range `first_job`..`last_job` (inclusive),
+        which a simulation request's `jobs_url` gives, so that a fill's overall progress is
+        one GET. An unknown `status` is 400.
       parameters:
+        - name: status
+          in: query
+          required: false
+          description: Only jobs in this status.
+          schema:
+            $ref: '#/components/schemas/JobStatus'
+        - name: first_job
+          in: query
+          required: false
+          description: Only jobs with this id or a later one.
+          schema:
+            type: integer
+            format: int64
+        - name: last_job
+          in: query
+          required: false
+          description: Only jobs with this id or an earlier one.
+          schema:
+            type: integer
+            format: int64
         - $ref: '#/components/parameters/Limit'
         - $ref: '#/components/parameters/Cursor'
       responses:
         '200':
-          description: One page of jobs, in creation order.
+          description: One page of jobs, in creation order, and the progress of all that match.
           content:
             application/json:
               schema:
@@ -2759,7 +2800,7 @@ components:
             status: 409
             detail: experiment 3 has succeeded already
     PayloadTooLarge:
-      description: The body is larger than the server accepts (16 MiB by default, see PROFEASM_MAX_BODY_BYTES).
+      description: The body is larger than the server accepts (16 MiB by default, see PROFEASM_MAX_BODY_BYTES); the detail states the limit in bytes.
       content:
         application/problem+json:
           schema:
@@ -2768,7 +2809,7 @@ components:
             type: urn:profeasm:problem:payload-too-large
             title: Payload Too Large
             status: 413
-            detail: the request body is larger than the server accepts (see PROFEASM_MAX_BODY_BYTES)
+            detail: the request body is larger than the 16777216 bytes this server accepts, counted decompressed (--max-body-bytes, PROFEASM_MAX_BODY_BYTES)
     UnsupportedMediaType:
       description: |
         The body's Content-Type is not accepted. JSON endpoints need `application/json`;
@@ -2837,7 +2878,7 @@ components:
     UriTooLong:
       description: |
         The request's path and query are longer than 8 KiB. (Past the HTTP parser's own
-        limit, about 400 KiB, the connection is answered 414 without a body.)
+        limit, 64 KiB, the connection is answered 414 without a body.)
       content:
         application/problem+json:
           schema:
@@ -2850,8 +2891,8 @@ components:
     RequestHeaderFieldsTooLarge:
       description: |
         The request has more than 64 header fields or more than 32 KiB of them. (Past the
-        HTTP parser's own limits, 100 fields or about 400 KiB, the connection is answered
-        431 without a body.)
+        HTTP parser's own limits, 24,576 fields or a head of 1 MiB, the connection is
+        answered 431 without a body.)
       content:
         application/problem+json:
           schema:
@@ -2877,8 +2918,14 @@ components:
     ServiceUnavailable:
       description: |
         The request took longer than the server allows (`--request-timeout-seconds`, 60 by
-        default). Nothing is half-written: an open transaction rolls back, but a write that
-        had committed stays, so retry a POST with an `Idempotency-Key`.
+        default), or the database was unavailable (it could not be reached, a lock or a
+        statement timed out). Nothing is half-written: an open transaction rolls back, but a
+        write that had committed stays, so retry a POST with an `Idempotency-Key`, after the
+        seconds that `Retry-After` gives.
+      headers:
+        Retry-After:
+          description: Seconds to wait before retrying.
+          schema: {type: integer, minimum: 1}
       content:
         application/problem+json:
           schema:
@@ -3296,6 +3343,13 @@ components:
             for an uploaded one. Simulating with the same seed gives the same samples.
         created_at:
           $ref: '#/components/schemas/Timestamp'
+        warnings:
+          type: array
+          items:
+            type: string
+          description: |
+            Only in the answer of an upload (always there, possibly empty): sentences about
+            its samples, such as a primitive alone that falls.
       if:
         required: [kind]
         properties:
@@ -3392,15 +3446,17 @@ components:
     Coverage:
       type: object
       additionalProperties: false
-      required: [primitives, interpolations, missing, complete]
+      required: [primitives, interpolations, missing, falls_alone, complete]
       properties:
         primitives:
           type: array
-          description: Per primitive, how many `single` and `start_single` iterations are recorded.
+          description: |
+            Per primitive, how many `single` and `start_single` iterations are recorded, and
+            how many of them pass the default fall threshold (1 rad on angle Y) on their own.
           items:
             type: object
             additionalProperties: false
-            required: [name, single, start_single]
+            required: [name, single, start_single, single_falling, start_single_falling]
             properties:
               name:
                 $ref: '#/components/schemas/Name'
@@ -3408,6 +3464,12 @@ components:
                 type: integer
                 minimum: 0
               start_single:
+                type: integer
+                minimum: 0
+              single_falling:
+                type: integer
+                minimum: 0
+              start_single_falling:
                 type: integer
                 minimum: 0
         interpolations:
@@ -3430,6 +3492,28 @@ components:
           description: Every key without any recording.
           items:
             $ref: '#/components/schemas/RecordingKey'
+        falls_alone:
+          type: array
+          description: |
+            Every `single` and `start_single` recording whose angle passes the default fall
+            threshold, in the library's order, each with the warning its upload answered:
+            the paper takes each primitive alone to stand, so these make every sequence
+            through their primitive be predicted to fall.
+          items:
+            type: object
+            additionalProperties: false
+            required: [id, kind, primitive, warning]
+            properties:
+              id:
+                type: integer
+                format: int64
+              kind:
+                type: string
+                enum: [single, start_single]
+              primitive:
+                $ref: '#/components/schemas/Name'
+              warning:
+                type: string
         complete:
           type: boolean
           description: True when `missing` is empty.
@@ -3806,7 +3890,7 @@ components:
     Job:
       type: object
       additionalProperties: false
-      required: [id, robot, kind, primitives, iterations, completed, progress, status, error, attempts, seed, created_at, started_at, finished_at]
+      required: [id, robot, kind, primitives, iterations, completed, progress, status, error, attempts, waiting_for_storage, seed, created_at, started_at, finished_at]
       properties:
         id:
           type: integer
@@ -3863,13 +3947,42 @@ components:
           type: integer
           minimum: 0
           description: |
-            How many times storing an iteration failed (a full disk, say). After each the job
-            goes back to the queue, to be retried 1, 2, 4, 8 s later from its last stored
-            iteration, with `error` saying why; the fifth failure fails the job.
+            How many times storing an iteration failed (a full disk, say). A failure that may
+            pass (disk full, connection lost, a lock or statement timeout, a serialization
+            failure) is tried again 1, 2, 4 … s later, at most a minute apart, with the
+            simulated iteration kept, while the job's lease holds and for at most the server's
+            `--storage-retry-seconds` (an hour by default) from the first failure in a row;
+            `waiting_for_storage` says so meanwhile. Any other failure fails the job at once.
+        waiting_for_storage:
+          description: |
+            While the running job's store keeps failing with an error that may pass: since
+            when, the last error, and when it is tried next; null otherwise. The process
+            running the job shows it even when the database cannot take it; another replica
+            shows it once the database has it.
+          oneOf:
+            - $ref: '#/components/schemas/StorageWait'
+            - type: 'null'
+    StorageWait:
+      type: object
+      additionalProperties: false
+      description: A running job's store that fails with an error that may pass, tried again.
+      required: [since, last_error, next_attempt_at]
+      properties:
+        since:
+          type: string
+          format: date-time
+          description: When the first of the failures in a row happened.
+        last_error:
+          type: string
+          description: The last failure, as the database reported it.
+        next_attempt_at:
+          type: string
+          format: date-time
+          description: When the store is tried next.
     JobPage:
       type: object
       additionalProperties: false
-      required: [items, next_cursor]
+      required: [items, next_cursor, progress]
       properties:
         items:
           type: array
@@ -3878,16 +3991,54 @@ components:
         next_cursor:
           type: [string, 'null']
           description: Pass this as `cursor` to get the next page; null on the last page.
+        progress:
+          $ref: '#/components/schemas/JobsProgress'
+          description: Over every job the filters match, not only this page's.
     QueuedJobs:
       type: object
       additionalProperties: false
-      required: [jobs]
+      required: [jobs, progress, jobs_url]
       properties:
         jobs:
           type: array
           description: The jobs just queued, each with status `queued`. Possibly empty.
           items:
             $ref: '#/components/schemas/Job'
+        progress:
+          $ref: '#/components/schemas/JobsProgress'
+        jobs_url:
+          type: [string, 'null']
+          description: |
+            `GET` it for exactly these jobs (by `first_job` and `last_job`: a request's jobs
+            are queued together, so their ids are a range of the robot's) and their overall
+            `progress` as they run; null when nothing was queued.
+          examples:
+            - /v1/robots/nao/jobs?first_job=12&last_job=41
+        detail:
+          type: string
+          description: Only when nothing was queued, why (a fill with nothing missing).
+    JobsProgress:
+      type: object
+      additionalProperties: false
+      description: How far a set of jobs got, summed over all of them.
+      required: [jobs, completed, iterations, fraction]
+      properties:
+        jobs:
+          type: integer
+          minimum: 0
+        completed:
+          type: integer
+          minimum: 0
+          description: Iterations stored.
+        iterations:
+          type: integer
+          minimum: 0
+          description: Iterations asked for.
+        fraction:
+          type: number
+          minimum: 0
+          maximum: 1
+          description: completed / iterations; 1 when there is nothing to do.
     NewTrial:
       type: object
       additionalProperties: false

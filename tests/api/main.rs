@@ -2,6 +2,7 @@
 //! against `openapi.yaml`; plus the real binary over TCP.
 
 mod backends;
+mod claims;
 mod compose;
 mod contract;
 mod errors;
@@ -21,6 +22,7 @@ mod recordings;
 mod robots;
 mod searches;
 mod simulations;
+mod stalls;
 mod telemetry;
 mod transport;
 mod web;

@@ -7,10 +7,10 @@ use profeasm::http::ServiceConfig;
 use profeasm::worker::Ran;
 use serde_json::{Value, json};
 
-const ROBOT: &str = "sim-nao";
+pub(crate) const ROBOT: &str = "sim-nao";
 
 /// A robot with two gentle, short arm motions.
-async fn gentle_library(app: &TestApp) {
+pub(crate) async fn gentle_library(app: &TestApp) {
     app.create_robot(ROBOT).await;
     for (name, joints) in [
         (
@@ -34,7 +34,7 @@ async fn queue(app: &TestApp, body: Value) -> Value {
 }
 
 /// Queues one `single` job of `primitive`; its id.
-async fn queue_single(app: &TestApp, primitive: &str, iterations: u32) -> Value {
+pub(crate) async fn queue_single(app: &TestApp, primitive: &str, iterations: u32) -> Value {
     let queued = queue(
         app,
         json!({"kind": "single", "primitive": primitive, "iterations": iterations}),
@@ -43,11 +43,31 @@ async fn queue_single(app: &TestApp, primitive: &str, iterations: u32) -> Value 
     jobs_of(&queued)[0]["id"].clone()
 }
 
+/// Asks for a fill when nothing is missing: 200, no jobs, and a detail saying so.
+async fn fill_finds_nothing(app: &TestApp) {
+    let answer = app
+        .post(
+            &format!("/v1/robots/{ROBOT}/simulations"),
+            json!({"fill": "missing", "iterations": 2}),
+        )
+        .await
+        .expect(200);
+    assert_eq!(jobs_of(&answer).len(), 0, "{answer}");
+    assert!(
+        answer["detail"]
+            .as_str()
+            .unwrap()
+            .starts_with("nothing to fill: every recording of robot sim-nao's primitives"),
+        "{answer}"
+    );
+    assert_eq!(answer["jobs_url"], Value::Null);
+}
+
 fn jobs_of(answer: &Value) -> Vec<Value> {
     answer["jobs"].as_array().expect("jobs").clone()
 }
 
-async fn job(app: &TestApp, id: &Value) -> Value {
+pub(crate) async fn job(app: &TestApp, id: &Value) -> Value {
     app.get(&format!("/v1/jobs/{id}")).await.expect(200)
 }
 
@@ -66,13 +86,38 @@ async fn fill_missing_records_every_key_by_simulation() {
         jobs.iter()
             .all(|j| j["status"] == "queued" && j["iterations"] == 2 && j["completed"] == 0)
     );
-    // What is queued counts: asking again queues nothing.
     assert_eq!(
-        jobs_of(&queue(&app, json!({"fill": "missing", "iterations": 2})).await).len(),
-        0
+        queued["progress"],
+        json!({"jobs": 6, "completed": 0, "iterations": 12, "fraction": 0.0})
     );
+    // What is queued counts: asking again queues nothing, and says so.
+    fill_finds_nothing(&app).await;
+    // A sequence job queued after the fill is not part of its progress.
+    queue(
+        &app,
+        json!({"kind": "sequence", "sequence": ["RaiseLeft", "RaiseRight"], "iterations": 1}),
+    )
+    .await;
 
-    assert_eq!(app.drain_jobs().await, 6);
+    assert_eq!(app.drain_jobs().await, 7);
+    let fill = app
+        .get(queued["jobs_url"].as_str().unwrap())
+        .await
+        .expect(200);
+    assert_eq!(
+        fill["progress"],
+        json!({"jobs": 6, "completed": 12, "iterations": 12, "fraction": 1.0})
+    );
+    let ids = |page: &Value| -> Vec<Value> {
+        jobs_of(&json!({"jobs": page["items"]}))
+            .iter()
+            .map(|j| j["id"].clone())
+            .collect()
+    };
+    assert_eq!(
+        ids(&fill),
+        jobs.iter().map(|j| j["id"].clone()).collect::<Vec<_>>()
+    );
     for queued in &jobs {
         let done = job(&app, &queued["id"]).await;
         assert_eq!(done["status"], "succeeded", "{done}");
@@ -102,10 +147,7 @@ async fn fill_missing_records_every_key_by_simulation() {
         items[0]["seed"], items[1]["seed"],
         "every iteration is perturbed differently"
     );
-    assert_eq!(
-        jobs_of(&queue(&app, json!({"fill": "missing", "iterations": 2})).await).len(),
-        0
-    );
+    fill_finds_nothing(&app).await;
     let answer = app
         .post(
             &format!("/v1/robots/{ROBOT}/predictions"),
@@ -635,16 +677,12 @@ async fn a_trials_body_angles_download_as_a_ros_bag() {
 }
 
 #[tokio::test]
-async fn a_job_whose_store_fails_is_retried_later_from_where_it_stopped() {
+async fn a_job_whose_store_fails_with_an_error_that_repeats_fails_at_once() {
     let app = TestApp::new().await;
     gentle_library(&app).await;
-    let queued = queue(
-        &app,
-        json!({"kind": "single", "primitive": "RaiseLeft", "iterations": 2, "seed": 7}),
-    )
-    .await;
-    let id = jobs_of(&queued)[0]["id"].clone();
-    // Another connection makes every recording insert fail, as a full disk would.
+    let id = queue_single(&app, "RaiseLeft", 2).await;
+    // Another connection makes every recording insert fail, as a broken constraint would:
+    // trying again cannot help (errors that pass are retried: tests/api/claims.rs).
     let db = app.pool().await;
     let refuse = if crate::helpers::on_postgres() {
         "CREATE FUNCTION refuse() RETURNS TRIGGER LANGUAGE plpgsql AS
@@ -656,33 +694,65 @@ async fn a_job_whose_store_fails_is_retried_later_from_where_it_stopped() {
          BEGIN SELECT RAISE(ABORT, 'no room'); END"
     };
     sqlx::raw_sql(refuse).execute(&db).await.unwrap();
+    db.close().await;
     assert_eq!(app.drain_jobs().await, 1);
-    let retried = job(&app, &id).await;
-    assert_eq!(retried["status"], "queued", "{retried}");
-    assert_eq!(retried["attempts"], 1, "{retried}");
-    assert_eq!(retried["completed"], 0, "{retried}");
+    let failed = job(&app, &id).await;
+    assert_eq!(failed["status"], "failed", "{failed}");
+    assert_eq!(failed["attempts"], 0, "{failed}");
+    assert_eq!(failed["completed"], 0, "{failed}");
+    let error = failed["error"].as_str().unwrap();
+    assert!(error.starts_with("storing an iteration failed"), "{failed}");
+    assert!(error.contains("no room"), "{failed}");
+}
+
+#[tokio::test]
+async fn jobs_list_by_status_with_their_overall_progress() {
+    let app = TestApp::new().await;
+    gentle_library(&app).await;
+    let first = queue_single(&app, "RaiseLeft", 2).await;
+    assert_eq!(app.drain_jobs().await, 1);
+    queue_single(&app, "RaiseRight", 3).await;
+    let list = |query: &'static str| {
+        let app = &app;
+        async move {
+            app.get(&format!("/v1/robots/{ROBOT}/jobs{query}"))
+                .await
+                .expect(200)
+        }
+    };
+    let done = list("?status=succeeded").await;
+    assert_eq!(done["items"].as_array().unwrap().len(), 1);
+    assert_eq!(done["items"][0]["id"], first);
+    assert_eq!(
+        done["progress"],
+        json!({"jobs": 1, "completed": 2, "iterations": 2, "fraction": 1.0})
+    );
+    let waiting = list("?status=queued").await;
+    assert_eq!(waiting["items"][0]["primitives"], json!(["RaiseRight"]));
+    assert_eq!(
+        waiting["progress"],
+        json!({"jobs": 1, "completed": 0, "iterations": 3, "fraction": 0.0})
+    );
+    // The progress counts every job that matches, not only the page's.
+    let page = list("?limit=1").await;
+    assert_eq!(page["items"].as_array().unwrap().len(), 1);
+    assert_eq!(
+        page["progress"],
+        json!({"jobs": 2, "completed": 2, "iterations": 5, "fraction": 0.4})
+    );
+    assert_eq!(
+        list("?status=failed").await["progress"],
+        json!({"jobs": 0, "completed": 0, "iterations": 0, "fraction": 1.0})
+    );
+    let refused = app
+        .get(&format!("/v1/robots/{ROBOT}/jobs?status=finished"))
+        .await
+        .problem(400);
     assert!(
-        retried["error"]
+        refused["detail"]
             .as_str()
             .unwrap()
-            .contains("retrying in 1 s"),
-        "{retried}"
+            .contains("unknown variant"),
+        "{refused}"
     );
-    // Not claimed again before its retry time.
-    assert_eq!(app.drain_jobs().await, 0);
-
-    let allow = if crate::helpers::on_postgres() {
-        "DROP TRIGGER refuse_recordings ON recordings"
-    } else {
-        "DROP TRIGGER refuse_recordings"
-    };
-    sqlx::query(allow).execute(&db).await.unwrap();
-    db.close().await;
-    tokio::time::sleep(std::time::Duration::from_millis(1100)).await;
-    assert_eq!(app.drain_jobs().await, 1);
-    let done = job(&app, &id).await;
-    assert_eq!(done["status"], "succeeded", "{done}");
-    assert_eq!(done["completed"], 2, "{done}");
-    assert_eq!(done["attempts"], 1, "{done}");
-    assert_eq!(done["error"], Value::Null, "{done}");
 }

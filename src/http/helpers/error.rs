@@ -14,6 +14,10 @@ use serde::Serialize;
 /// The media type of every error answer.
 pub const PROBLEM_JSON: &str = "application/problem+json";
 
+/// The `Retry-After` of a 503: long enough for a lock wait or a reconnection to end, short
+/// enough that a client's retry is not held up needlessly.
+pub const RETRY_AFTER_SECONDS: &str = "5";
+
 /// Why a request failed, as the HTTP layer answers it.
 #[derive(Debug, thiserror::Error)]
 pub enum ApiError {
@@ -72,6 +76,10 @@ impl ApiError {
                 tracing::error!(error = %error_chain(source.as_ref()), "request failed");
                 "the server failed to answer; the cause is in its log".to_string()
             }
+            Self::App(error @ app::error::Error::Unavailable(source)) => {
+                tracing::warn!(error = %error_chain(source.as_ref()), "request failed: the database is unavailable");
+                error.to_string()
+            }
             other => other.to_string(),
         }
     }
@@ -87,6 +95,7 @@ impl ApiError {
                 StatusCode::UNPROCESSABLE_ENTITY
             }
             Self::App(E::Internal(_)) => StatusCode::INTERNAL_SERVER_ERROR,
+            Self::App(E::Unavailable(_)) => StatusCode::SERVICE_UNAVAILABLE,
             Self::App(E::InsufficientStorage) => StatusCode::INSUFFICIENT_STORAGE,
             Self::Unauthorized => StatusCode::UNAUTHORIZED,
             Self::MethodNotAllowed { .. } => StatusCode::METHOD_NOT_ALLOWED,
@@ -151,6 +160,13 @@ impl IntoResponse for ApiError {
         response
             .headers_mut()
             .insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
+        // Every 503 (the database unavailable, a request timed out) passes if retried.
+        if status == StatusCode::SERVICE_UNAVAILABLE {
+            response.headers_mut().insert(
+                header::RETRY_AFTER,
+                HeaderValue::from_static(RETRY_AFTER_SECONDS),
+            );
+        }
         if status == StatusCode::UNAUTHORIZED {
             response
                 .headers_mut()
@@ -177,22 +193,16 @@ fn error_chain(error: &(dyn std::error::Error + 'static)) -> String {
     text
 }
 
-/// Turns an axum extractor rejection into our format, keeping its status and its message.
-fn rejected(status: StatusCode, body_text: String) -> ApiError {
-    let detail = if status == StatusCode::PAYLOAD_TOO_LARGE {
-        "the request body is larger than the server accepts (see PROFEASM_MAX_BODY_BYTES)"
-            .to_string()
-    } else {
-        body_text
-    };
-    ApiError::Client { status, detail }
-}
-
+/// Turns an axum extractor rejection into our format, keeping its status and its message (a
+/// 413's is completed with the limit by `limits::name_the_body_limit`).
 macro_rules! from_rejection {
     ($($rejection:ty),+) => {
         $(impl From<$rejection> for ApiError {
             fn from(rejection: $rejection) -> Self {
-                rejected(rejection.status(), rejection.body_text())
+                ApiError::Client {
+                    status: rejection.status(),
+                    detail: rejection.body_text(),
+                }
             }
         })+
     };
