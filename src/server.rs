@@ -479,7 +479,7 @@ pub async fn serve(args: ServeArgs) -> Result<(), Box<dyn std::error::Error>> {
         db = %args.database.db,
         page = %root,
         docs = %format!("{root}docs"),
-        "listening: the web page is at {root}, the API reference at {root}docs"
+        "listening"
     );
     let limits = ConnectionLimits {
         header_timeout: std::time::Duration::from_secs(args.header_timeout_seconds),
