@@ -7,7 +7,7 @@
 2. HTTP handlers (src/http/handlers/) import no other handler, and the HTTP layer reaches
    storage only through the application layer.
 3. The application layer (src/app/) knows nothing of HTTP; storage (src/storage/) and the job
-   queue (src/worker.rs) nothing of the layers above them; the metrics registry
+   queue (src/worker/) nothing of the layers above them; the metrics registry
    (src/metrics.rs), which every layer records into, knows none of them and does no I/O.
 4. No two sibling modules of one crate depend on each other, directly or round a longer
    circle (see MODULE_GROUPS).
@@ -37,7 +37,7 @@ SOURCE_RULES = [
     ("src/app/**/*.rs", r"\b(axum|hyper|tower|tower_http)\b|\bcrate::http\b|\bStatusCode\b",
      "the application layer knows HTTP"),
     ("src/storage/**/*.rs", r"\bcrate::(app|http|worker)\b", "storage knows a layer above it"),
-    ("src/worker.rs", r"\bcrate::(app|http)\b", "the job queue knows a layer above it"),
+    ("src/worker/**/*.rs", r"\bcrate::(app|http)\b", "the job queue knows a layer above it"),
     ("src/metrics.rs", r"\bcrate::|\b(axum|hyper|tower|tower_http|sqlx|tokio)\b",
      "the metrics registry knows a layer of the service or does I/O"),
 ]
