@@ -9,10 +9,11 @@
 
 use profeasm_core::domain::Keyframe;
 use profeasm_formats::{choregraphe, imu_csv, ros_bag, webots, xar};
+use profeasm_test_support::serving::spawn_serving;
 use std::fmt::Write as _;
-use std::io::{BufRead, BufReader, Read, Write};
+use std::io::{Read, Write};
 use std::net::{SocketAddr, TcpStream};
-use std::process::{Child, Command, Stdio};
+use std::process::{Child, Command};
 use std::time::{Duration, Instant};
 
 /// The body limit the server is started with: room for the 1,000,000-sample JSON body.
@@ -202,7 +203,8 @@ struct Server {
 impl Server {
     fn start() -> Self {
         let db = std::env::temp_dir().join(format!("profeasm-imports-{}.db", std::process::id()));
-        let mut child = Command::new(env!("CARGO_BIN_EXE_profeasm"))
+        let mut command = Command::new(env!("CARGO_BIN_EXE_profeasm"));
+        command
             .args([
                 "serve",
                 "--addr",
@@ -214,24 +216,9 @@ impl Server {
             .arg(MAX_BODY_BYTES.to_string())
             .arg("--db")
             .arg(&db)
-            .env("PROFEASM_LOG", "warn,profeasm=info")
-            .env("NO_COLOR", "1")
-            .env_remove("PROFEASM_TOKEN")
-            .env_remove("PROFEASM_TOKEN_FILE")
-            .stderr(Stdio::piped())
-            .spawn()
-            .expect("the binary starts");
-        let mut log = BufReader::new(child.stderr.take().unwrap());
-        let mut line = String::new();
-        let addr = loop {
-            line.clear();
-            assert!(log.read_line(&mut line).unwrap() > 0, "the server exited");
-            if let Some(rest) = line.split("addr=").nth(1) {
-                break rest.split_whitespace().next().unwrap().parse().unwrap();
-            }
-        };
-        // Drained, so the server never blocks on a full pipe.
-        std::thread::spawn(move || log.lines().map_while(Result::ok).for_each(drop));
+            .env("PROFEASM_LOG", "warn,profeasm=info");
+        // Only warnings are logged after start-up; what the log keeps is never read.
+        let (child, addr, _log) = spawn_serving(command);
         Server { child, addr, db }
     }
 

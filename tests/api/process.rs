@@ -2,9 +2,10 @@
 
 use crate::helpers::{SPEC, TestDb, TestResponse, remove_db, sqlite_only, temp_db_path};
 use axum::http::{HeaderMap, HeaderValue, Method, StatusCode};
+use profeasm_test_support::serving::spawn_serving;
 use serde_json::{Value, json};
 use std::ffi::OsStr;
-use std::io::{BufRead, BufReader, Read, Write};
+use std::io::{Read, Write};
 use std::net::{SocketAddr, TcpStream};
 use std::process::{Child, Command, Stdio};
 use std::sync::{Arc, Mutex};
@@ -29,50 +30,15 @@ impl Server {
 
     /// Starts the server with its logs in `log_format` (`text` or `json`).
     fn start_in(db: impl AsRef<OsStr>, args: &[&str], log_format: &str) -> Server {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_profeasm"))
+        let mut command = Command::new(env!("CARGO_BIN_EXE_profeasm"));
+        command
             .args(["serve", "--addr", "127.0.0.1:0", "--db"])
             .arg(db)
             .args(args)
             .env("PROFEASM_LOG_FORMAT", log_format)
-            .env("PROFEASM_LOG", "info")
-            .env("NO_COLOR", "1")
-            .env_remove("PROFEASM_TOKEN")
-            .env_remove("PROFEASM_TOKEN_FILE")
-            .stderr(Stdio::piped())
-            .spawn()
-            .expect("the binary starts");
-        let mut log = BufReader::new(child.stderr.take().unwrap());
-        let mut line = String::new();
-        let addr = loop {
-            line.clear();
-            assert!(
-                log.read_line(&mut line).unwrap() > 0,
-                "the server exited before listening"
-            );
-            let text_addr = line.split("addr=").nth(1);
-            let json_addr = line.split("\"addr\":\"").nth(1);
-            if let Some(rest) = text_addr.or(json_addr) {
-                break rest
-                    .split(|c: char| c.is_whitespace() || c == '"')
-                    .next()
-                    .unwrap()
-                    .parse()
-                    .expect("a socket address");
-            }
-        };
-        // Keep draining the log so the server never blocks on a full pipe.
-        let lines = Arc::new(Mutex::new(vec![line]));
-        let keep = lines.clone();
-        std::thread::spawn(move || {
-            for line in log.lines().map_while(Result::ok) {
-                keep.lock().unwrap().push(line);
-            }
-        });
-        Server {
-            child,
-            addr,
-            log: lines,
-        }
+            .env("PROFEASM_LOG", "info");
+        let (child, addr, log) = spawn_serving(command);
+        Server { child, addr, log }
     }
 
     /// One HTTP/1.1 request over a fresh connection, checked against the contract.
