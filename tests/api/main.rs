@@ -23,6 +23,7 @@ mod robots;
 mod searches;
 mod simulations;
 mod stalls;
+mod startup;
 mod telemetry;
 mod transport;
 mod web;
