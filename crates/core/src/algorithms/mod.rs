@@ -15,7 +15,7 @@
 //! | Alg. 5 Multiplier | [`multiplier`] |
 //! | `inertialMultiplier`, `fallenThresh`, `accThres`, `stepMultiplierDec` | [`Params`] |
 //! | the "list of possible combinations of sequences" (Sections 3.1, 4.1) | [`generate_sequences`] |
-//! | (beyond the paper) the safest of those sequences, without listing them | [`search_safest`] |
+//! | (beyond the paper) the safest of those sequences, without listing them | [`search_safest`]; by an ensemble's cost, [`search_lanes`] |
 //!
 //! Alg. 1 runs Process only when more than one iteration was recorded; as [`process()`]
 //! of a single iteration returns that iteration, the service can call it unconditionally.
@@ -45,7 +45,9 @@ mod tests;
 pub use generate::{GenerateError, LabelOrder, count_sequences, generate_sequences};
 pub use predict::{Outcome, Trajectories, feasibility, predict_batch, predict_outcomes};
 pub use process::process;
-pub use search::{Found, MAX_AXES, SearchLimits, SearchOutcome, search_safest, search_steps};
+pub use search::{
+    Found, Ranking, SearchLimits, SearchOutcome, search_lanes, search_safest, search_steps,
+};
 pub use stitch::{Segment, stitch};
 pub use tabulated::{FALL_BAND, MAX_FAST_EXPONENT, SegmentTable, SegmentTables, TableMap};
 pub use traces::TraceSource;

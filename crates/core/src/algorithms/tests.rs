@@ -151,18 +151,21 @@ fn library() -> impl Strategy<Value = TestLibrary> {
 
 /// A library of 1 to 4 primitives whose traces hold fewer than `max_len` samples.
 fn library_of(max_len: usize) -> impl Strategy<Value = TestLibrary> {
-    (1usize..=4).prop_flat_map(move |n| {
-        (
-            prop::collection::vec(trace(1, max_len), n),
-            prop::collection::vec(trace(0, max_len), n),
-            prop::collection::vec(prop::collection::vec(trace(0, max_len), n), n),
-        )
-            .prop_map(|(single, start, interp)| TestLibrary {
-                single,
-                start,
-                interp,
-            })
-    })
+    (1usize..=4).prop_flat_map(move |n| library_with(n, max_len))
+}
+
+/// A library of `n` primitives whose traces hold fewer than `max_len` samples.
+fn library_with(n: usize, max_len: usize) -> impl Strategy<Value = TestLibrary> {
+    (
+        prop::collection::vec(trace(1, max_len), n),
+        prop::collection::vec(trace(0, max_len), n),
+        prop::collection::vec(prop::collection::vec(trace(0, max_len), n), n),
+    )
+        .prop_map(|(single, start, interp)| TestLibrary {
+            single,
+            start,
+            interp,
+        })
 }
 
 fn params() -> impl Strategy<Value = Params> {
@@ -503,16 +506,7 @@ fn search_problem()
     let label = prop::sample::select(alphabet.to_vec()).prop_map(str::to_owned);
     (2usize..=6).prop_flat_map(move |n| {
         (
-            (
-                prop::collection::vec(trace(1, 40), n),
-                prop::collection::vec(trace(0, 40), n),
-                prop::collection::vec(prop::collection::vec(trace(0, 40), n), n),
-            )
-                .prop_map(|(single, start, interp)| TestLibrary {
-                    single,
-                    start,
-                    interp,
-                }),
+            library_with(n, 40),
             prop::collection::vec(prop::collection::vec(label.clone(), 1..3), n),
             prop::sample::subsequence(alphabet.to_vec(), 1..=3)
                 .prop_shuffle()
@@ -553,6 +547,8 @@ proptest! {
                     first_fall_index: None,
                     peak_abs_angle: per_axis.iter().map(|axis| axis[i].0.peak_abs_angle).fold(0.0, f64::max),
                 },
+                cost: 0.0,
+                lanes: per_axis.iter().map(|axis| axis[i].0).collect(),
             })
             .collect();
         expected.sort_by(|a, b| {
@@ -614,6 +610,153 @@ proptest! {
             .all(|w| w[0].outcome.peak_abs_angle <= w[1].outcome.peak_abs_angle));
         if !found.exhausted {
             prop_assert_eq!(found.explored, max_prefixes);
+        }
+    }
+}
+
+// ---- the search over lanes: primary ones that must stand, members ranked by a cost ----
+
+/// [`search_problem`] with lanes: its library first, then up to four libraries of the same
+/// primitives, each its own recording (as other iterations of the keys would be), and how many
+/// of them, the first ones, are primary (1 or 2, at most every lane).
+fn lanes_problem() -> impl Strategy<
+    Value = (
+        Vec<TestLibrary>,
+        usize,
+        Vec<Vec<String>>,
+        Vec<String>,
+        LabelOrder,
+    ),
+> {
+    search_problem().prop_flat_map(|(lib, primitive_labels, labels, order)| {
+        let n = lib.single.len();
+        (
+            prop::collection::vec(library_with(n, 40), 0..=4),
+            1usize..=2,
+        )
+            .prop_map(move |(members, primary)| {
+                let libraries: Vec<TestLibrary> =
+                    std::iter::once(lib.clone()).chain(members).collect();
+                let primary = primary.min(libraries.len());
+                (
+                    libraries,
+                    primary,
+                    primitive_labels.clone(),
+                    labels.clone(),
+                    order,
+                )
+            })
+    })
+}
+
+/// A monotone ensemble cost: the falling lanes, then a quarter of the lanes' mean peak (each
+/// capped at 4, so an infinite one counts as 4).
+fn ensemble_cost(outcomes: &[Outcome]) -> f64 {
+    let falling = outcomes.iter().filter(|o| o.falls).count() as f64;
+    let peaks: f64 = outcomes.iter().map(|o| o.peak_abs_angle.min(4.0)).sum();
+    falling + 0.25 * peaks / outcomes.len() as f64
+}
+
+/// Fresh tables, one per lane.
+fn lane_tables(lanes: usize, p: Params) -> Vec<SegmentTables> {
+    vec![SegmentTables::new(p); lanes]
+}
+
+fn assert_same_found(actual: &[Found], expected: &[Found]) {
+    let sequences =
+        |found: &[Found]| -> Vec<Vec<usize>> { found.iter().map(|f| f.sequence.clone()).collect() };
+    assert_eq!(sequences(actual), sequences(expected));
+    for (a, e) in actual.iter().zip(expected) {
+        assert!(close(a.cost, e.cost), "{a:?} vs {e:?}");
+        assert_same_outcome(&a.outcome, &e.outcome);
+        assert_eq!(a.lanes.len(), e.lanes.len());
+        for (x, y) in a.lanes.iter().zip(&e.lanes) {
+            assert_same_outcome(x, y);
+        }
+    }
+}
+
+proptest! {
+    #[test]
+    fn a_search_over_lanes_finds_the_brute_force_top_k(
+        (libraries, primary, primitive_labels, labels, order) in lanes_problem(),
+        p in params(),
+        k in 1usize..8,
+    ) {
+        let libraries: Vec<&TestLibrary> = libraries.iter().collect();
+        // Every candidate on every lane, without the search's tables.
+        let all = generate_sequences(&labels, &primitive_labels, order, usize::MAX).unwrap();
+        let per_lane: Vec<_> = libraries.iter().map(|l| predict_batch(*l, &all, &p, false)).collect();
+        let mut expected: Vec<Found> = all
+            .iter()
+            .enumerate()
+            .map(|(i, sequence)| {
+                let lanes: Vec<Outcome> = per_lane.iter().map(|lane| lane[i].0).collect();
+                let primaries = &lanes[..primary];
+                Found {
+                    sequence: sequence.clone(),
+                    outcome: Outcome {
+                        falls: primaries.iter().any(|o| o.falls),
+                        first_fall_index: None,
+                        peak_abs_angle: primaries.iter().map(|o| o.peak_abs_angle).fold(0.0, f64::max),
+                    },
+                    cost: ensemble_cost(&lanes),
+                    lanes,
+                }
+            })
+            .filter(|found| !found.outcome.falls)
+            .collect();
+        expected.sort_by(|a, b| {
+            a.cost
+                .total_cmp(&b.cost)
+                .then_with(|| a.outcome.peak_abs_angle.total_cmp(&b.outcome.peak_abs_angle))
+                .then_with(|| a.sequence.cmp(&b.sequence))
+        });
+        expected.truncate(k);
+        let limits = SearchLimits { k, max_prefixes: u64::MAX };
+        let mut tables = lane_tables(libraries.len(), p);
+        let mut tables: Vec<&mut SegmentTables> = tables.iter_mut().collect();
+        let ranking = Ranking { primary, cost: ensemble_cost };
+        let found = search_lanes(&libraries, &mut tables, ranking, &labels, &primitive_labels, order, limits).unwrap();
+        assert_same_found(&found.results, &expected);
+        prop_assert!(found.exhausted);
+        prop_assert_eq!(
+            found.candidates,
+            count_sequences(&labels, &primitive_labels, order).unwrap()
+        );
+    }
+
+    #[test]
+    fn a_constant_cost_ranks_by_the_primary_lanes_alone(
+        (libraries, primary, primitive_labels, labels, order) in lanes_problem(),
+        p in params(),
+        k in 1usize..8,
+        max_prefixes in prop_oneof![Just(u64::MAX), 0u64..40],
+    ) {
+        // The members change nothing, not even where a budget stops the search.
+        let libraries: Vec<&TestLibrary> = libraries.iter().collect();
+        let limits = SearchLimits { k, max_prefixes };
+        let mut tables = lane_tables(primary, p);
+        let mut tables: Vec<&mut SegmentTables> = tables.iter_mut().collect();
+        let plain = search_safest(&libraries[..primary], &mut tables, &labels, &primitive_labels, order, limits).unwrap();
+        let mut tables = lane_tables(libraries.len(), p);
+        let mut tables: Vec<&mut SegmentTables> = tables.iter_mut().collect();
+        // A cost behind `dyn`, as a caller choosing it at run time would pass it.
+        let cost: &dyn Fn(&[Outcome]) -> f64 = &|_| 2.5;
+        let ranking = Ranking { primary, cost };
+        let ranked = search_lanes(&libraries, &mut tables, ranking, &labels, &primitive_labels, order, limits).unwrap();
+        prop_assert_eq!(
+            (ranked.candidates, ranked.explored, ranked.exhausted),
+            (plain.candidates, plain.explored, plain.exhausted)
+        );
+        prop_assert_eq!(ranked.results.len(), plain.results.len());
+        for (r, s) in ranked.results.iter().zip(&plain.results) {
+            prop_assert_eq!(&r.sequence, &s.sequence);
+            prop_assert_eq!(r.outcome, s.outcome);
+            prop_assert_eq!(r.cost, 2.5);
+            prop_assert_eq!(s.cost, 0.0);
+            prop_assert_eq!(&r.lanes[..primary], &s.lanes[..]);
+            prop_assert_eq!(r.lanes.len(), libraries.len());
         }
     }
 }
