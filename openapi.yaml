@@ -1589,6 +1589,86 @@ paths:
           $ref: '#/components/responses/InternalServerError'
         '503':
           $ref: '#/components/responses/ServiceUnavailable'
+  /v1/robots/{robot}/repairs:
+    parameters:
+      - $ref: '#/components/parameters/Robot'
+    post:
+      tags: [predictions]
+      summary: Other sequences of a sequence's task that are predicted to stand, safest first
+      operationId: repairSequence
+      security:
+        - bearer: []
+        - {}
+      description: |
+        Answers up to `k` other sequences that express the same task as `sequence` and are
+        predicted to stand (Algorithm 1), lowest `p_fall` first, then lowest peak |angle|, then
+        the robot's primitive order. The task is the sequence's labels, one primitive per
+        label: each primitive's only label, or the one `labels` names per position. `fixed`
+        keeps the labels' order; `any` (the default) may permute them, never with two
+        primitives of one label side by side (as `generate` defines the candidates).
+
+        **Exact.** The search of `/searches` ranks by the ensemble's `p_fall` (calibrated on
+        the robot's trials when it has some, as a prediction's is): a standing prefix's
+        probability never decreases when it is extended, so the best-first search over
+        prefixes meets the answer in order without listing the candidates.
+
+        **Budget.** At most `max_prefixes` prefixes (default 100000, at most 400000; each keeps
+        every lane of the ensemble, about 0.8 KB with ten members). `exhausted` says whether
+        the search finished.
+
+        **Nothing to offer** is a 200 with an empty `repairs` and a `reason`: no other
+        candidate stands, or the candidates need recordings the robot lacks (`missing` lists
+        them; the search does not run).
+
+        Unknown primitives, labels a primitive does not carry, a sequence whose primitives
+        carry several labels without `labels`, a label twice, `k` outside 1–100 and unknown
+        fields are 422 `invalid-input`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/RepairRequest'
+            examples:
+              any:
+                summary: Three standing ways to express what a falling sequence expresses
+                value:
+                  sequence: [Surprised1, Sad2, Angry2]
+                  order: any
+                  k: 3
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
+      responses:
+        '200':
+          description: The repairs, best first, and why there are fewer than `k` when there are.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/RepairResponse'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '409':
+          $ref: '#/components/responses/IdempotencyInProgress'
+        '422':
+          $ref: '#/components/responses/UnprocessableEntity'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/RequestHeaderFieldsTooLarge'
+        '507':
+          $ref: '#/components/responses/InsufficientStorage'
+        '500':
+          $ref: '#/components/responses/InternalServerError'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
   /v1/robots/{robot}/simulations:
     parameters:
       - $ref: '#/components/parameters/Robot'
@@ -3609,6 +3689,19 @@ components:
           description: |
             Only allowed with `missing: simulate` (422 otherwise): how many recordings each
             missing key is filled up to (10 when omitted).
+        fields:
+          type: array
+          minItems: 1
+          uniqueItems: true
+          description: |
+            The keys each result has, and only those (every key when omitted). A planner scoring
+            many candidates asks for `[falls, p_fall]`. Without `p_fall`, `calibrated`,
+            `fall_time_interval_s` and `unsure` the ensemble's other lanes are not predicted,
+            so the batch costs what Algorithm 1 alone does. An unknown name is a 400 that lists
+            the valid ones; a trajectory key without `include_trajectories` (angle X's without
+            `axis: both`) is a 422.
+          items:
+            $ref: '#/components/schemas/ResultField'
       if:
         required: [sequences]
       then:
@@ -3633,10 +3726,31 @@ components:
         axis:
           type: string
           enum: [x, y, both]
+    ResultField:
+      type: string
+      enum: [sequence, falls, peak_abs_angle, first_fall_time_s, fall_axis, p_fall, calibrated, fall_time_interval_s, margin_rad, first_unsafe_segment, unsure, predicted, stitched, predicted_x, stitched_x]
+      description: A key of a prediction result, as `fields` names it.
+    UnsafeSegment:
+      type: object
+      additionalProperties: false
+      required: [index, name]
+      description: The part of the stitched trajectory in which the prediction first passes the threshold.
+      properties:
+        index:
+          type: integer
+          minimum: 1
+          description: |
+            Its position among the parts Fig. 2 marks: 0 is `single_{P1}` (never checked), then
+            per later primitive its interpolation (odd) and its `start_single` part (even).
+        name:
+          type: string
+          description: The primitive of a `start_single` part, or `from-to` for an interpolation.
     PredictionResult:
       type: object
       additionalProperties: false
-      required: [sequence, falls, peak_abs_angle, first_fall_time_s, fall_axis]
+      description: |
+        Every key below unless the request's `fields` named some: then exactly those.
+        docs/calibration.md says how `p_fall` and `unsure` are computed and what they scored.
       properties:
         sequence:
           type: array
@@ -3664,6 +3778,40 @@ components:
           oneOf:
             - $ref: '#/components/schemas/FallAxis'
             - type: 'null'
+        p_fall:
+          type: number
+          minimum: 0
+          maximum: 1
+          description: |
+            The probability that the sequence falls, from the ensemble over every recorded
+            iteration of every key and, when the robot has trials, calibrated on them. At
+            least 0.001 when `falls`, at most 0.999 when not.
+        calibrated:
+          type: boolean
+          description: Whether `p_fall` was calibrated on the robot's trials (false without any).
+        fall_time_interval_s:
+          type: [array, 'null']
+          minItems: 2
+          maxItems: 2
+          items:
+            type: number
+            minimum: 0
+          description: |
+            `[earliest, latest]` seconds from the start at which the ensemble's lanes that fall
+            (Algorithm 1's included) first pass the threshold. Null when none falls.
+        margin_rad:
+          type: number
+          description: '`fallen_threshold` minus `peak_abs_angle`: positive is room to spare.'
+        first_unsafe_segment:
+          description: Where the prediction first passes the threshold; null exactly when `falls` is false.
+          oneOf:
+            - $ref: '#/components/schemas/UnsafeSegment'
+            - type: 'null'
+        unsure:
+          type: boolean
+          description: |
+            Whether the answer should not be trusted as a bit: `p_fall` lies in [0.1, 0.9], or
+            between a quarter and three quarters of the ensemble's lanes fall.
         predicted:
           type: array
           description: |
@@ -3740,6 +3888,104 @@ components:
           maximum: 4000000
           default: 1000000
           description: The most prefixes the search may predict before answering with what it found.
+    RepairRequest:
+      type: object
+      additionalProperties: false
+      required: [sequence]
+      properties:
+        sequence:
+          type: array
+          minItems: 1
+          maxItems: 1000
+          description: The sequence to repair. It need not fall; it is never among the repairs.
+          items:
+            $ref: '#/components/schemas/Name'
+        labels:
+          type: array
+          items:
+            type: string
+          description: |
+            The label each position expresses (one per primitive of `sequence`, each carried
+            by it). By default each primitive's only label.
+        order:
+          type: string
+          enum: [any, fixed]
+          default: any
+        k:
+          type: integer
+          minimum: 1
+          maximum: 100
+          default: 3
+        params:
+          $ref: '#/components/schemas/PredictionParams'
+        max_prefixes:
+          type: integer
+          minimum: 1
+          maximum: 400000
+          default: 100000
+    Repair:
+      type: object
+      additionalProperties: false
+      required: [sequence, p_fall, peak_abs_angle, margin_rad, unsure]
+      properties:
+        sequence:
+          type: array
+          items:
+            $ref: '#/components/schemas/Name'
+        p_fall:
+          type: number
+          minimum: 0
+          maximum: 1
+          description: Its probability of falling, as a prediction would give it.
+        peak_abs_angle:
+          type: number
+          minimum: 0
+          description: Largest |angle| of its predicted trajectories over the watched axes.
+        margin_rad:
+          type: number
+          description: '`fallen_threshold` minus `peak_abs_angle` (positive: it stands).'
+        unsure:
+          type: boolean
+          description: As a prediction's `unsure`.
+    RepairResponse:
+      type: object
+      additionalProperties: false
+      required: [repairs, reason, missing, labels, calibrated, candidates, explored, exhausted, params]
+      properties:
+        repairs:
+          type: array
+          description: At most `k` other sequences of the task that stand, best first.
+          items:
+            $ref: '#/components/schemas/Repair'
+        reason:
+          type: [string, 'null']
+          description: Why there are fewer than `k` repairs; null when there are `k`.
+        missing:
+          type: array
+          description: The recordings the task's candidates need that the robot lacks.
+          items:
+            $ref: '#/components/schemas/RecordingKey'
+        labels:
+          type: array
+          description: The task, the sequence's labels in its order.
+          items:
+            type: string
+        calibrated:
+          type: boolean
+          description: Whether `p_fall` was calibrated on the robot's trials.
+        candidates:
+          type: integer
+          minimum: 0
+          description: How many candidates the task has, the sequence itself included (saturating at 2^64 − 1).
+        explored:
+          type: integer
+          minimum: 0
+          description: How many prefixes the search predicted.
+        exhausted:
+          type: boolean
+          description: Whether the search finished, so that `repairs` are exactly the best.
+        params:
+          $ref: '#/components/schemas/EffectiveParams'
     SearchResponse:
       type: object
       additionalProperties: false
@@ -4722,6 +4968,96 @@ components:
         fell:
           type: boolean
           description: Whether that sequence fell (the majority of its trials).
+    Tally:
+      type: object
+      additionalProperties: false
+      required: [count, of]
+      properties:
+        count:
+          type: integer
+          minimum: 0
+        of:
+          type: integer
+          minimum: 0
+    RepairRuns:
+      type: object
+      additionalProperties: false
+      required: [sequence, p_fall, runs, runs_fell]
+      description: A falling sequence's best repair (held-out calibration), executed in simulation.
+      properties:
+        sequence:
+          type: array
+          items:
+            $ref: '#/components/schemas/Name'
+        p_fall:
+          type: number
+        runs:
+          type: integer
+        runs_fell:
+          type: integer
+    SequenceRisk:
+      type: object
+      additionalProperties: false
+      required: [sequence, fall_fraction, knife_edge, inertial_multiplier, falls, lanes, falling_lanes, score, first_unsafe_segment, p_fall, unsure, repair]
+      properties:
+        sequence:
+          type: array
+          items:
+            $ref: '#/components/schemas/Name'
+        fall_fraction:
+          type: number
+        knife_edge:
+          type: boolean
+        inertial_multiplier:
+          type: number
+          description: The multiplier its held-out fold chose.
+        falls:
+          type: boolean
+          description: Algorithm 1's bit at that multiplier.
+        lanes:
+          type: integer
+        falling_lanes:
+          type: integer
+        score:
+          type: number
+          description: The ensemble's score (mean over lanes of the peak's share of the threshold, capped at 2).
+        first_unsafe_segment:
+          type: [string, 'null']
+        p_fall:
+          type: number
+          description: From a calibration fitted without this sequence's trials.
+        unsure:
+          type: boolean
+        repair:
+          oneOf:
+            - $ref: '#/components/schemas/RepairRuns'
+            - type: 'null'
+    RiskReport:
+      type: object
+      additionalProperties: false
+      description: |
+        The held-out probabilities of the experiment's sequences, scored against their trials
+        (docs/calibration.md): each sequence predicted at its fold's multiplier, calibrated
+        without its own trials.
+      required: [brier, scores, knife_edge, firm, repairs_standing, falling_without_repair, sequences]
+      properties:
+        brier:
+          type: [number, 'null']
+          description: The Brier score of `p_fall` against each sequence's fall fraction.
+        scores:
+          $ref: '#/components/schemas/EvaluationScores'
+        knife_edge:
+          $ref: '#/components/schemas/Tally'
+        firm:
+          $ref: '#/components/schemas/Tally'
+        repairs_standing:
+          $ref: '#/components/schemas/Tally'
+        falling_without_repair:
+          type: integer
+        sequences:
+          type: array
+          items:
+            $ref: '#/components/schemas/SequenceRisk'
     ExperimentReport:
       type: object
       additionalProperties: false
@@ -4729,7 +5065,7 @@ components:
         What an experiment found, as `profeasm experiment charades` reports one condition:
         the library's stability, the truth, and the stored evaluation (whose members are
         those of an Evaluation, its `sequences` in the order the labels generate them).
-      required: [model, velocity_fraction, iterations, trial_runs, rule, fidelity, paper_sweep_recommended_inertial_multiplier, singles, singles_stable, falling_sequences, falling_fraction, evaluation_id, robot, source, params, target_recall, sequences, knife_edge_sequences, points, robust_points, recommended_inertial_multiplier, stitch_only, holdout, figures, seconds]
+      required: [model, velocity_fraction, iterations, trial_runs, rule, fidelity, paper_sweep_recommended_inertial_multiplier, singles, singles_stable, falling_sequences, falling_fraction, risk, evaluation_id, robot, source, params, target_recall, sequences, knife_edge_sequences, points, robust_points, recommended_inertial_multiplier, stitch_only, holdout, figures, seconds]
       properties:
         model:
           $ref: '#/components/schemas/Model'
@@ -4768,6 +5104,8 @@ components:
           type: number
           minimum: 0
           maximum: 1
+        risk:
+          $ref: '#/components/schemas/RiskReport'
         evaluation_id:
           type: integer
           format: int64

@@ -1,5 +1,6 @@
-//! A robot's library as batches read it: Process (Algorithm 2) of each recording key per
-//! axis, and the segment tables of each parameter set, kept across requests so that a
+//! A robot's library as batches read it: every iteration of each recording key per axis with
+//! Process's (Algorithm 2) choice among them, and the segment tables of each ensemble lane
+//! and parameter set, kept across requests so that a
 //! prediction reads from the database only the recordings this process has not seen yet.
 //!
 //! Every write to a robot's primitives or recordings bumps its `library_version` (a trigger,
@@ -12,16 +13,18 @@ use super::error::Result;
 use super::sequences::{load_keys, missing_recordings};
 use crate::storage::{self, Connection, primitives::Primitive, robots::Robot};
 use profeasm_core::algorithms::{Params, SegmentTables, TableMap};
-use profeasm_core::batch::{AxisTables, Iterations, Processed, Traces};
+use profeasm_core::batch::{AxisTables, Processed};
 use profeasm_core::domain::{Axis, RecordingKey};
+use profeasm_core::ensemble::{AxisRuns, Ensemble, Iterations, MAX_MEMBERS, Recorded};
 use std::collections::{BTreeSet, HashMap};
 use std::sync::{Arc, Mutex};
 
 /// [`LibraryCache`]'s capacity by default (`--library-cache-mb`).
 pub const DEFAULT_CAPACITY_BYTES: usize = 256 << 20;
-/// The table sets (an axis and a parameter set) one robot keeps at most, the least recently
-/// used going first: a planner sweeping parameters does not push out the robot's traces.
-const TABLE_SETS_PER_ROBOT: usize = 8;
+/// The table sets (an axis, an ensemble lane and a parameter set) one robot keeps at most,
+/// the least recently used going first: a planner sweeping parameters does not push out the
+/// robot's traces. Eight parameter sets of a whole ensemble.
+const TABLE_SETS_PER_ROBOT: usize = 8 * (MAX_MEMBERS + 1);
 /// What a cached trace or table costs beyond its samples (map entry, reference counts).
 const ENTRY_OVERHEAD_BYTES: usize = 64;
 
@@ -29,7 +32,7 @@ type Key = RecordingKey<usize>;
 /// A parameter set as a map key: its four numbers' bits.
 type ParamsBits = [u64; 4];
 
-/// Processed traces and segment tables of recently used robots, bounded in bytes.
+/// Recorded iterations and segment tables of recently used robots, bounded in bytes.
 #[derive(Debug)]
 pub struct LibraryCache {
     capacity_bytes: usize,
@@ -52,10 +55,10 @@ struct RobotLibrary {
     version: i64,
     last_used: u64,
     bytes: usize,
-    /// Processed traces per key, angle X's then angle Y's.
-    traces: [HashMap<Key, Arc<[f64]>>; 2],
-    /// Per axis (0 for X, 1 for Y) and parameter set.
-    tables: HashMap<(usize, ParamsBits), TableSet>,
+    /// Every iteration per key, angle X's then angle Y's.
+    traces: [AxisRuns; 2],
+    /// Per axis (0 for X, 1 for Y), ensemble lane and parameter set.
+    tables: HashMap<(usize, usize, ParamsBits), TableSet>,
 }
 
 impl State {
@@ -97,7 +100,7 @@ pub struct CacheStats {
     pub bytes: usize,
     /// Robots with something cached.
     pub robots: usize,
-    /// Recording keys batches needed whose processed traces the cache had.
+    /// Recording keys batches needed whose iterations the cache had.
     pub served_keys: u64,
     /// Recording keys batches needed that were read from the database.
     pub loaded_keys: u64,
@@ -115,11 +118,6 @@ fn params_bits(params: &Params) -> ParamsBits {
         params.acc_threshold.to_bits(),
         params.step_multiplier_dec.to_bits(),
     ]
-}
-
-/// The processed axes of `processed`, by index as [`watched`] gives them.
-fn axes_of(processed: &Processed) -> [Option<&Traces>; 2] {
-    [processed.x.as_ref(), processed.y.as_ref()]
 }
 
 impl LibraryCache {
@@ -154,16 +152,16 @@ impl LibraryCache {
         }
     }
 
-    /// The cached traces of the `needed` keys on the axes `axis` watches, at `version` (none
-    /// without one), and the keys lacking on some watched axis.
-    fn processed(
+    /// The cached iterations of the `needed` keys on the axes `axis` watches, at `version`
+    /// (none without one), and the keys lacking on some watched axis.
+    fn recorded(
         &self,
         robot_id: i64,
         version: Option<i64>,
         needed: BTreeSet<Key>,
         axis: Axis,
-    ) -> (Processed, BTreeSet<Key>) {
-        let mut axes: [Option<Traces>; 2] = axis.watches().map(|w| w.then(Traces::default));
+    ) -> (Recorded, BTreeSet<Key>) {
+        let mut axes: [Option<AxisRuns>; 2] = axis.watches().map(|w| w.then(AxisRuns::new));
         let mut state = self.state();
         let (clock, library) = state.current(robot_id, version);
         let uncached: BTreeSet<Key> = match library {
@@ -176,7 +174,7 @@ impl LibraryCache {
                         if cached {
                             for i in watched(axis) {
                                 let trace = library.traces[i][key].clone();
-                                axes[i].as_mut().expect("watched").0.insert(*key, trace);
+                                axes[i].as_mut().expect("watched").insert(*key, trace);
                             }
                         }
                         !cached
@@ -185,50 +183,55 @@ impl LibraryCache {
             }
             None => needed,
         };
-        let served = axes.iter().flatten().map(|t| t.0.len()).max().unwrap_or(0);
+        let served = axes.iter().flatten().map(AxisRuns::len).max().unwrap_or(0);
         state.served_keys += served as u64;
         state.loaded_keys += uncached.len() as u64;
         let [x, y] = axes;
-        (Processed { x, y }, uncached)
+        (Recorded { x, y }, uncached)
     }
 
-    /// The tables for `params` of the axes `axis` watches: those cached at `version`, none
-    /// without one.
+    /// The tables for `params` of the first `lanes` ensemble lanes on the axes `axis` watches:
+    /// those cached at `version`, none without one.
     fn tables(
         &self,
         robot_id: i64,
         version: Option<i64>,
         axis: Axis,
         params: Params,
-    ) -> AxisTables {
+        lanes: usize,
+    ) -> Vec<AxisTables> {
         let bits = params_bits(&params);
         let mut state = self.state();
         let (clock, mut library) = state.current(robot_id, version);
-        let [x, y] = [0, 1].map(|i| {
-            if !axis.watches()[i] {
-                return None;
-            }
-            let shared = library
-                .as_mut()
-                .and_then(|library| library.tables.get_mut(&(i, bits)))
-                .map(|set| {
-                    set.last_used = clock;
-                    set.tables.clone()
-                })
-                .unwrap_or_default();
-            Some(SegmentTables::with_shared(params, shared))
-        });
-        AxisTables { x, y }
+        (0..lanes)
+            .map(|lane| {
+                let [x, y] = [0, 1].map(|i| {
+                    if !axis.watches()[i] {
+                        return None;
+                    }
+                    let shared = library
+                        .as_mut()
+                        .and_then(|library| library.tables.get_mut(&(i, lane, bits)))
+                        .map(|set| {
+                            set.last_used = clock;
+                            set.tables.clone()
+                        })
+                        .unwrap_or_default();
+                    Some(SegmentTables::with_shared(params, shared))
+                });
+                AxisTables { x, y }
+            })
+            .collect()
     }
 
-    /// Keeps what a batch at `version` processed and tabulated that the cache lacks, then
-    /// evicts down to the capacity.
+    /// Keeps what a batch at `version` read and tabulated (per ensemble lane) that the cache
+    /// lacks, then evicts down to the capacity.
     fn keep(
         &self,
         robot_id: i64,
         version: i64,
-        processed: Option<&Processed>,
-        tables: Option<AxisTables>,
+        recorded: Option<&Recorded>,
+        tables: Vec<AxisTables>,
     ) {
         if self.capacity_bytes == 0 {
             return;
@@ -253,18 +256,21 @@ impl LibraryCache {
         // cache, so it never flushes every other robot; what does not fit is not kept.
         let room = self.capacity_bytes / 2;
         let before = library.bytes;
-        let traces = processed.map_or([None, None], axes_of);
+        let traces = recorded.map_or([None, None], |r| [r.x.as_ref(), r.y.as_ref()]);
         for (i, traces) in traces.into_iter().enumerate() {
-            for (key, trace) in traces.iter().flat_map(|t| &t.0) {
-                let size = trace.len() * size_of::<f64>() + ENTRY_OVERHEAD_BYTES;
+            for (key, runs) in traces.into_iter().flatten() {
+                let size = runs.samples() * size_of::<f64>() + ENTRY_OVERHEAD_BYTES;
                 if library.bytes + size <= room && !library.traces[i].contains_key(key) {
-                    library.traces[i].insert(*key, trace.clone());
+                    library.traces[i].insert(*key, runs.clone());
                     library.bytes += size;
                 }
             }
         }
-        let sets = tables.map_or([None, None], |t| [t.x, t.y]);
-        for (i, set) in sets.into_iter().enumerate() {
+        let sets = tables
+            .into_iter()
+            .enumerate()
+            .flat_map(|(lane, t)| [(0, lane, t.x), (1, lane, t.y)]);
+        for (i, lane, set) in sets {
             let Some(set) = set.filter(|set| !set.added().is_empty()) else {
                 continue;
             };
@@ -272,11 +278,14 @@ impl LibraryCache {
             // Without its reference to the shared tables, this set's map is extended in
             // place unless another batch still reads it.
             let added = set.into_added();
-            let entry = library.tables.entry((i, bits)).or_insert_with(|| TableSet {
-                last_used: clock,
-                bytes: 0,
-                tables: Arc::default(),
-            });
+            let entry = library
+                .tables
+                .entry((i, lane, bits))
+                .or_insert_with(|| TableSet {
+                    last_used: clock,
+                    bytes: 0,
+                    tables: Arc::default(),
+                });
             entry.last_used = clock;
             let map = Arc::make_mut(&mut entry.tables);
             for (segment, table) in added {
@@ -314,8 +323,8 @@ impl LibraryCache {
     }
 }
 
-/// The recordings a batch needs, read at one library version: processed traces from the
-/// cache, the iterations of the other keys from the database, and the keys nobody recorded.
+/// The recordings a batch needs, read at one library version: iterations from the cache, those
+/// of the other keys from the database, and the keys nobody recorded.
 pub struct Loaded {
     cache: Arc<LibraryCache>,
     robot_id: i64,
@@ -323,7 +332,7 @@ pub struct Loaded {
     /// then kept.
     version: Option<i64>,
     axis: Axis,
-    cached: Processed,
+    cached: Recorded,
     fresh: Iterations,
     missing: Vec<Key>,
 }
@@ -344,7 +353,7 @@ pub(super) async fn load(
     let listed = storage::robots::library_version(conn, robot.id).await?;
     let version = unchanged(listed).then_some(robot.library_version);
     let cache = &app.library;
-    let (cached, uncached) = cache.processed(robot.id, version, needed, axis);
+    let (cached, uncached) = cache.recorded(robot.id, version, needed, axis);
     let (fresh, missing) = load_keys(conn, robot.id, primitives, uncached, axis).await?;
     // ... and keep what it read only if the recordings are the version's too.
     let read = storage::robots::library_version(conn, robot.id).await?;
@@ -376,49 +385,62 @@ impl Loaded {
         }
     }
 
-    /// The segment tables for `params` that the cache holds, for the watched axes.
-    pub fn tables(&self, params: Params) -> AxisTables {
-        self.cache
-            .tables(self.robot_id, self.version, self.axis, params)
-    }
-
     /// Process (Algorithm 2) of the keys read from the database, with the cached ones: every
     /// key the batch needs, which the cache then keeps. CPU work.
     pub fn process(self) -> BatchTraces {
-        let mut processed = self.cached;
-        let fresh = self.fresh.processed(self.axis);
-        for (all, fresh) in [(&mut processed.x, fresh.x), (&mut processed.y, fresh.y)] {
-            if let (Some(all), Some(fresh)) = (all.as_mut(), fresh) {
-                all.0.extend(fresh.0);
-            }
-        }
+        let mut recorded = self.cached;
+        recorded.extend(self.fresh.recorded(self.axis));
         if let Some(version) = self.version {
             self.cache
-                .keep(self.robot_id, version, Some(&processed), None);
+                .keep(self.robot_id, version, Some(&recorded), Vec::new());
         }
         BatchTraces {
             cache: self.cache,
             robot_id: self.robot_id,
             version: self.version,
-            processed,
+            axis: self.axis,
+            processed: recorded.processed(),
+            recorded,
         }
     }
 }
 
-/// Every processed trace a batch needs.
+/// Every recording a batch needs.
 pub struct BatchTraces {
     cache: Arc<LibraryCache>,
     robot_id: i64,
     version: Option<i64>,
-    /// The traces, per watched axis.
+    axis: Axis,
+    /// Every iteration, per watched axis.
+    pub recorded: Recorded,
+    /// Process's choice (lane 0 of the ensemble), per watched axis.
     pub processed: Processed,
 }
 
 impl BatchTraces {
-    /// Gives the cache what it lacks of the `tables` tabulated over these traces.
-    pub fn keep_tables(&self, tables: AxisTables) {
+    /// The ensemble's lanes over these recordings; only lane 0 (Process's choice) without
+    /// `members`.
+    pub fn ensemble(&self, members: bool) -> Ensemble {
+        if members {
+            self.recorded.ensemble()
+        } else {
+            Ensemble {
+                lanes: vec![self.processed.clone()],
+            }
+        }
+    }
+
+    /// The segment tables for `params` that the cache holds, for the first `lanes` lanes of
+    /// the ensemble (1: Process's choice alone) on the watched axes.
+    pub fn tables(&self, params: Params, lanes: usize) -> Vec<AxisTables> {
+        self.cache
+            .tables(self.robot_id, self.version, self.axis, params, lanes)
+    }
+
+    /// Gives the cache what it lacks of the `tables` (per lane) tabulated over these traces.
+    pub fn keep_tables(&self, tables: Vec<AxisTables>) {
         if let Some(version) = self.version {
-            self.cache.keep(self.robot_id, version, None, Some(tables));
+            self.cache.keep(self.robot_id, version, None, tables);
         }
     }
 }
@@ -426,16 +448,16 @@ impl BatchTraces {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use profeasm_core::ensemble::KeyRuns;
 
-    fn processed(keys: &[(Key, usize)]) -> Processed {
-        let traces = Traces(
-            keys.iter()
-                .map(|&(key, samples)| (key, Arc::from(vec![0.5; samples])))
-                .collect(),
-        );
-        Processed {
+    fn processed(keys: &[(Key, usize)]) -> Recorded {
+        let runs = keys
+            .iter()
+            .map(|&(key, samples)| (key, KeyRuns::processed(vec![Arc::from(vec![0.5; samples])])))
+            .collect();
+        Recorded {
             x: None,
-            y: Some(traces),
+            y: Some(runs),
         }
     }
 
@@ -445,38 +467,38 @@ mod tests {
     #[test]
     fn a_newer_version_retires_what_an_older_one_cached() {
         let cache = LibraryCache::new(1 << 20);
-        cache.keep(1, 3, Some(&processed(&[(A, 10)])), None);
-        let (hit, uncached) = cache.processed(1, Some(3), [A, B].into(), Axis::Y);
+        cache.keep(1, 3, Some(&processed(&[(A, 10)])), Vec::new());
+        let (hit, uncached) = cache.recorded(1, Some(3), [A, B].into(), Axis::Y);
         assert_eq!(uncached, [B].into());
-        assert_eq!(*hit.y.unwrap().0[&A], [0.5; 10]);
+        assert_eq!(*hit.y.unwrap()[&A].runs[0], [0.5; 10]);
         // A batch that read version 4 finds nothing, and keeps its own.
         assert_eq!(
-            cache.processed(1, Some(4), [A].into(), Axis::Y).1,
+            cache.recorded(1, Some(4), [A].into(), Axis::Y).1,
             [A].into()
         );
-        cache.keep(1, 4, Some(&processed(&[(B, 10)])), None);
+        cache.keep(1, 4, Some(&processed(&[(B, 10)])), Vec::new());
         assert_eq!(
-            cache.processed(1, Some(4), [A, B].into(), Axis::Y).1,
+            cache.recorded(1, Some(4), [A, B].into(), Axis::Y).1,
             [A].into()
         );
         // A late batch of version 3 keeps nothing over version 4's.
-        cache.keep(1, 3, Some(&processed(&[(A, 10)])), None);
+        cache.keep(1, 3, Some(&processed(&[(A, 10)])), Vec::new());
         assert_eq!(
-            cache.processed(1, Some(4), [A].into(), Axis::Y).1,
+            cache.recorded(1, Some(4), [A].into(), Axis::Y).1,
             [A].into()
         );
         // Angle X was never cached.
         assert_eq!(
-            cache.processed(1, Some(4), [B].into(), Axis::Both).1,
+            cache.recorded(1, Some(4), [B].into(), Axis::Both).1,
             [B].into()
         );
         // Without a version nothing is served, but both watched axes are there to fill.
-        let (empty, uncached) = cache.processed(1, None, [B].into(), Axis::Both);
+        let (empty, uncached) = cache.recorded(1, None, [B].into(), Axis::Both);
         assert_eq!(uncached, [B].into());
         assert!(
             [empty.x, empty.y]
                 .iter()
-                .all(|t| t.as_ref().unwrap().0.is_empty())
+                .all(|t| t.as_ref().unwrap().is_empty())
         );
     }
 
@@ -484,21 +506,16 @@ mod tests {
     fn one_robot_keeps_at_most_half_the_cache() {
         let per_key = 100 * size_of::<f64>() + ENTRY_OVERHEAD_BYTES;
         let cache = LibraryCache::new(4 * per_key);
-        cache.keep(1, 0, Some(&processed(&[(A, 100)])), None);
+        cache.keep(1, 0, Some(&processed(&[(A, 100)])), Vec::new());
         let c = RecordingKey::StartSingle { primitive: 0 };
         cache.keep(
             2,
             0,
             Some(&processed(&[(A, 100), (B, 100), (c, 100)])),
-            None,
+            Vec::new(),
         );
-        assert!(
-            cache
-                .processed(1, Some(0), [A].into(), Axis::Y)
-                .1
-                .is_empty()
-        );
-        let (_, uncached) = cache.processed(2, Some(0), [A, B, c].into(), Axis::Y);
+        assert!(cache.recorded(1, Some(0), [A].into(), Axis::Y).1.is_empty());
+        let (_, uncached) = cache.recorded(2, Some(0), [A, B, c].into(), Axis::Y);
         assert_eq!(uncached.len(), 1, "two of the three fit in half the cache");
         assert_eq!(cache.stats().bytes, 3 * per_key);
     }
@@ -508,14 +525,14 @@ mod tests {
         let per_robot = 100 * size_of::<f64>() + ENTRY_OVERHEAD_BYTES;
         let cache = LibraryCache::new(2 * per_robot);
         for robot in [1, 2] {
-            cache.keep(robot, 0, Some(&processed(&[(A, 100)])), None);
+            cache.keep(robot, 0, Some(&processed(&[(A, 100)])), Vec::new());
         }
         // Robot 1 is used, so robot 2 is the least recent when robot 3 comes.
-        let _ = cache.processed(1, Some(0), [A].into(), Axis::Y);
-        cache.keep(3, 0, Some(&processed(&[(A, 100)])), None);
+        let _ = cache.recorded(1, Some(0), [A].into(), Axis::Y);
+        cache.keep(3, 0, Some(&processed(&[(A, 100)])), Vec::new());
         let cached = |robot| {
             cache
-                .processed(robot, Some(0), [A].into(), Axis::Y)
+                .recorded(robot, Some(0), [A].into(), Axis::Y)
                 .1
                 .is_empty()
         };
@@ -529,10 +546,10 @@ mod tests {
     #[test]
     fn a_cache_of_no_capacity_keeps_nothing() {
         let cache = LibraryCache::new(0);
-        cache.keep(1, 0, Some(&processed(&[(A, 1)])), None);
+        cache.keep(1, 0, Some(&processed(&[(A, 1)])), Vec::new());
         assert_eq!(cache.stats().bytes, 0);
         assert_eq!(
-            cache.processed(1, Some(0), [A].into(), Axis::Y).1,
+            cache.recorded(1, Some(0), [A].into(), Axis::Y).1,
             [A].into()
         );
     }

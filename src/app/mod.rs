@@ -5,6 +5,7 @@
 //! [`error::Error`]. They know nothing of HTTP: the `http` layer extracts, calls one of them and
 //! shapes the answer; the command line (`experiment`) calls the same functions.
 
+pub mod calibration;
 pub mod error;
 pub mod evaluations;
 pub mod experiment;
@@ -17,6 +18,7 @@ pub mod overview;
 pub mod predictions;
 pub mod primitives;
 pub mod recordings;
+pub mod repairs;
 pub mod robots;
 pub mod searches;
 pub mod sequences;

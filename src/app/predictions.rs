@@ -2,6 +2,7 @@
 //! they need, and run the ProFeaSM core off the async executor; or, when recordings are
 //! missing and the caller asks for it, queue their simulation instead.
 
+use super::calibration::{Tried, assess, first_unsafe_segment};
 use super::error::{Error, FieldError, Result};
 use super::library;
 use super::sequences::{
@@ -13,8 +14,10 @@ use crate::storage;
 use profeasm_core::algorithms::{self, LabelOrder, Params, Trajectories};
 use profeasm_core::batch::{Processed, keys_needed_by};
 use profeasm_core::domain::{Axis, Name, RecordingKey};
+use profeasm_core::risk::Assessment;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
+use std::sync::Arc;
 
 /// Trajectories make answers large; this many sequences at most may ask for them.
 pub const MAX_SEQUENCES_WITH_TRAJECTORIES: usize = 1_000;
@@ -150,9 +153,27 @@ pub struct PredictionRequest {
     /// With `missing: simulate`, how many iterations each missing key is filled up to.
     #[serde(default, deserialize_with = "present")]
     iterations: Option<i64>,
+    /// The keys each result has; every key when absent.
+    #[serde(default, deserialize_with = "present")]
+    fields: Option<Vec<String>>,
 }
 
 impl PredictionRequest {
+    /// A name in `fields` that no result has, as a sentence listing the valid ones: a
+    /// malformed request (the handler's 400).
+    pub fn unknown_field(&self) -> Option<String> {
+        let unknown = self
+            .fields
+            .iter()
+            .flatten()
+            .find(|name| ResultField::named(name).is_none())?;
+        let valid: Vec<&str> = ResultField::ALL.iter().map(|&(_, name)| name).collect();
+        Some(format!(
+            "fields: no result has a key {unknown:?}; the keys are {}",
+            valid.join(", ")
+        ))
+    }
+
     /// Predicts the listed sequences with these parameters, refusing when recordings are
     /// missing.
     pub fn listed(sequences: Vec<Vec<Name>>, params: ParamsInput) -> Self {
@@ -163,6 +184,7 @@ impl PredictionRequest {
             include_trajectories: false,
             missing: MissingPolicy::Fail,
             iterations: None,
+            fields: None,
         }
     }
 }
@@ -178,8 +200,124 @@ pub enum MissingPolicy {
     Simulate,
 }
 
-/// The prediction of one sequence.
-#[derive(Debug, Serialize)]
+/// A key of a prediction result, as `fields` names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ResultField {
+    /// [`PredictionResult::sequence`]
+    Sequence,
+    /// [`PredictionResult::falls`]
+    Falls,
+    /// [`PredictionResult::peak_abs_angle`]
+    PeakAbsAngle,
+    /// [`PredictionResult::first_fall_time_s`]
+    FirstFallTimeS,
+    /// [`PredictionResult::fall_axis`]
+    FallAxis,
+    /// [`Risk::p_fall`]
+    PFall,
+    /// [`Risk::calibrated`]
+    Calibrated,
+    /// [`Risk::fall_time_interval_s`]
+    FallTimeIntervalS,
+    /// [`PredictionResult::margin_rad`]
+    MarginRad,
+    /// [`PredictionResult::first_unsafe_segment`]
+    FirstUnsafeSegment,
+    /// [`Risk::unsure`]
+    Unsure,
+    /// The trajectories, with `include_trajectories`.
+    Predicted,
+    /// The stitched trajectory, with `include_trajectories`.
+    Stitched,
+    /// Angle X's predicted trajectory, with `include_trajectories` and axis "both".
+    PredictedX,
+    /// Angle X's stitched trajectory, with `include_trajectories` and axis "both".
+    StitchedX,
+}
+
+impl ResultField {
+    /// Every key with its name, in the order a result lists them.
+    const ALL: [(ResultField, &'static str); 15] = [
+        (ResultField::Sequence, "sequence"),
+        (ResultField::Falls, "falls"),
+        (ResultField::PeakAbsAngle, "peak_abs_angle"),
+        (ResultField::FirstFallTimeS, "first_fall_time_s"),
+        (ResultField::FallAxis, "fall_axis"),
+        (ResultField::PFall, "p_fall"),
+        (ResultField::Calibrated, "calibrated"),
+        (ResultField::FallTimeIntervalS, "fall_time_interval_s"),
+        (ResultField::MarginRad, "margin_rad"),
+        (ResultField::FirstUnsafeSegment, "first_unsafe_segment"),
+        (ResultField::Unsure, "unsure"),
+        (ResultField::Predicted, "predicted"),
+        (ResultField::Stitched, "stitched"),
+        (ResultField::PredictedX, "predicted_x"),
+        (ResultField::StitchedX, "stitched_x"),
+    ];
+
+    fn named(name: &str) -> Option<Self> {
+        Self::ALL
+            .iter()
+            .find(|(_, n)| *n == name)
+            .map(|&(field, _)| field)
+    }
+
+    fn name(self) -> &'static str {
+        Self::ALL
+            .iter()
+            .find(|(f, _)| *f == self)
+            .map(|&(_, name)| name)
+            .expect("every key is named")
+    }
+
+    fn is_trajectory(self) -> bool {
+        matches!(
+            self,
+            ResultField::Predicted
+                | ResultField::Stitched
+                | ResultField::PredictedX
+                | ResultField::StitchedX
+        )
+    }
+
+    /// Whether it needs the ensemble's lanes beyond lane 0.
+    fn needs_ensemble(self) -> bool {
+        matches!(
+            self,
+            ResultField::PFall
+                | ResultField::Calibrated
+                | ResultField::FallTimeIntervalS
+                | ResultField::Unsure
+        )
+    }
+}
+
+/// The segment in which a prediction first passes the threshold.
+#[derive(Debug, Clone, Serialize)]
+pub struct UnsafeSegment {
+    /// Its position among the stitched trajectory's parts: 0 is single P1, then per later
+    /// primitive its interpolation (odd) and its start_single part (even).
+    pub index: usize,
+    /// The primitive, or `from-to` for an interpolation.
+    pub name: String,
+}
+
+/// What the ensemble adds to a result (docs/calibration.md).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Risk {
+    /// The probability that the sequence falls.
+    pub p_fall: f64,
+    /// Whether `p_fall` was calibrated on the robot's trials.
+    pub calibrated: bool,
+    /// `[earliest, latest]` seconds from the start at which the lanes that fall first pass
+    /// the threshold; null when none does.
+    pub fall_time_interval_s: Option<[f64; 2]>,
+    /// Whether the answer should not be trusted as a bit.
+    pub unsure: bool,
+}
+
+/// The prediction of one sequence; serialized with the keys `fields` asked for.
+#[derive(Debug)]
 pub struct PredictionResult {
     /// The sequence predicted.
     pub sequence: Vec<Name>,
@@ -191,15 +329,102 @@ pub struct PredictionResult {
     pub first_fall_time_s: Option<f64>,
     /// Which axis fell first ("x" or "y"); null when the sequence stands.
     pub fall_axis: Option<Axis>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// The threshold minus `peak_abs_angle`: positive is room to spare.
+    pub margin_rad: f64,
+    /// Where the prediction first passes the threshold; null exactly when it stands.
+    pub first_unsafe_segment: Option<UnsafeSegment>,
+    /// The ensemble's answer, when a field asked needs it.
+    pub risk: Option<Risk>,
     predicted: Option<Vec<f64>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     stitched: Option<Vec<f64>>,
     /// With axis "both", `predicted`/`stitched` hold angle Y and these angle X.
-    #[serde(skip_serializing_if = "Option::is_none")]
     predicted_x: Option<Vec<f64>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     stitched_x: Option<Vec<f64>>,
+    fields: Arc<[ResultField]>,
+}
+
+impl Serialize for PredictionResult {
+    fn serialize<S: serde::Serializer>(
+        &self,
+        serializer: S,
+    ) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = serializer.serialize_map(None)?;
+        let risk = self.risk.as_ref();
+        for &field in self.fields.iter() {
+            let name = field.name();
+            match field {
+                ResultField::Sequence => map.serialize_entry(name, &self.sequence)?,
+                ResultField::Falls => map.serialize_entry(name, &self.falls)?,
+                ResultField::PeakAbsAngle => map.serialize_entry(name, &self.peak_abs_angle)?,
+                ResultField::FirstFallTimeS => {
+                    map.serialize_entry(name, &self.first_fall_time_s)?
+                }
+                ResultField::FallAxis => map.serialize_entry(name, &self.fall_axis)?,
+                ResultField::PFall => map.serialize_entry(name, &risk.map(|r| r.p_fall))?,
+                ResultField::Calibrated => {
+                    map.serialize_entry(name, &risk.map(|r| r.calibrated))?
+                }
+                ResultField::FallTimeIntervalS => {
+                    map.serialize_entry(name, &risk.and_then(|r| r.fall_time_interval_s))?;
+                }
+                ResultField::MarginRad => map.serialize_entry(name, &self.margin_rad)?,
+                ResultField::FirstUnsafeSegment => {
+                    map.serialize_entry(name, &self.first_unsafe_segment)?;
+                }
+                ResultField::Unsure => map.serialize_entry(name, &risk.map(|r| r.unsure))?,
+                ResultField::Predicted => map.serialize_entry(name, &self.predicted)?,
+                ResultField::Stitched => map.serialize_entry(name, &self.stitched)?,
+                ResultField::PredictedX => map.serialize_entry(name, &self.predicted_x)?,
+                ResultField::StitchedX => map.serialize_entry(name, &self.stitched_x)?,
+            }
+        }
+        map.end()
+    }
+}
+
+/// The keys each result shows: those asked for (checked), or every key the request produces.
+fn shown_fields(
+    asked: Option<&[String]>,
+    with_trajectories: bool,
+    axis: Axis,
+) -> Result<Arc<[ResultField]>> {
+    let produced = |field: ResultField| match field {
+        ResultField::PredictedX | ResultField::StitchedX => with_trajectories && axis == Axis::Both,
+        field if field.is_trajectory() => with_trajectories,
+        _ => true,
+    };
+    let Some(asked) = asked else {
+        return Ok(ResultField::ALL
+            .into_iter()
+            .map(|(field, _)| field)
+            .filter(|&f| produced(f))
+            .collect());
+    };
+    let mut errors = Vec::new();
+    let mut shown: Vec<ResultField> = Vec::new();
+    for (i, name) in asked.iter().enumerate() {
+        // The handler refused unknown names already (`PredictionRequest::unknown_field`).
+        let Some(field) = ResultField::named(name) else {
+            continue;
+        };
+        if !produced(field) {
+            errors.push(FieldError {
+                pointer: format!("/fields/{i}"),
+                detail: "a trajectory is returned only with include_trajectories (angle X's with axis both)".into(),
+            });
+        } else if !shown.contains(&field) {
+            shown.push(field);
+        }
+    }
+    if shown.is_empty() && errors.is_empty() {
+        errors.push(FieldError {
+            pointer: "/fields".into(),
+            detail: "name at least one field".into(),
+        });
+    }
+    Error::check(errors)?;
+    Ok(shown.into())
 }
 
 /// A predicted batch, in the order it was asked.
@@ -273,6 +498,18 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
         ));
     }
 
+    let fields = shown_fields(
+        request.fields.as_deref(),
+        request.include_trajectories,
+        params.axis,
+    )?;
+    let with_ensemble = fields.iter().any(|f| f.needs_ensemble());
+    let tried = if with_ensemble {
+        Tried::load(&mut conn, robot.id, &primitives).await?
+    } else {
+        Tried::default()
+    };
+
     // The slot before the recordings, so waiting requests hold no samples; and no
     // connection while they wait.
     drop(conn);
@@ -284,14 +521,23 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
     let slot = app.cpu_slots(threads).await?;
     let mut conn = app.db.acquire().await?;
     let needed = keys_needed_by(&sequences, primitives.len());
-    let loaded = library::load(app, &mut conn, &robot, &primitives, needed, params.axis).await?;
+    let mut keys = needed.clone();
+    keys.extend(tried.keys(primitives.len()));
+    let loaded = library::load(app, &mut conn, &robot, &primitives, keys, params.axis).await?;
     drop(conn);
-    if !loaded.missing().is_empty() {
+    // The tried sequences calibrate with what is recorded; the batch needs all its keys.
+    let tried = tried.recorded(loaded.missing());
+    let missing: Vec<RecordingKey<usize>> = loaded
+        .missing()
+        .iter()
+        .filter(|key| needed.contains(key))
+        .copied()
+        .collect();
+    if !missing.is_empty() {
         return match request.missing {
-            MissingPolicy::Fail => Err(missing_recordings(loaded.missing(), &primitives)),
+            MissingPolicy::Fail => Err(missing_recordings(&missing, &primitives)),
             MissingPolicy::Simulate => {
-                let missing: BTreeSet<RecordingKey<i64>> = loaded
-                    .missing()
+                let missing: BTreeSet<RecordingKey<i64>> = missing
                     .iter()
                     .map(|key| key.map(|&i| primitives[i].id))
                     .collect();
@@ -306,33 +552,57 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
 
     let with_trajectories = request.include_trajectories;
     let threads = slot.threads();
-    let mut tables = (!with_trajectories).then(|| loaded.tables(params.core));
-    let (sequences, predictions) = slot
+    let names: Vec<String> = primitives.iter().map(|p| p.name.to_string()).collect();
+    let (sequences, predictions, assessments, segments) = slot
         .run(move || {
             let library = loaded.process();
-            let predicted =
-                check_batch_size(&library.processed, &sequences, &params, with_trajectories).map(
-                    |()| match tables.as_mut() {
-                        Some(tables) => library
-                            .processed
-                            .predict_outcomes(&sequences, tables, threads),
-                        None => library
-                            .processed
-                            .predict(&sequences, &params.core, true, threads),
-                    },
-                );
-            if let Some(tables) = tables {
-                library.keep_tables(tables);
-            }
-            predicted.map(|predictions| (sequences, predictions))
+            check_batch_size(&library.processed, &sequences, &params, with_trajectories)?;
+            let ensemble = library.ensemble(with_ensemble);
+            let mut tables = library.tables(params.core, ensemble.lanes.len());
+            let name = |i: usize| names[i].clone();
+            let calibration = tried.calibration(&ensemble, &params.core, &mut tables, &name);
+            let predictions = ensemble.predict(
+                &sequences,
+                &params.core,
+                with_trajectories,
+                &mut tables,
+                threads,
+            );
+            library.keep_tables(tables);
+            let assessments: Vec<Assessment> = sequences
+                .iter()
+                .zip(&predictions)
+                .map(|(sequence, prediction)| {
+                    assess(
+                        &library.processed,
+                        sequence,
+                        prediction,
+                        &params.core,
+                        calibration.as_ref(),
+                        &name,
+                    )
+                })
+                .collect();
+            let segments: Vec<Option<(usize, String)>> = sequences
+                .iter()
+                .zip(&predictions)
+                .map(|(sequence, prediction)| {
+                    first_unsafe_segment(&library.processed, sequence, prediction, &name)
+                })
+                .collect();
+            Ok::<_, Error>((sequences, predictions, assessments, segments))
         })
         .await??;
+    let rate = robot.sample_rate_hz;
     let results = sequences
         .iter()
         .zip(predictions)
-        .map(|(sequence, p)| {
+        .zip(assessments.into_iter().zip(segments))
+        .map(|((sequence, prediction), (assessment, segment))| {
+            let p = prediction.primary;
             let (predicted, stitched) = p.trajectories.map(json_safe_trajectories).unzip();
             let (predicted_x, stitched_x) = p.trajectories_x.map(json_safe_trajectories).unzip();
+            let seconds = |index: usize| index as f64 / rate;
             PredictionResult {
                 sequence: sequence
                     .iter()
@@ -340,14 +610,23 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
                     .collect(),
                 falls: p.first_fall.is_some(),
                 peak_abs_angle: json_safe(p.peak_abs_angle),
-                first_fall_time_s: p
-                    .first_fall
-                    .map(|(index, _)| index as f64 / robot.sample_rate_hz),
+                first_fall_time_s: p.first_fall.map(|(index, _)| seconds(index)),
                 fall_axis: p.first_fall.map(|(_, axis)| axis),
+                margin_rad: json_safe(assessment.margin_rad),
+                first_unsafe_segment: segment.map(|(index, name)| UnsafeSegment { index, name }),
+                risk: with_ensemble.then(|| Risk {
+                    p_fall: assessment.p_fall,
+                    calibrated: assessment.calibrated,
+                    fall_time_interval_s: assessment
+                        .fall_indices
+                        .map(|(first, last)| [seconds(first), seconds(last)]),
+                    unsure: assessment.unsure,
+                }),
                 predicted,
                 stitched,
                 predicted_x,
                 stitched_x,
+                fields: fields.clone(),
             }
         })
         .collect();

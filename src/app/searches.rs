@@ -91,19 +91,31 @@ pub struct SearchResponse {
 
 /// `k` and `max_prefixes` as given or by default, each checked against its range.
 fn limits(request: &SearchRequest) -> Result<SearchLimits> {
-    let k = request.k.unwrap_or(DEFAULT_K);
-    let max_prefixes = request.max_prefixes.unwrap_or(DEFAULT_MAX_PREFIXES);
+    checked_limits(
+        (request.k.unwrap_or(DEFAULT_K), MAX_K),
+        (
+            request.max_prefixes.unwrap_or(DEFAULT_MAX_PREFIXES),
+            MAX_PREFIXES,
+        ),
+    )
+}
+
+/// `k` and `max_prefixes`, each with the largest it may be, checked (both at least 1).
+pub(super) fn checked_limits(
+    (k, max_k): (i64, i64),
+    (max_prefixes, most_prefixes): (i64, i64),
+) -> Result<SearchLimits> {
     let mut errors = Vec::new();
-    if !(1..=MAX_K).contains(&k) {
+    if !(1..=max_k).contains(&k) {
         errors.push(FieldError {
             pointer: "/k".into(),
-            detail: format!("{k} is not between 1 and {MAX_K}"),
+            detail: format!("{k} is not between 1 and {max_k}"),
         });
     }
-    if !(1..=MAX_PREFIXES).contains(&max_prefixes) {
+    if !(1..=most_prefixes).contains(&max_prefixes) {
         errors.push(FieldError {
             pointer: "/max_prefixes".into(),
-            detail: format!("{max_prefixes} is not between 1 and {MAX_PREFIXES}"),
+            detail: format!("{max_prefixes} is not between 1 and {most_prefixes}"),
         });
     }
     Error::check(errors)?;
@@ -153,13 +165,13 @@ pub async fn search(app: &App, robot: &str, request: SearchRequest) -> Result<Se
     }
 
     let SearchRequest { labels, order, .. } = request;
-    let mut tables = loaded.tables(params.core);
     let found = slot
         .run(move || {
             let library = loaded.process();
+            let mut tables = library.tables(params.core, 1);
             let found = library
                 .processed
-                .search(&labels, &labels_of, order, &mut tables, limits)
+                .search(&labels, &labels_of, order, &mut tables[0], limits)
                 .expect("search_keys accepted the labels");
             library.keep_tables(tables);
             found

@@ -4,8 +4,8 @@
 use super::error::{Error, FieldError, Result};
 use crate::storage::Connection;
 use crate::storage::{self, primitives::Primitive};
-use profeasm_core::batch::Iterations;
 use profeasm_core::domain::{Axis, Name, RecordingKey};
+use profeasm_core::ensemble::Iterations;
 use std::collections::{BTreeSet, HashMap};
 
 /// The most sequences one batch may hold.

@@ -14,7 +14,7 @@ use axum::http::{HeaderValue, Method, header};
 use axum::routing::{MethodFilter, on};
 use handlers::{
     docs, evaluations, experiments, figures, jobs, meta, predictions, primitives, recordings,
-    robots, searches, simulations, trials, web,
+    repairs, robots, searches, simulations, trials, web,
 };
 use helpers::telemetry::RequestIds;
 use helpers::{auth, limits, telemetry};
@@ -192,6 +192,7 @@ fn api_routes() -> Routes {
         .add(M::GET,    "/v1/robots/{robot}/coverage", recordings::coverage)
         .add(M::POST,   "/v1/robots/{robot}/predictions", predictions::predict)
         .add(M::POST,   "/v1/robots/{robot}/searches", searches::search)
+        .add(M::POST,   "/v1/robots/{robot}/repairs", repairs::repair)
         .add(M::POST,   "/v1/robots/{robot}/simulations", simulations::create)
         .add(M::GET,    "/v1/robots/{robot}/jobs", jobs::list)
         .add(M::GET,    "/v1/robots/{robot}/jobs/events", jobs::events)

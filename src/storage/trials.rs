@@ -208,3 +208,29 @@ pub async fn tally(conn: &mut Connection, robot_id: i64) -> Result<(i64, i64), s
 pub async fn all(conn: &mut Connection, robot_id: i64) -> Result<Vec<Trial>, sqlx::Error> {
     Ok(list(conn, robot_id, 0, u32::MAX - 1).await?.items)
 }
+
+/// How often one sequence was tried, and how often it fell.
+#[derive(Debug, Clone, sqlx::FromRow)]
+pub struct SequenceRuns {
+    /// The primitives executed, in order.
+    #[sqlx(try_from = "JsonText")]
+    pub sequence: Vec<Name>,
+    /// Its trials.
+    pub runs: i64,
+    /// Those that fell.
+    pub fell: i64,
+}
+
+/// Per distinct sequence the robot tried (every source): its trials and falls.
+pub async fn runs_by_sequence(
+    conn: &mut Connection,
+    robot_id: i64,
+) -> Result<Vec<SequenceRuns>, sqlx::Error> {
+    sqlx::query_as(
+        "SELECT sequence, COUNT(*) AS runs, COUNT(CASE WHEN fell = 1 THEN 1 END) AS fell \
+         FROM trials WHERE robot_id = $1 GROUP BY sequence ORDER BY sequence",
+    )
+    .bind(robot_id)
+    .fetch_all(conn)
+    .await
+}

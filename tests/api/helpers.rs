@@ -532,6 +532,23 @@ impl TestApp {
         .expect(201);
     }
 
+    /// A robot with primitives A (label x), B and C (label y) and only the recordings of A
+    /// then B: a task of x then y lacks [`missing_a_to_c`].
+    pub async fn create_library_without_c(&self, robot: &str) {
+        self.create_robot(robot).await;
+        for (name, label) in [("A", "x"), ("B", "y"), ("C", "y")] {
+            self.create_primitive(robot, name, &[label]).await;
+        }
+        let trace = [0.0, 0.01, 0.02];
+        for key in [
+            json!({"kind": "single", "primitive": "A"}),
+            json!({"kind": "interpolation", "from": "A", "to": "B"}),
+            json!({"kind": "start_single", "primitive": "B"}),
+        ] {
+            self.record(robot, key, &trace, &trace).await;
+        }
+    }
+
     /// Uploads one iteration of a recording (same samples on both axes unless `angle_x` given).
     pub async fn record(&self, robot: &str, key: Value, angle_x: &[f64], angle_y: &[f64]) -> Value {
         let mut body = key;
@@ -545,6 +562,14 @@ impl TestApp {
 
 /// A small deterministic generator for test data (64-bit LCG, top bits).
 pub struct Lcg(pub u64);
+
+/// What [`TestApp::create_library_without_c`] lacks for a task of x then y, sorted.
+pub fn missing_a_to_c() -> [Value; 2] {
+    [
+        json!({"kind": "interpolation", "from": "A", "to": "C"}),
+        json!({"kind": "start_single", "primitive": "C"}),
+    ]
+}
 
 impl Lcg {
     pub fn next_f64(&mut self) -> f64 {

@@ -66,6 +66,18 @@ fn sequences() -> Vec<Vec<&'static str>> {
 }
 
 /// A prediction of every sequence on both axes, and a search.
+/// The answers without what the ensemble's other lanes add.
+fn algorithm_1((predictions, search): &(Value, Value)) -> (Value, Value) {
+    let mut predictions = predictions.clone();
+    for result in predictions["results"].as_array_mut().unwrap() {
+        let result = result.as_object_mut().unwrap();
+        for key in ["p_fall", "calibrated", "fall_time_interval_s", "unsure"] {
+            result.remove(key);
+        }
+    }
+    (predictions, search.clone())
+}
+
 async fn ask(app: &TestApp) -> (Value, Value) {
     let predictions = app
         .post(
@@ -155,7 +167,9 @@ async fn a_cached_library_answers_as_an_uncached_one_after_every_write() {
         .expect(204);
     let after_delete = ask(&cached).await;
     assert_eq!(after_delete, ask(&uncached).await);
-    assert_eq!(after_delete, first);
+    // Algorithm 1's answers are the first ones again; the ensemble still has the other upload.
+    assert_eq!(algorithm_1(&after_delete), algorithm_1(&first));
+    assert_ne!(after_delete, first);
 
     // A primitive deleted: every later one is renumbered.
     uncached

@@ -19,6 +19,7 @@ mod predictions;
 mod primitives;
 mod process;
 mod recordings;
+mod repairs;
 mod robots;
 mod searches;
 mod simulations;

@@ -1,7 +1,7 @@
 //! `POST …/searches` against brute force: every candidate predicted through
 //! `POST …/predictions` (`generate`), the falling ones dropped, the rest sorted.
 
-use crate::helpers::{Lcg, TestApp};
+use crate::helpers::{Lcg, TestApp, missing_a_to_c};
 use serde_json::{Value, json};
 
 const ROBOT: &str = "searcher";
@@ -170,18 +170,7 @@ async fn a_budget_answers_the_best_met_and_says_it_stopped() {
 #[tokio::test]
 async fn a_search_lists_every_missing_recording() {
     let app = TestApp::new().await;
-    app.create_robot(ROBOT).await;
-    for (name, label) in [("A", "x"), ("B", "y"), ("C", "y")] {
-        app.create_primitive(ROBOT, name, &[label]).await;
-    }
-    let trace = [0.0, 0.01, 0.02];
-    for key in [
-        json!({"kind": "single", "primitive": "A"}),
-        json!({"kind": "interpolation", "from": "A", "to": "B"}),
-        json!({"kind": "start_single", "primitive": "B"}),
-    ] {
-        app.record(ROBOT, key, &trace, &trace).await;
-    }
+    app.create_library_without_c(ROBOT).await;
     let problem = app
         .post(
             &format!("/v1/robots/{ROBOT}/searches"),
@@ -192,13 +181,7 @@ async fn a_search_lists_every_missing_recording() {
     assert_eq!(problem["type"], "urn:profeasm:problem:missing-recordings");
     let mut missing = problem["missing"].as_array().unwrap().clone();
     missing.sort_by_key(Value::to_string);
-    assert_eq!(
-        missing,
-        [
-            json!({"kind": "interpolation", "from": "A", "to": "C"}),
-            json!({"kind": "start_single", "primitive": "C"}),
-        ]
-    );
+    assert_eq!(missing, missing_a_to_c());
     // Excluding C leaves nothing missing.
     let found = app
         .post(

@@ -99,52 +99,6 @@ impl TraceSource for Traces {
     }
 }
 
-/// Every iteration of every key, both axes, in iteration order.
-#[derive(Debug, Default)]
-pub struct Iterations {
-    x: HashMap<RecordingKey<usize>, Vec<Vec<f64>>>,
-    y: HashMap<RecordingKey<usize>, Vec<Vec<f64>>>,
-}
-
-impl Iterations {
-    /// Adds one iteration of `key`, both axes (AngleX and AngleY samples), after those already
-    /// held.
-    pub fn push(&mut self, key: RecordingKey<usize>, angle_x: Vec<f64>, angle_y: Vec<f64>) {
-        self.x.entry(key).or_default().push(angle_x);
-        self.y.entry(key).or_default().push(angle_y);
-    }
-
-    /// Whether any iteration of `key` was pushed.
-    pub fn contains(&self, key: &RecordingKey<usize>) -> bool {
-        self.y.contains_key(key)
-    }
-
-    /// Process (Algorithm 2) of every key, for the axes `axis` watches. It depends on the
-    /// recordings alone, so a sweep over parameters, or a prediction and its figure, does it
-    /// once.
-    pub fn processed(&self, axis: Axis) -> Processed {
-        Processed {
-            x: axis.watches()[0].then(|| Iterations::process(&self.x)),
-            y: axis.watches()[1].then(|| Iterations::process(&self.y)),
-        }
-    }
-
-    /// Process (Algorithm 2) of each key's iterations of one axis.
-    fn process(iterations: &HashMap<RecordingKey<usize>, Vec<Vec<f64>>>) -> Traces {
-        Traces(
-            iterations
-                .iter()
-                .map(|(key, runs)| {
-                    let slices: Vec<&[f64]> = runs.iter().map(Vec::as_slice).collect();
-                    let chosen =
-                        algorithms::process(&slices).expect("a stored key has an iteration");
-                    (*key, Arc::from(runs[chosen].as_slice()))
-                })
-                .collect(),
-        )
-    }
-}
-
 /// The trace Process chose for every key, per watched axis.
 #[derive(Debug, Default, Clone)]
 pub struct Processed {
@@ -223,15 +177,20 @@ impl Processed {
         }
     }
 
-    /// Where each part of the sequence's stitched angle-Y trajectory starts, as a sample index
-    /// and a label: single P1 at 0, then per later primitive its interpolation and its
-    /// start_single part (what Fig. 2 marks). Angle Y must be watched.
+    /// Where each part of the sequence's stitched trajectory starts, as a sample index and a
+    /// label: single P1 at 0, then per later primitive its interpolation and its
+    /// start_single part (what Fig. 2 marks). Read from angle Y's traces when it is watched
+    /// (both axes of an iteration have the same samples).
     pub fn part_starts(
         &self,
         sequence: &[usize],
         name: impl Fn(usize) -> String,
     ) -> Vec<(usize, String)> {
-        let traces = self.y.as_ref().expect("angle Y was processed");
+        let traces = self
+            .y
+            .as_ref()
+            .or(self.x.as_ref())
+            .expect("an axis was processed");
         let mut starts = vec![(0, name(sequence[0]))];
         let mut next = traces.single(sequence[0]).len();
         for pair in sequence.windows(2) {
@@ -244,6 +203,22 @@ impl Processed {
             next += traces.start_single(pair[1]).len().saturating_sub(1);
         }
         starts
+    }
+
+    /// The part of the sequence's stitched trajectory that holds sample `index` (see
+    /// [`Self::part_starts`]): its position among the parts and its label.
+    pub fn part_at(
+        &self,
+        sequence: &[usize],
+        index: usize,
+        name: impl Fn(usize) -> String,
+    ) -> (usize, String) {
+        let mut parts = self.part_starts(sequence, name);
+        let at = parts
+            .iter()
+            .rposition(|&(start, _)| start <= index)
+            .expect("the first part starts at 0");
+        (at, parts.swap_remove(at).1)
     }
 
     /// ProFeaSM for a batch over the processed axes, on up to `threads` threads (each with a
@@ -456,8 +431,34 @@ fn merge_axes(
 mod tests {
     use super::*;
 
+    /// One iteration per key, both axes: what Process leaves.
+    #[derive(Default)]
+    struct Keys(Vec<(RecordingKey<usize>, Vec<f64>, Vec<f64>)>);
+
+    impl Keys {
+        fn push(&mut self, key: RecordingKey<usize>, angle_x: Vec<f64>, angle_y: Vec<f64>) {
+            self.0.push((key, angle_x, angle_y));
+        }
+
+        fn processed(&self, axis: Axis) -> Processed {
+            let traces = |y: bool| {
+                let trace = |(key, x, y_): &(RecordingKey<usize>, Vec<f64>, Vec<f64>)| {
+                    (
+                        *key,
+                        Arc::from(if y { y_.as_slice() } else { x.as_slice() }),
+                    )
+                };
+                Traces(self.0.iter().map(trace).collect())
+            };
+            Processed {
+                x: axis.watches()[0].then(|| traces(false)),
+                y: axis.watches()[1].then(|| traces(true)),
+            }
+        }
+    }
+
     fn predict(
-        iterations: &Iterations,
+        iterations: &Keys,
         sequences: &[Vec<usize>],
         params: &Params,
         axis: Axis,
@@ -469,8 +470,8 @@ mod tests {
             .predict(sequences, params, with_trajectories, threads)
     }
 
-    fn iterations() -> Iterations {
-        let mut iterations = Iterations::default();
+    fn iterations() -> Keys {
+        let mut iterations = Keys::default();
         iterations.push(
             RecordingKey::Single { primitive: 0 },
             vec![0.0, 0.0],
@@ -532,7 +533,7 @@ mod tests {
     }
 
     /// [`iterations`] with the keys of 1 → 0 too, and sequences over both.
-    fn both_ways() -> (Iterations, [Vec<usize>; 6]) {
+    fn both_ways() -> (Keys, [Vec<usize>; 6]) {
         let mut iterations = iterations();
         for (key, x) in [
             (RecordingKey::Single { primitive: 1 }, vec![0.1, 0.2]),
@@ -618,16 +619,5 @@ mod tests {
                 (4, "B".to_string())
             ]
         );
-    }
-
-    #[test]
-    fn process_picks_the_median_iteration_per_axis() {
-        let mut iterations = Iterations::default();
-        let key = RecordingKey::Single { primitive: 0 };
-        for (x, y) in [(0.0, 3.0), (1.0, 2.0), (2.0, 1.0)] {
-            iterations.push(key, vec![x], vec![y]);
-        }
-        assert_eq!(*Iterations::process(&iterations.x).0[&key], [1.0]);
-        assert_eq!(*Iterations::process(&iterations.y).0[&key], [2.0]);
     }
 }

@@ -6,6 +6,8 @@
 //! - [`nao`]: the NAO's joint table.
 //! - [`algorithms`]: the paper's Algorithms 2–5 and sequence generation.
 //! - [`batch`]: Algorithm 1 over a robot's keyed recordings, for a batch of sequences.
+//! - [`ensemble`]: ProFeaSM over every recorded iteration, not only Process's choice.
+//! - [`risk`]: the probability of falling from the ensemble, calibrated on trials.
 //! - [`falls`]: where a recorded trace itself passes the fall threshold.
 //! - [`scoring`]: precision and recall of predictions against trials (Fig. 3), the
 //!   recommendation, the held-out calibration.
@@ -17,8 +19,10 @@
 pub mod algorithms;
 pub mod batch;
 pub mod domain;
+pub mod ensemble;
 pub mod falls;
 pub mod fidelity;
 pub mod figures;
 pub mod nao;
+pub mod risk;
 pub mod scoring;

@@ -19,7 +19,7 @@ const JOBS_POLL: std::time::Duration = std::time::Duration::from_millis(250);
 
 /// The seed of a series of runs (a job's seed, its runs the job's iterations): fixed per
 /// protocol seed, kind of run and subject, so the same command gives the same numbers.
-fn series_seed(seed: i64, what: i64, subject: usize) -> i64 {
+pub(super) fn series_seed(seed: i64, what: i64, subject: usize) -> i64 {
     (seed << 40) ^ (what << 32) ^ subject as i64
 }
 

@@ -132,7 +132,7 @@ impl ExperimentReport {
     /// The findings side by side, one row each and one column per condition, as the command
     /// line prints them at the end.
     pub fn summary(&self) -> String {
-        let rows: [(&str, Cell); 9] = [
+        let rows: [(&str, Cell); 13] = [
             ("sequences that fell", |f| {
                 format!(
                     "{} of {}",
@@ -169,6 +169,27 @@ impl ExperimentReport {
             }),
             ("stitch-only precision / recall", |f| {
                 scores(&f.evaluation.stitch_only)
+            }),
+            ("held-out p_fall: Brier score", |f| {
+                f.risk.brier.map_or("–".into(), |b| format!("{b:.4}"))
+            }),
+            ("held-out p_fall > 0.5: precision / recall", |f| {
+                scores(&f.risk.scores)
+            }),
+            ("unsure: knife-edge / firm sequences", |f| {
+                format!(
+                    "{} of {} / {} of {}",
+                    f.risk.knife_edge.count,
+                    f.risk.knife_edge.of,
+                    f.risk.firm.count,
+                    f.risk.firm.of
+                )
+            }),
+            ("falling sequences' repairs standing 90 %", |f| {
+                format!(
+                    "{} of {}",
+                    f.risk.repairs_standing.count, f.risk.repairs_standing.of
+                )
             }),
             ("same majority at the reference", |f| {
                 f.fidelity.as_ref().map_or("not checked".into(), |a| {

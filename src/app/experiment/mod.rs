@@ -17,12 +17,14 @@
 //! `scoring` evaluates the sweep, `figures` draws, and `charades` is the command line's
 //! experiment over its two conditions and `report.json`.
 
+mod assessment;
 mod campaign;
 mod charades;
 mod fidelity;
 mod figures;
 mod scoring;
 
+pub use assessment::{RepairRuns, RiskReport, SequenceRisk, Tally};
 pub use charades::{
     CHARADES_LIBRARY, Condition, ConditionReport, DEFAULT_RUNS, ExperimentReport, LibraryPrimitive,
     MAX_CHARADES_SEQUENCES, Options, SLOW_LIBRARY, SimulatorSettings, charades, conditions, run,
@@ -36,6 +38,7 @@ use super::evaluations::EvaluationReport;
 use super::sequences::{check_labels, no_candidates};
 use super::{App, find_robot};
 use crate::storage::{self, robots::Robot};
+use assessment::assess_held_out;
 use campaign::{check_singles, record, run_trials, wait_for_jobs};
 use fidelity::check_fidelity;
 use profeasm_core::algorithms::{LabelOrder, generate_sequences};
@@ -203,6 +206,18 @@ impl KeyframedPrimitives {
     fn sequence_names(&self, sequence: &[usize]) -> Vec<Name> {
         sequence.iter().map(|&p| self.names[p].clone()).collect()
     }
+
+    /// A named sequence as indices into this library.
+    fn indices(&self, sequence: &[Name]) -> Result<Vec<usize>> {
+        sequence
+            .iter()
+            .map(|name| {
+                self.names.iter().position(|n| n == name).ok_or_else(|| {
+                    Error::Conflict(format!("primitive {name} has no keyframes to execute"))
+                })
+            })
+            .collect()
+    }
 }
 
 /// One primitive per label, the labels in any order, over the primitives' labels.
@@ -257,6 +272,8 @@ pub struct Findings {
     pub falling_sequences: usize,
     /// Their share.
     pub falling_fraction: f64,
+    /// The held-out probabilities, scored against the trials.
+    pub risk: RiskReport,
     /// The id of the stored evaluation.
     pub evaluation_id: i64,
     /// The stored evaluation of the robot over the run's own trials.
@@ -295,6 +312,7 @@ pub async fn run_on_robot(
     };
     progress.update(Stage::Evaluation, 0, 1).await?;
     let (evaluation_id, evaluation) = evaluate(app, &library, &sequences, &trials).await?;
+    let risk = assess_held_out(app, &library, &evaluation, protocol.seed).await?;
     progress.update(Stage::Evaluation, 1, 1).await?;
     let falling = evaluation.sequences.iter().filter(|s| s.fell).count();
     tracing::info!(falling, sequences = sequences.len(), "protocol done");
@@ -319,6 +337,7 @@ pub async fn run_on_robot(
         singles_stable,
         falling_sequences: falling,
         falling_fraction: falling as f64 / sequences.len() as f64,
+        risk,
         evaluation_id,
         evaluation,
     })

@@ -10,6 +10,7 @@ pub mod meta;
 pub mod predictions;
 pub mod primitives;
 pub mod recordings;
+pub mod repairs;
 pub mod robots;
 pub mod searches;
 pub mod simulations;
