@@ -10,7 +10,10 @@
 //! - library: 20 primitives, 10,000 random sequences of 3–5 primitives, m = 1, every recording
 //!   2–4 s at 100 Hz;
 //! - search: k = 10 over 25 primitives a label, 8 labels in a fixed order (about 1.5 × 10^11
-//!   candidates) and 6 labels in any order, recordings as above.
+//!   candidates) and 6 labels in any order, recordings as above;
+//! - repairs: `POST …/repairs` (k = 3, any order) of each of the charades robot's 48
+//!   sequences, with one trial of each so that every answer is calibrated, over HTTP: the
+//!   percentiles of the answers' times.
 
 use profeasm::http::{AppState, ServiceConfig, router};
 use profeasm_core::algorithms::{
@@ -423,6 +426,51 @@ fn main() {
         }
     }
     search_benchmarks(&server);
+    repairs_benchmark(&server);
+}
+
+/// Rounds of the 48 charades repairs whose times make the percentiles.
+const REPAIR_ROUNDS: usize = 10;
+
+/// `POST …/repairs` of every charades sequence over HTTP, after one trial of each (a random
+/// outcome) so that each answer fits its calibration: p50, p95 and the worst of
+/// [`REPAIR_ROUNDS`] rounds, the first (nothing of the ensemble's lanes tabulated) apart.
+fn repairs_benchmark(server: &Server) {
+    let sequences = charades_sequences();
+    let named = |s: &[usize]| -> Vec<String> { s.iter().map(|&p| format!("P{p}")).collect() };
+    let mut rng = Lcg(48);
+    for s in &sequences {
+        let trial = json!({"sequence": named(s), "fell": rng.next() < 0.3});
+        http(server.addr, "POST", "/v1/robots/charades/trials", &trial);
+    }
+    let path = "/v1/robots/charades/repairs";
+    let mut times: Vec<Duration> = Vec::new();
+    let mut first = None;
+    for round in 0..=REPAIR_ROUNDS {
+        for s in &sequences {
+            let request = json!({"sequence": named(s), "order": "any", "k": 3});
+            let started = Instant::now();
+            let answer = http(server.addr, "POST", path, &request);
+            let time = started.elapsed();
+            assert_eq!(answer["calibrated"], true, "{answer}");
+            assert_eq!(answer["exhausted"], true, "{answer}");
+            if round == 0 {
+                first.get_or_insert(time);
+            } else {
+                times.push(time);
+            }
+        }
+    }
+    times.sort_unstable();
+    let at = |q: f64| times[((times.len() - 1) as f64 * q).round() as usize].as_secs_f64() * 1e3;
+    println!(
+        "repairs of the 48 charades sequences (m = 10, calibrated on 48 trials), HTTP POST /repairs over {} answers: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms; the very first {:.2} ms, client time",
+        times.len(),
+        at(0.5),
+        at(0.95),
+        at(1.0),
+        first.expect("a first answer").as_secs_f64() * 1e3,
+    );
 }
 
 /// k = 10 searches over 25 primitives a label, in-process on one core and (fixed order)

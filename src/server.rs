@@ -66,7 +66,9 @@ pub enum Experiment {
     ///   trials      each of the 48 sequences --runs times: the truth (jobs)
     ///   fidelity    the trials again at the 1 kHz x 8 reference, each sequence's first
     ///               ones until its majority there is decided (--skip-fidelity-check)
-    ///   evaluation  the sweep against the trials, with a 4-fold held-out calibration
+    ///   evaluation  the sweep against the trials, with a 4-fold held-out calibration;
+    ///               each sequence's p_fall calibrated without its own trials; each
+    ///               falling sequence's best repair run 10 times (not stored)
     /// then Fig. 2 and Fig. 3 and report.json into --out, and a table of the findings
     /// on stdout.
     ///

@@ -455,6 +455,131 @@ mod tests {
         assert_eq!(*processed.y.unwrap().0[&key], [2.0]);
     }
 
+    /// Repairs over a space of 10^5 candidates (5 labels in a fixed order, 10 primitives each,
+    /// three iterations of every key) equal brute force: every candidate predicted on every
+    /// lane, the standing ones sorted by probability, peak and sequence.
+    #[test]
+    fn an_ensemble_search_over_ten_to_the_five_candidates_is_the_brute_force_one() {
+        let (labels_n, per_label) = (5, 10);
+        let n = labels_n * per_label;
+        let labels: Vec<String> = (0..labels_n).map(|l| format!("l{l}")).collect();
+        let primitive_labels: Vec<Vec<String>> = (0..n)
+            .map(|p| vec![labels[p / per_label].clone()])
+            .collect();
+        let mut seed = 5u64;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut iterations = Iterations::default();
+        let mut trace = |next: &mut dyn FnMut() -> f64| -> Vec<f64> {
+            let scale = [0.004, 0.02, 0.05][(next() * 3.0) as usize % 3];
+            let mut angle = 0.1 * (next() - 0.5);
+            (0..12 + (next() * 8.0) as usize)
+                .map(|_| {
+                    angle += scale * (next() - 0.5);
+                    angle
+                })
+                .collect()
+        };
+        for p in 0..n {
+            for q in (0..n).filter(|&q| q / per_label == p / per_label + 1) {
+                for _ in 0..3 {
+                    let t = trace(&mut next);
+                    iterations.push(RecordingKey::Interpolation { from: p, to: q }, t.clone(), t);
+                }
+            }
+            for key in [
+                RecordingKey::Single { primitive: p },
+                RecordingKey::StartSingle { primitive: p },
+            ] {
+                for _ in 0..3 {
+                    let t = trace(&mut next);
+                    iterations.push(key, t.clone(), t);
+                }
+            }
+        }
+        let ensemble = iterations.recorded(Axis::Y).ensemble();
+        assert_eq!(ensemble.lanes.len(), 4);
+        let params = Params {
+            inertial_multiplier: 120.0,
+            ..Params::default()
+        };
+        let candidates =
+            algorithms::generate_sequences(&labels, &primitive_labels, LabelOrder::Fixed, 200_000)
+                .unwrap();
+        assert_eq!(candidates.len(), 100_000);
+        let mut tables = ensemble.tables(params);
+        let predicted = ensemble.predict(&candidates, &params, false, &mut tables, 2);
+        // A calibration from some candidates' made-up trials, as a robot's would be.
+        let trials: Vec<(Features, Runs)> = predicted
+            .iter()
+            .step_by(997)
+            .map(|p| {
+                let falls = p
+                    .lanes
+                    .iter()
+                    .filter(|l| l.first_fall_index.is_some())
+                    .count();
+                let f = Features::of(&p.lanes, 1.0, None);
+                (
+                    f,
+                    Runs {
+                        runs: 4,
+                        fell: falls.min(4) as u32,
+                    },
+                )
+            })
+            .collect();
+        for calibration in [None, Calibration::fit(&trials)] {
+            let cost = |lanes: &[LaneOutcome]| {
+                crate::risk::p_fall(&Features::of(lanes, 1.0, None), calibration.as_ref()).0
+            };
+            let mut standing: Vec<(f64, f64, &Vec<usize>)> = predicted
+                .iter()
+                .zip(&candidates)
+                .filter(|(p, _)| p.primary.first_fall.is_none())
+                .map(|(p, s)| (cost(&p.lanes), p.lanes[0].peak_abs_angle, s))
+                .collect();
+            standing.sort_by(|a, b| {
+                a.0.total_cmp(&b.0)
+                    .then(a.1.total_cmp(&b.1))
+                    .then(a.2.cmp(b.2))
+            });
+            assert!(
+                standing.len() > 1_000 && standing.len() < 100_000,
+                "{}",
+                standing.len()
+            );
+            let limits = SearchLimits {
+                k: 50,
+                max_prefixes: 1_000_000,
+            };
+            let (outcome, found) = ensemble
+                .search(
+                    &labels,
+                    &primitive_labels,
+                    LabelOrder::Fixed,
+                    &mut tables,
+                    limits,
+                    &cost,
+                )
+                .unwrap();
+            assert!(outcome.exhausted);
+            assert_eq!(outcome.candidates, 100_000);
+            let expected: Vec<&Vec<usize>> = standing.iter().take(50).map(|s| s.2).collect();
+            let got: Vec<&Vec<usize>> = found.iter().map(|f| &f.sequence).collect();
+            assert_eq!(got, expected);
+            for (f, (p, peak, _)) in found.iter().zip(&standing) {
+                assert!(
+                    (f.cost - p).abs() < 1e-9 && (f.lanes[0].peak_abs_angle - peak).abs() < 1e-9
+                );
+            }
+        }
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(200))]
 
