@@ -474,7 +474,7 @@ mod tests {
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
         let mut iterations = Iterations::default();
-        let mut trace = |next: &mut dyn FnMut() -> f64| -> Vec<f64> {
+        let trace = |next: &mut dyn FnMut() -> f64| -> Vec<f64> {
             let scale = [0.004, 0.02, 0.05][(next() * 3.0) as usize % 3];
             let mut angle = 0.1 * (next() - 0.5);
             (0..12 + (next() * 8.0) as usize)
