@@ -5,8 +5,8 @@
 //! that fell gets its best repair (the same labels in any order, with that held-out
 //! calibration), and every distinct repair is executed [`REPAIR_RUNS`] times in simulation.
 
-use super::KeyframedPrimitives;
 use super::campaign::{on_cpu_slots, series_seed};
+use super::{KeyframedPrimitives, Protocol};
 use crate::app::App;
 use crate::app::calibration::Tried;
 use crate::app::error::{Error, Result};
@@ -118,8 +118,10 @@ pub(super) async fn assess_held_out(
     app: &App,
     library: &KeyframedPrimitives,
     evaluation: &EvaluationReport,
-    seed: i64,
+    protocol: &Protocol,
 ) -> Result<RiskReport> {
+    let seed = protocol.seed;
+    let task = protocol.labels.clone();
     let recommended = evaluation
         .recommended_inertial_multiplier
         .unwrap_or(Params::default().inertial_multiplier);
@@ -209,8 +211,17 @@ pub(super) async fn assess_held_out(
                         return None;
                     }
                     let sequence = &tried.sequences[i];
-                    let labels: Vec<String> =
-                        sequence.iter().map(|&p| labels_of[p][0].clone()).collect();
+                    // The protocol's label each primitive was generated for.
+                    let labels: Vec<String> = sequence
+                        .iter()
+                        .map(|&p| {
+                            labels_of[p]
+                                .iter()
+                                .find(|l| task.contains(l))
+                                .expect("the sequences were generated from the labels")
+                                .clone()
+                        })
+                        .collect();
                     let lane_tables = &mut tables
                         .iter_mut()
                         .find(|(m, _)| *m == multipliers[i])

@@ -312,7 +312,7 @@ pub async fn run_on_robot(
     };
     progress.update(Stage::Evaluation, 0, 1).await?;
     let (evaluation_id, evaluation) = evaluate(app, &library, &sequences, &trials).await?;
-    let risk = assess_held_out(app, &library, &evaluation, protocol.seed).await?;
+    let risk = assess_held_out(app, &library, &evaluation, protocol).await?;
     progress.update(Stage::Evaluation, 1, 1).await?;
     let falling = evaluation.sequences.iter().filter(|s| s.fell).count();
     tracing::info!(falling, sequences = sequences.len(), "protocol done");
