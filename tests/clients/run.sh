@@ -15,7 +15,8 @@
 #   walkthrough   walkthrough.py drives the documented walk-throughs through that client
 #   pytest        the package's own tests (clients/python/tests) against the same server
 #   mypy          mypy --strict over the package's hand-written half and its tests, and over
-#                 the README example against the installed package (py.typed shipped)
+#                 the README example and walkthrough.py against the installed package
+#                 (py.typed shipped)
 #   readme        the example of clients/python/README.md, run against it from an empty
 #                 directory (it must need no file of the repository)
 #   browser       browser.py: the web page and /docs in headless Chromium (Selenium and
@@ -146,9 +147,11 @@ PY
 type_check() {
   # The package's own half and tests, importing the generated half from the source tree...
   (cd "$repo/clients/python" && "$venv/bin/mypy" --strict --cache-dir "$work/mypy-cache" profeasm tests)
-  # ...and the README example against the installed package: both halves must ship py.typed.
+  # ...and the README example and the walk-through against the installed package: both
+  # halves must ship py.typed.
   extract_readme_example
   (cd "$work/readme" && "$venv/bin/mypy" --strict --cache-dir "$work/mypy-cache-installed" example.py)
+  (cd "$here" && "$venv/bin/mypy" --strict --cache-dir "$work/mypy-cache-installed" walkthrough.py)
 }
 
 readme_example() {  # run from an empty directory: it must need no file of the repository

@@ -21,7 +21,8 @@ carries the base URL and the token) instead:
 
 Steps run in order, each a function registered with @step; a failing step stops the run
 (later steps build on earlier ones). The steps follow those three walk-throughs
-(curl, simulation, NAO files); new ones are added as more @step functions, with `ctx.raw`
+(curl, simulation, NAO files), with 5b (`fields`) and 5c (repairs) after the curl one's
+step 5; new ones are added as more @step functions, with `ctx.raw`
 (the httpx client) for non-JSON bodies. Fixtures are read from tests/fixtures.
 
 The last line is "N passed, N failed"; the exit code is 0 only when every step passed.
@@ -39,7 +40,7 @@ import time
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, TypeVar, cast, overload
 from urllib.parse import quote
 
 try:
@@ -54,7 +55,7 @@ try:
     )
     from profeasm_client.api.jobs import cancel_job, get_job, list_jobs
     from profeasm_client.api.meta import get_health, get_metrics, get_open_api
-    from profeasm_client.api.predictions import plot_prediction, predict_falls
+    from profeasm_client.api.predictions import plot_prediction, predict_falls, repair_sequence
     from profeasm_client.api.primitives import (
         create_primitive,
         export_primitive_motion,
@@ -104,6 +105,10 @@ try:
         RecordingPage,
         RecordingSummary,
         RecordingUpload,
+        RepairRequest,
+        RepairRequestOrder,
+        RepairResponse,
+        ResultField,
         Robot,
         RobotPage,
         SimulationRequest,
@@ -112,7 +117,7 @@ try:
         TrialPage,
         TrialWithAngles,
     )
-    from profeasm_client.types import File, Response
+    from profeasm_client.types import File, Response, Unset
     from mcap_ros2.reader import read_ros2_messages
     from mcap_ros2.writer import Writer as Ros2BagWriter
 except ImportError as e:  # pragma: no cover - environment problem, not a test failure
@@ -132,7 +137,7 @@ class Failed(Exception):
 
 @dataclass
 class Ctx:
-    client: Client | AuthenticatedClient
+    client: AuthenticatedClient  # a plain Client without a token, see main()
     raw: httpx.Client  # the generated client's own httpx client, for non-JSON bodies
     suffix: str
     sim_timeout: float
@@ -160,8 +165,15 @@ def describe(resp: Response[Any] | httpx.Response) -> str:
     return f"{resp.status_code} {resp.headers.get('content-type')!r}: {body}"
 
 
-def expect(resp: Response[Any], status: int, model: type | tuple[type, ...] | None = None,
-           content_type: str | None = "application/json") -> Any:
+T = TypeVar("T")
+
+
+@overload
+def expect(resp: Response[Any], status: int, model: type[T], content_type: str | None = ...) -> T: ...
+@overload
+def expect(resp: Response[Any], status: int, model: None = None, content_type: str | None = ...) -> None: ...
+def expect(resp: Response[Any], status: int, model: type[T] | None = None,
+           content_type: str | None = "application/json") -> T | None:
     """The response has `status`, `content_type` and parsed into `model`; returns the model."""
     check(resp.status_code == status, f"expected {status}, got {describe(resp)}")
     if content_type is not None:
@@ -171,7 +183,16 @@ def expect(resp: Response[Any], status: int, model: type | tuple[type, ...] | No
     if model is not None:
         check(isinstance(resp.parsed, model),
               f"expected a parsed {model}, got {type(resp.parsed).__name__}: {describe(resp)}")
-    return resp.parsed
+        return cast(T, resp.parsed)
+    return None
+
+
+def known(value: T | Unset, what: str) -> T:
+    """A key a result must carry. The generated PredictionResult has no required key (a
+    request's `fields` may leave any out), but one asked for without `fields` has them all."""
+    if isinstance(value, Unset):
+        raise Failed(f"{what} missing from a result")
+    return value
 
 
 def expect_problem(resp: Response[Any], status: int, slug: str) -> Problem:
@@ -354,7 +375,7 @@ def s_coverage(ctx: Ctx) -> str:
     cov = expect(get_coverage.sync_detailed(ctx.sim_nao, client=ctx.client), 200, Coverage)
     check(not cov.complete, "coverage complete although same-emotion pairs are missing")
     check(all(isinstance(k, RecordingKeyType1) for k in cov.missing), f"missing {[k.to_dict() for k in cov.missing]}")
-    missing = sorted((k.from_, k.to) for k in cov.missing)
+    missing = sorted((k.from_, k.to) for k in cov.missing if isinstance(k, RecordingKeyType1))
     expected = sorted((a, b) for a in CHARADES for b in CHARADES if a != b and a[:-1] == b[:-1])
     check(missing == expected, f"missing {missing}, expected {expected}")
     check(all(p.single == 1 and p.start_single == 1 for p in cov.primitives), "a primitive without its recordings")
@@ -367,17 +388,18 @@ def s_generate(ctx: Ctx) -> str:
     resp = expect(predict_falls.sync_detailed(ctx.sim_nao, client=ctx.client, body=body), 200, PredictionResponse)
     results = resp.results
     check(len(results) == 48, f"{len(results)} sequences, expected 48")
-    falls = {tuple(r.sequence): r for r in results if r.falls}
+    falls = {tuple(known(r.sequence, "sequence")): r for r in results if known(r.falls, "falls")}
     check(len(falls) == 10, f"{len(falls)} of 48 fall, the README says 10")
     for seq, t in [(("Angry1", "Surprised1", "Sad2"), 4.68), (("Angry2", "Surprised1", "Sad2"), 4.68),
                    (("Sad2", "Angry1", "Surprised1"), 2.1), (("Surprised2", "Sad2", "Angry2"), 4.68)]:
         check(seq in falls, f"{seq} does not fall")
-        got = falls[seq].first_fall_time_s
+        got = known(falls[seq].first_fall_time_s, "first_fall_time_s")
         check(got is not None and abs(got - t) < 1e-6, f"{seq} falls at {got}, the README says {t}")
     for r in results:
         if not r.falls:
             check(r.first_fall_time_s is None and r.fall_axis is None, f"standing result {r.to_dict()}")
     check(resp.params.inertial_multiplier == 90, f"effective params {resp.params.to_dict()}")
+    ctx.state["generated"] = results
     return f"{len(falls)} of {len(results)} sequences fall"
 
 
@@ -388,14 +410,52 @@ def s_one_sequence(ctx: Ctx) -> str:
     resp = expect(predict_falls.sync_detailed(ctx.sim_nao, client=ctx.client, body=body), 200, PredictionResponse)
     check(len(resp.results) == 1, f"{len(resp.results)} results")
     r = resp.results[0]
-    check(r.sequence == ["Surprised1", "Sad2", "Angry2"] and r.falls, f"result {r.to_dict()}")
-    check(isinstance(r.predicted, list) and isinstance(r.stitched, list) and len(r.predicted) == len(r.stitched) > 0,
-          "predicted and stitched missing or of different lengths")
+    check(r.sequence == ["Surprised1", "Sad2", "Angry2"] and r.falls is True, f"result {r.to_dict()}")
+    predicted, stitched = known(r.predicted, "predicted"), known(r.stitched, "stitched")
+    check(len(predicted) == len(stitched) > 0, "predicted and stitched of different lengths or empty")
     check(str(r.fall_axis) == "y", f"fall_axis {r.fall_axis!r}")
     svg = plot_prediction.sync_detailed(ctx.sim_nao, client=ctx.client, sequence="Surprised1,Sad2,Angry2")
     expect(svg, 200, None, "image/svg+xml")  # not parsed by the generator
     check(b"<svg" in svg.content[:200], "the plot is not an SVG")
-    return f"{len(r.predicted)} samples, falls at {r.first_fall_time_s} s; plot {len(svg.content)} bytes"
+    return f"{len(predicted)} samples, falls at {r.first_fall_time_s} s; plot {len(svg.content)} bytes"
+
+
+@step("5b. the 48 again, with only the fields a planner needs")
+def s_fields(ctx: Ctx) -> str:
+    body = PredictionRequest(generate=Generate(labels=["angry", "sad", "surprised"], order=GenerateOrder.ANY),
+                             fields=[ResultField.FALLS, ResultField.P_FALL])
+    resp = expect(predict_falls.sync_detailed(ctx.sim_nao, client=ctx.client, body=body), 200, PredictionResponse)
+    full = ctx.state["generated"]
+    got = [r.to_dict() for r in resp.results]
+    check(got == [{"falls": r.falls, "p_fall": r.p_fall} for r in full],
+          f"results {got[:3]}..., expected falls and p_fall alone, as the full prediction gave them")
+    # p_fall agrees with the bit: at least 0.001 when it falls, at most 0.999 when not
+    p_falls = [known(r.p_fall, "p_fall") for r in resp.results]
+    check(all(p >= 0.001 if r.falls else p <= 0.999 for p, r in zip(p_falls, resp.results)),
+          f"p_fall against falls {[(r.falls, r.p_fall) for r in resp.results]}")
+    return f"{len(got)} results of 2 keys, p_fall {min(p_falls):.3g} to {max(p_falls):.3g}"
+
+
+@step("5c. repairs of a falling sequence, predicted to stand")
+def s_repairs(ctx: Ctx) -> str:
+    falling = ["Surprised1", "Sad2", "Angry2"]  # step 5: it falls
+    body = RepairRequest(sequence=falling, order=RepairRequestOrder.ANY, k=3)
+    resp = expect(repair_sequence.sync_detailed(ctx.sim_nao, client=ctx.client, body=body), 200, RepairResponse)
+    check(resp.labels == ["surprised", "sad", "angry"] and resp.candidates == 48 and resp.exhausted,
+          f"task {resp.labels}, {resp.candidates} candidates, exhausted {resp.exhausted}")
+    check(len(resp.repairs) == 3 and resp.reason is None and resp.missing == [], f"answer {resp.to_dict()}")
+    repairs = [r.sequence for r in resp.repairs]
+    check(falling not in repairs, f"the sequence itself among its repairs {repairs}")
+    p_falls = [r.p_fall for r in resp.repairs]
+    check(p_falls == sorted(p_falls), f"repairs not best first: p_fall {p_falls}")
+    # a second prediction says each stands, with the probability the repair gave it
+    again = expect(predict_falls.sync_detailed(ctx.sim_nao, client=ctx.client, body=PredictionRequest(
+        sequences=repairs, fields=[ResultField.FALLS, ResultField.P_FALL])), 200, PredictionResponse)
+    predicted = [(r.falls, r.p_fall) for r in again.results]
+    check(all(f is False for f, _ in predicted), f"repairs {repairs} predicted to fall: {predicted}")
+    check(all(abs(known(p, "p_fall") - q) < 1e-9 for (_, p), q in zip(predicted, p_falls)),
+          f"p_fall predicted {[p for _, p in predicted]}, repairs said {p_falls}")
+    return "; ".join(f"{', '.join(s)} ({p:.3g})" for s, p in zip(repairs, p_falls))
 
 
 @step("errors are problem+json")
@@ -480,11 +540,13 @@ def s_sim_robot(ctx: Ctx) -> str:
         kf(0.8, {"HeadPitch": 0.0, "LHipPitch": -0.45, "RHipPitch": -0.45})])
     for p in (wave, bow):
         got = expect(create_primitive.sync_detailed(ctx.nao, client=ctx.client, body=p), 201, Primitive)
-        check(isinstance(got.keyframes, list) and len(got.keyframes) == len(p.keyframes), f"{got.to_dict()}")
+        check(isinstance(got.keyframes, list) and isinstance(p.keyframes, list)
+              and len(got.keyframes) == len(p.keyframes), f"{got.to_dict()}")
     # a keyframe beyond the joint's limits is invalid input
     bad = NewPrimitive(name="Bad", labels=["x"], keyframes=[kf(0.5, {"HeadPitch": 3.0})])
-    p = expect_problem(create_primitive.sync_detailed(ctx.nao, client=ctx.client, body=bad), 422, "invalid-input")
-    check(isinstance(p.errors, list) and any("HeadPitch" in e.pointer for e in p.errors), f"errors {p.errors}")
+    problem = expect_problem(create_primitive.sync_detailed(ctx.nao, client=ctx.client, body=bad), 422, "invalid-input")
+    check(isinstance(problem.errors, list) and any("HeadPitch" in e.pointer for e in problem.errors),
+          f"errors {problem.errors}")
     return "Wave, Bow"
 
 
@@ -603,10 +665,10 @@ def s_files_import(ctx: Ctx) -> str:
           f"Nod clamps {report.get('clamps')}")
     # and back to Webots, through the generated client (a text/x-webots-motion answer is a str)
     back = export_primitive_motion.sync_detailed(robot, "HandWave", client=ctx.client)
-    expect(back, 200, str, "text/x-webots-motion")
-    check(back.parsed.startswith("#WEBOTS_MOTION,V1.0,"), f"export starts {back.parsed[:60]!r}")
+    text = expect(back, 200, str, "text/x-webots-motion")
+    check(text.startswith("#WEBOTS_MOTION,V1.0,"), f"export starts {text[:60]!r}")
     again = import_primitive(ctx, robot, "HandWave2", "greet", "text/x-webots-motion", back.content)
-    check([k.to_dict() for k in again.keyframes] == [k.to_dict() for k in wave.keyframes],
+    check([k.to_dict() for k in again.keyframes or []] == [k.to_dict() for k in wave.keyframes or []],
           "the exported .motion does not import to the same keyframes")
     # a file that does not parse is a 422 naming the line
     resp = ctx.raw.post(f"/v1/robots/{robot}/primitives", params={"name": "Broken"},
@@ -614,7 +676,7 @@ def s_files_import(ctx: Ctx) -> str:
                         headers={"Content-Type": "text/x-webots-motion"})
     expect_raw(resp, 422, PROBLEM_JSON)
     check("line" in resp.json().get("detail", ""), f"parse error without a line: {resp.json()}")
-    return f"HandWave {len(wave.keyframes)} keyframes, Nod {len(nod.keyframes)} (1 clamp), .motion round trip"
+    return f"HandWave {len(wave.keyframes or [])} keyframes, Nod {len(nod.keyframes or [])} (1 clamp), .motion round trip"
 
 
 @step("files: NAOqi CSV logs, resampled, then predictions and metrics")
@@ -634,11 +696,10 @@ def s_files_logs(ctx: Ctx) -> str:
     pred = expect(predict_falls.sync_detailed(robot, client=ctx.client, body=body), 200, PredictionResponse)
     falls = [r.falls for r in pred.results]
     check(falls == [False, True], f"falls {falls}, the README says HandWave, Nod stands and Nod, HandWave falls")
-    metrics = get_metrics.sync_detailed(client=ctx.client)
-    expect(metrics, 200, str, "application/openmetrics-text")
-    check("profeasm_predicted_sequences_total" in metrics.parsed, "no profeasm_predicted_sequences_total in /metrics")
+    metrics = expect(get_metrics.sync_detailed(client=ctx.client), 200, str, "application/openmetrics-text")
+    check("profeasm_predicted_sequences_total" in metrics, "no profeasm_predicted_sequences_total in /metrics")
     expect(delete_robot.sync_detailed(robot, client=ctx.client), 204, None, None)
-    return f"6 logs uploaded; falls {falls}; /metrics {len(metrics.parsed)} bytes"
+    return f"6 logs uploaded; falls {falls}; /metrics {len(metrics)} bytes"
 
 
 # sensor_msgs/msg/Imu as rosbag2 stores its definition: the type, then each type it uses.
@@ -712,7 +773,7 @@ def s_files_bag(ctx: Ctx) -> str:
         }, log_time=stamp + 2_000_000, sequence=k)
         if k % 10 == 0:
             writer.write_message("/chatter", chatter, {"data": "hello"}, log_time=stamp)
-    writer.finish()
+    writer.finish()  # type: ignore[no-untyped-call]  # mcap's Writer.finish has no annotations
     buf.seek(0)
     summary = expect(upload_recording.sync_detailed(
         robot, client=ctx.client, body=File(payload=buf, mime_type="application/x-mcap"),
@@ -763,13 +824,14 @@ def main() -> int:
     args = ap.parse_args()
 
     timeout = httpx.Timeout(60.0)
-    client: Client | AuthenticatedClient
+    client: AuthenticatedClient
     if args.token:
         client = AuthenticatedClient(base_url=args.base_url, token=args.token, timeout=timeout)
     else:
         # The generated /v1 functions are typed to take an AuthenticatedClient (the generator
-        # ignores the `{}` alternative in `security`), but a plain Client works at run time.
-        client = Client(base_url=args.base_url, timeout=timeout)
+        # ignores the `{}` alternative in `security`), but a plain Client works at run time:
+        # cast once here rather than ignored at every call.
+        client = cast(AuthenticatedClient, Client(base_url=args.base_url, timeout=timeout))
     ctx = Ctx(client=client, raw=client.get_httpx_client(), suffix=args.suffix, sim_timeout=args.sim_timeout)
 
     if args.token:  # the token is needed: without it, 401 problem

@@ -8,7 +8,9 @@ models). This package adds what generation cannot do, or does clumsily:
   Choregraphe Python and `.xar` files;
 * :meth:`Service.wait_for_job` follows a simulation job without polling (the long-poll
   ``?wait=``), with a progress callback;
-* :meth:`Service.predict` and :meth:`Service.search` take plain lists.
+* :meth:`Service.predict` (every key of each result, or only the ``fields`` named),
+  :meth:`Service.search` and :meth:`Service.repairs` (other sequences of a task predicted to
+  stand, lowest ``p_fall`` first) take plain lists.
 
 Every failure of the service is raised as :class:`ProblemError`, which carries its problem
 document (RFC 9457).

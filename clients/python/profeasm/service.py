@@ -14,7 +14,7 @@ import httpx
 
 from profeasm_client import AuthenticatedClient
 from profeasm_client.api.jobs import get_job
-from profeasm_client.api.predictions import predict_falls, search_safest
+from profeasm_client.api.predictions import predict_falls, repair_sequence, search_safest
 from profeasm_client.models import (
     Job,
     JobStatus,
@@ -23,6 +23,10 @@ from profeasm_client.models import (
     PredictionResponse,
     Primitive,
     RecordingSummary,
+    RepairRequest,
+    RepairRequestOrder,
+    RepairResponse,
+    ResultField,
     SearchRequest,
     SearchRequestOrder,
     SearchResponse,
@@ -209,11 +213,21 @@ class Service:
         sequences: Sequence[Sequence[str]],
         *,
         params: PredictionParams | None = None,
+        fields: Sequence[ResultField | str] | None = None,
     ) -> PredictionResponse:
-        """Predicts whether the robot falls during each sequence (lists of primitive names)."""
+        """Predicts whether the robot falls during each sequence (lists of primitive names).
+
+        `fields` names the keys each result carries, as ResultField members or their names
+        (``["falls", "p_fall"]`` is what a planner scoring many candidates needs); the
+        others are UNSET. Every key when not given. A name that is not a ResultField raises
+        ValueError before anything is sent."""
         body = PredictionRequest(sequences=[list(s) for s in sequences])
         if params is not None:
             body.params = params
+        if fields is not None:
+            if isinstance(fields, str):
+                raise TypeError("fields is a sequence of field names, not one name")
+            body.fields = [ResultField(f) for f in fields]
         return _parsed(predict_falls.sync_detailed(robot, client=self.client, body=body), 200, PredictionResponse)
 
     def search(
@@ -234,3 +248,29 @@ class Service:
             exclude_primitives=list(exclude_primitives),
         )
         return _parsed(search_safest.sync_detailed(robot, client=self.client, body=body), 200, SearchResponse)
+
+    def repairs(
+        self,
+        robot: str,
+        sequence: Sequence[str],
+        *,
+        any_order: bool = True,
+        k: int = 3,
+        params: PredictionParams | None = None,
+        labels: Sequence[str] | None = None,
+    ) -> RepairResponse:
+        """Up to `k` other sequences of `sequence`'s task (its labels, one primitive per label)
+        that are predicted to stand, lowest ``p_fall`` first. The task's labels keep their
+        order unless `any_order`; `labels` names the one each position expresses when a
+        primitive carries several. Fewer than `k` is not an error: the answer's ``reason``
+        says why, and ``missing`` lists the recordings the candidates lack."""
+        body = RepairRequest(
+            sequence=list(sequence),
+            order=RepairRequestOrder.ANY if any_order else RepairRequestOrder.FIXED,
+            k=k,
+        )
+        if params is not None:
+            body.params = params
+        if labels is not None:
+            body.labels = list(labels)
+        return _parsed(repair_sequence.sync_detailed(robot, client=self.client, body=body), 200, RepairResponse)

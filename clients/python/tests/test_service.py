@@ -19,7 +19,17 @@ from profeasm import JobFailed, ProblemError, Service
 from profeasm_client.api.robots import create_robot, delete_robot
 from profeasm_client.api.simulations import queue_simulations
 from profeasm_client.api.trials import create_trial, export_trial_bag
-from profeasm_client.models import Job, Model, NewRobot, NewTrial, QueuedJobs, SimulationRequest, Trial
+from profeasm_client.models import (
+    Job,
+    Model,
+    NewRobot,
+    NewTrial,
+    QueuedJobs,
+    ResultField,
+    SimulationRequest,
+    Trial,
+)
+from profeasm_client.types import UNSET
 
 FIXTURES = Path(__file__).resolve().parents[3] / "tests" / "fixtures" / "webots"
 
@@ -46,6 +56,57 @@ def csv_log(path: Path, n: int, lean: float) -> Path:
     rows = ["t,angle_x,angle_y"] + [f"{k / 100:.2f},0.0,{lean * (k / n) ** 3:.6f}" for k in range(n)]
     path.write_text("\n".join(rows) + "\n")
     return path
+
+
+#: Two labels of two primitives each; the interpolations into B1 from A1 and into A1 from B2
+#: lean past the threshold, so those two orders fall and the task's six others stand.
+TASK = {"A1": "a", "A2": "a", "B1": "b", "B2": "b"}
+FALLING = {("A1", "B1"), ("B2", "A1")}
+
+
+def recorded_task(service: Service, robot: str, folder: Path) -> list[list[str]]:
+    """Records TASK on `robot` from CSV logs (no simulation) and returns its eight candidates."""
+    for name, label in TASK.items():
+        service.http.post(f"/v1/robots/{robot}/primitives", json={"name": name, "labels": [label]}).raise_for_status()
+        for kind in ("single", "start_single"):
+            service.upload_log(robot, csv_log(folder / "single.csv", 100, 0.05), kind=kind, primitive=name)
+    pairs = [(a, b) for a in TASK for b in TASK if TASK[a] != TASK[b]]
+    for n, (a, b) in enumerate(pairs):
+        lean = 1.2 if (a, b) in FALLING else 0.02 * (n + 1)
+        service.upload_log(robot, csv_log(folder / "pair.csv", 30, lean), kind="interpolation", from_=a, to=b)
+    return [list(pair) for pair in pairs]
+
+
+def test_a_prediction_carries_only_the_fields_asked_for(service: Service, robot: str, tmp_path: Path) -> None:
+    candidates = recorded_task(service, robot, tmp_path)
+    full = service.predict(robot, candidates).results
+    assert [r.falls for r in full] == [tuple(c) in FALLING for c in candidates]
+    for fields in (["falls", "p_fall"], [ResultField.FALLS, ResultField.P_FALL]):
+        chosen = service.predict(robot, candidates, fields=fields).results
+        assert [r.to_dict() for r in chosen] == [{"falls": r.falls, "p_fall": r.p_fall} for r in full]
+        for r in chosen:
+            assert all(getattr(r, f.value) is UNSET for f in ResultField if f not in fields), r
+    with pytest.raises(ValueError):
+        service.predict(robot, candidates, fields=["falls", "p_falls"])
+    with pytest.raises(TypeError):
+        service.predict(robot, candidates, fields="falls")
+
+
+def test_repairs_stand_best_first_without_the_sequence(service: Service, robot: str, tmp_path: Path) -> None:
+    candidates = recorded_task(service, robot, tmp_path)
+    answer = service.repairs(robot, ["A1", "B1"], k=10)
+    assert answer.labels == ["a", "b"] and answer.candidates == 8 and answer.exhausted
+    assert answer.missing == [] and answer.reason, "fewer than k repairs, and the answer says why"
+    repairs = [r.sequence for r in answer.repairs]
+    p_falls = [r.p_fall for r in answer.repairs]
+    assert p_falls == sorted(p_falls), "best first"
+    # Exactly the other candidates a prediction says stand, with the probability it gives them.
+    predicted = dict(zip(map(tuple, candidates), service.predict(robot, candidates).results))
+    assert sorted(repairs) == sorted(c for c in candidates if c != ["A1", "B1"] and not predicted[tuple(c)].falls)
+    for r in answer.repairs:
+        assert r.p_fall == pytest.approx(predicted[tuple(r.sequence)].p_fall), r
+    fixed = service.repairs(robot, ["A1", "B1"], k=2, any_order=False)
+    assert [r.sequence for r in fixed.repairs] == [s for s in repairs if s[0].startswith("A")][:2]
 
 
 def test_a_folder_of_motions_imports_and_logs_upload_gzipped(service: Service, robot: str, tmp_path: Path) -> None:

@@ -72,6 +72,13 @@ from .recording_kind import RecordingKind
 from .recording_page import RecordingPage
 from .recording_summary import RecordingSummary
 from .recording_upload import RecordingUpload
+from .repair import Repair
+from .repair_request import RepairRequest
+from .repair_request_order import RepairRequestOrder
+from .repair_response import RepairResponse
+from .repair_runs import RepairRuns
+from .result_field import ResultField
+from .risk_report import RiskReport
 from .robot import Robot
 from .robot_initial_pose_type_0 import RobotInitialPoseType0
 from .robot_page import RobotPage
@@ -80,17 +87,20 @@ from .search_request_order import SearchRequestOrder
 from .search_response import SearchResponse
 from .search_result import SearchResult
 from .sequence_agreement import SequenceAgreement
+from .sequence_risk import SequenceRisk
 from .sequence_truth import SequenceTruth
 from .simulation_request import SimulationRequest
 from .single_runs import SingleRuns
 from .source import Source
 from .storage_wait import StorageWait
+from .tally import Tally
 from .timeline_candidate import TimelineCandidate
 from .topic_candidate import TopicCandidate
 from .trial import Trial
 from .trial_page import TrialPage
 from .trial_source import TrialSource
 from .trial_with_angles import TrialWithAngles
+from .unsafe_segment import UnsafeSegment
 from .upload_recording_delimiter import UploadRecordingDelimiter
 
 __all__ = (
@@ -166,6 +176,13 @@ __all__ = (
     "RecordingPage",
     "RecordingSummary",
     "RecordingUpload",
+    "Repair",
+    "RepairRequest",
+    "RepairRequestOrder",
+    "RepairResponse",
+    "RepairRuns",
+    "ResultField",
+    "RiskReport",
     "Robot",
     "RobotInitialPoseType0",
     "RobotPage",
@@ -174,16 +191,19 @@ __all__ = (
     "SearchResponse",
     "SearchResult",
     "SequenceAgreement",
+    "SequenceRisk",
     "SequenceTruth",
     "SimulationRequest",
     "SingleRuns",
     "Source",
     "StorageWait",
+    "Tally",
     "TimelineCandidate",
     "TopicCandidate",
     "Trial",
     "TrialPage",
     "TrialSource",
     "TrialWithAngles",
+    "UnsafeSegment",
     "UploadRecordingDelimiter",
 )

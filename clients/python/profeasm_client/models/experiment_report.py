@@ -19,6 +19,7 @@ if TYPE_CHECKING:
   from ..models.experiment_figure import ExperimentFigure
   from ..models.fidelity_agreement import FidelityAgreement
   from ..models.held_out import HeldOut
+  from ..models.risk_report import RiskReport
   from ..models.sequence_truth import SequenceTruth
   from ..models.single_runs import SingleRuns
 
@@ -50,6 +51,9 @@ class ExperimentReport:
             singles_stable (bool): No primitive fell alone in any run (the paper's premise).
             falling_sequences (int): How many sequences fell (the majority of their trials).
             falling_fraction (float):
+            risk (RiskReport): The held-out probabilities of the experiment's sequences, scored against their trials
+                (docs/calibration.md): each sequence predicted at its fold's multiplier, calibrated
+                without its own trials.
             evaluation_id (int): The stored evaluation (`GET …/evaluations/{id}`).
             robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
             source (TrialSource): Which trials an evaluation counts as the truth; `any` counts both.
@@ -78,6 +82,7 @@ class ExperimentReport:
     singles_stable: bool
     falling_sequences: int
     falling_fraction: float
+    risk: RiskReport
     evaluation_id: int
     robot: str
     source: TrialSource
@@ -104,6 +109,7 @@ class ExperimentReport:
         from ..models.experiment_figure import ExperimentFigure # noqa: PLC0415
         from ..models.fidelity_agreement import FidelityAgreement # noqa: PLC0415
         from ..models.held_out import HeldOut # noqa: PLC0415
+        from ..models.risk_report import RiskReport # noqa: PLC0415
         from ..models.sequence_truth import SequenceTruth # noqa: PLC0415
         from ..models.single_runs import SingleRuns # noqa: PLC0415
         model = self.model.value
@@ -137,6 +143,8 @@ class ExperimentReport:
         falling_sequences = self.falling_sequences
 
         falling_fraction = self.falling_fraction
+
+        risk = self.risk.to_dict()
 
         evaluation_id = self.evaluation_id
 
@@ -213,6 +221,7 @@ class ExperimentReport:
             "singles_stable": singles_stable,
             "falling_sequences": falling_sequences,
             "falling_fraction": falling_fraction,
+            "risk": risk,
             "evaluation_id": evaluation_id,
             "robot": robot,
             "source": source,
@@ -241,6 +250,7 @@ class ExperimentReport:
         from ..models.experiment_figure import ExperimentFigure # noqa: PLC0415
         from ..models.fidelity_agreement import FidelityAgreement # noqa: PLC0415
         from ..models.held_out import HeldOut # noqa: PLC0415
+        from ..models.risk_report import RiskReport # noqa: PLC0415
         from ..models.sequence_truth import SequenceTruth # noqa: PLC0415
         from ..models.single_runs import SingleRuns # noqa: PLC0415
         d = dict(src_dict)
@@ -298,6 +308,11 @@ class ExperimentReport:
         falling_sequences = d.pop("falling_sequences")
 
         falling_fraction = d.pop("falling_fraction")
+
+        risk = RiskReport.from_dict(d.pop("risk"))
+
+
+
 
         evaluation_id = d.pop("evaluation_id")
 
@@ -408,6 +423,7 @@ class ExperimentReport:
             singles_stable=singles_stable,
             falling_sequences=falling_sequences,
             falling_fraction=falling_fraction,
+            risk=risk,
             evaluation_id=evaluation_id,
             robot=robot,
             source=source,

@@ -9,6 +9,7 @@ from attrs import field as _attrs_field
 from ..types import UNSET, Unset
 
 from ..models.prediction_request_missing import PredictionRequestMissing
+from ..models.result_field import ResultField
 from ..types import UNSET, Unset
 from typing import cast
 
@@ -42,6 +43,13 @@ class PredictionRequest:
                  Default: PredictionRequestMissing.FAIL.
             iterations (int | Unset): Only allowed with `missing: simulate` (422 otherwise): how many recordings each
                 missing key is filled up to (10 when omitted).
+            fields (list[ResultField] | Unset): The keys each result has, and only those (every key when omitted). A planner
+                scoring
+                many candidates asks for `[falls, p_fall]`. Without `p_fall`, `calibrated`,
+                `fall_time_interval_s` and `unsure` the ensemble's other lanes are not predicted,
+                so the batch costs what Algorithm 1 alone does. An unknown name is a 400 that lists
+                the valid ones; a trajectory key without `include_trajectories` (angle X's without
+                `axis: both`) is a 422.
      """
 
     sequences: list[list[str]] | Unset = UNSET
@@ -50,6 +58,7 @@ class PredictionRequest:
     include_trajectories: bool | Unset = False
     missing: PredictionRequestMissing | Unset = PredictionRequestMissing.FAIL
     iterations: int | Unset = UNSET
+    fields: list[ResultField] | Unset = UNSET
 
 
 
@@ -86,6 +95,15 @@ class PredictionRequest:
 
         iterations = self.iterations
 
+        fields: list[str] | Unset = UNSET
+        if not isinstance(self.fields, Unset):
+            fields = []
+            for fields_item_data in self.fields:
+                fields_item = fields_item_data.value
+                fields.append(fields_item)
+
+
+
 
         field_dict: dict[str, Any] = {}
 
@@ -103,6 +121,8 @@ class PredictionRequest:
             field_dict["missing"] = missing
         if iterations is not UNSET:
             field_dict["iterations"] = iterations
+        if fields is not UNSET:
+            field_dict["fields"] = fields
 
         return field_dict
 
@@ -157,6 +177,18 @@ class PredictionRequest:
 
         iterations = d.pop("iterations", UNSET)
 
+        _fields = d.pop("fields", UNSET)
+        fields: list[ResultField] | Unset = UNSET
+        if _fields is not UNSET:
+            fields = []
+            for fields_item_data in _fields:
+                fields_item = ResultField(fields_item_data)
+
+
+
+                fields.append(fields_item)
+
+
         prediction_request = cls(
             sequences=sequences,
             generate=generate,
@@ -164,6 +196,7 @@ class PredictionRequest:
             include_trajectories=include_trajectories,
             missing=missing,
             iterations=iterations,
+            fields=fields,
         )
 
         return prediction_request
