@@ -23,7 +23,8 @@ pub struct SequenceFigure {
 }
 
 /// Fig. 2: body angle Y of a sequence — measured (the latest trial with body angles, if any),
-/// stitched and predicted — with the fall threshold and where each part starts.
+/// stitched and predicted — with the fall threshold, where each part starts, and the part in
+/// which the prediction first passes the threshold.
 #[tracing::instrument(skip(app))]
 pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<String> {
     let SequenceFigure {
@@ -75,12 +76,13 @@ pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<
     });
     slot.run(move || {
         let processed = &loaded.process().processed;
-        let trajectories = processed
-            .predict(&sequences, &params, true, 1)
-            .remove(0)
-            .trajectories
-            .expect("asked for trajectories");
-        let starts = processed.part_starts(&sequences[0], |i| primitives[i].name.to_string());
+        let prediction = processed.predict(&sequences, &params, true, 1).remove(0);
+        let trajectories = prediction.trajectories.expect("asked for trajectories");
+        let name = |i: usize| primitives[i].name.to_string();
+        let starts = processed.part_starts(&sequences[0], name);
+        let first_unsafe = prediction
+            .first_fall
+            .map(|(index, _)| processed.part_at(&sequences[0], index, name).0);
         let boundaries: Vec<(f64, String)> = starts
             .into_iter()
             .map(|(i, label)| (i as f64 / rate, label))
@@ -93,6 +95,7 @@ pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<
             predicted: &trajectories.predicted,
             fallen_threshold: params.fallen_threshold,
             boundaries: &boundaries,
+            first_unsafe,
         })
     })
     .await?

@@ -5,6 +5,7 @@
 //! [`error::Error`]. They know nothing of HTTP: the `http` layer extracts, calls one of them and
 //! shapes the answer; the command line (`experiment`) calls the same functions.
 
+pub mod advice;
 pub mod calibration;
 pub mod error;
 pub mod evaluations;

@@ -34,7 +34,7 @@ pub const MAX_BATCH_THREADS: u32 = 2;
 pub const MAX_INERTIAL_MULTIPLIER: f64 = 1_000.0;
 
 /// Prediction parameters as given; unset ones take the paper's values.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Clone, Deserialize)]
 #[serde(deny_unknown_fields, expecting = "an object of prediction parameters")]
 pub struct ParamsInput {
     #[serde(default, deserialize_with = "present")]

@@ -7,7 +7,7 @@ use crate::helpers::{TestApp, TestResponse};
 use axum::body::Body;
 use axum::http::{Method, Request, header};
 use profeasm::http::ServiceConfig;
-use serde_json::json;
+use serde_json::{Value, json};
 use std::collections::BTreeMap;
 
 const ROBOT: &str = "page-nao";
@@ -210,6 +210,220 @@ async fn a_robots_page_shows_its_coverage_jobs_trials_and_figures() {
         page.text()
             .contains(&format!("href=\"/robots/{ROBOT}/sequence?sequence=A\""))
     );
+}
+
+/// The robot of [`robot_at_risk`].
+const RISKY: &str = "risky-nao";
+
+/// A primitive that stays calm (A), one whose start leans past the threshold (B0) and one
+/// that does not (B1), labels "calm" and "lean", and every recording their task needs.
+async fn robot_at_risk(app: &TestApp) {
+    app.create_robot(RISKY).await;
+    for (name, label) in [("A", "calm"), ("B0", "lean"), ("B1", "lean")] {
+        app.create_primitive(RISKY, name, &[label]).await;
+    }
+    let lean = |name: &str| if name == "B0" { 1.5 } else { 0.05 };
+    for name in ["A", "B0", "B1"] {
+        for kind in ["single", "start_single"] {
+            let y = ramp(50, lean(name));
+            app.record(RISKY, json!({"kind": kind, "primitive": name}), &y, &y)
+                .await;
+        }
+    }
+    for (from, to) in [("A", "B0"), ("A", "B1"), ("B0", "A"), ("B1", "A")] {
+        let y = ramp(30, 0.02);
+        app.record(
+            RISKY,
+            json!({"kind": "interpolation", "from": from, "to": to}),
+            &y,
+            &y,
+        )
+        .await;
+    }
+}
+
+/// The value of attribute `name` on the first tag that starts with `tag`.
+fn attribute(html: &str, tag: &str, name: &str) -> String {
+    let start = html
+        .find(tag)
+        .unwrap_or_else(|| panic!("no {tag} in {html}"));
+    let element = html[start..].split_once('>').unwrap().0;
+    let value = element
+        .split_once(&format!(" {name}=\""))
+        .unwrap_or_else(|| panic!("no {name} in {element}"))
+        .1;
+    value.split_once('"').unwrap().0.to_string()
+}
+
+/// The tag of a prediction's probability of falling.
+const RISK: &str = "<p class=\"risk\"";
+
+/// The probability of falling a prediction page gives, to the last digit.
+fn page_p_fall(html: &str) -> f64 {
+    attribute(html, RISK, "data-p-fall").parse().unwrap()
+}
+
+/// A probability as the page shows it: two decimals, never rounded to certainty.
+fn shown(p: f64) -> String {
+    if p > 0.0 && p < 0.005 {
+        "&lt; 0.01".into()
+    } else if (0.995..1.0).contains(&p) {
+        "&gt; 0.99".into()
+    } else {
+        format!("{p:.2}")
+    }
+}
+
+/// The repairs the page lists: each row's sequence and probability of falling.
+fn listed_repairs(html: &str) -> Vec<(String, f64)> {
+    html.split("<tr data-sequence=\"")
+        .skip(1)
+        .map(|row| {
+            let (sequence, rest) = row.split_once('"').unwrap();
+            let p = rest.split_once("data-p-fall=\"").unwrap().1;
+            (
+                sequence.to_string(),
+                p.split_once('"').unwrap().0.parse().unwrap(),
+            )
+        })
+        .collect()
+}
+
+/// What `POST …/predictions` says of one sequence of the risky robot's.
+async fn predict(app: &TestApp, sequence: &[&str]) -> Value {
+    let answer = app
+        .post(
+            &format!("/v1/robots/{RISKY}/predictions"),
+            json!({"sequences": [sequence]}),
+        )
+        .await
+        .expect(200);
+    answer["results"][0].clone()
+}
+
+/// The prediction page of one sequence of the risky robot's.
+async fn prediction_page(app: &TestApp, sequence: &[&str]) -> String {
+    let page = app
+        .get(&format!(
+            "/robots/{RISKY}/sequence?sequence={}",
+            sequence.join(",")
+        ))
+        .await;
+    assert_eq!(page.status, 200);
+    page.text()
+}
+
+#[tokio::test]
+async fn a_prediction_page_shows_the_risk_where_it_falls_and_the_repairs() {
+    let app = TestApp::new().await;
+    robot_at_risk(&app).await;
+    let falling = predict(&app, &["A", "B0"]).await;
+    assert_eq!(falling["falls"], true, "{falling}");
+    let html = prediction_page(&app, &["A", "B0"]).await;
+    // The probability, calibration and doubt as the API gives them, the number shown.
+    let p_fall = page_p_fall(&html);
+    assert_eq!(p_fall, falling["p_fall"].as_f64().unwrap());
+    assert!(html.contains(&format!("<strong>{}</strong>", shown(p_fall))));
+    for field in ["calibrated", "unsure"] {
+        assert_eq!(
+            attribute(&html, RISK, &format!("data-{field}")),
+            falling[field].to_string()
+        );
+    }
+    assert!(attribute(&html, RISK, "style").starts_with("background: hsl("));
+    // Where it first falls and when the lanes do.
+    let segment = &falling["first_unsafe_segment"];
+    assert_eq!(
+        attribute(&html, "<p class=\"unsafe-segment\"", "data-index"),
+        segment["index"].to_string()
+    );
+    assert!(html.contains(&format!(
+        "First unsafe segment: <strong>{}</strong>",
+        segment["name"].as_str().unwrap()
+    )));
+    let [first, last] = [0, 1].map(|i| {
+        format!(
+            "{:.2} s",
+            falling["fall_time_interval_s"][i].as_f64().unwrap()
+        )
+    });
+    let when = if first == last {
+        format!("at {first}.")
+    } else {
+        format!("between {first} and {last}.")
+    };
+    assert!(
+        html.contains(&format!("pass the threshold {when}")),
+        "{when}"
+    );
+    // Fig. 2 marks the same part.
+    let svg = expect_svg(&app.get(&image_source(&html, "fig2")).await);
+    assert!(svg.contains(&format!(
+        "first unsafe: {}",
+        segment["name"].as_str().unwrap()
+    )));
+
+    // Its repairs: what POST …/repairs answers, in its order, each linked to its prediction.
+    assert!(html.contains("href=\"#repairs\"") && html.contains("id=\"repairs\""));
+    let repaired = app
+        .post(
+            &format!("/v1/robots/{RISKY}/repairs"),
+            json!({"sequence": ["A", "B0"], "order": "any"}),
+        )
+        .await
+        .expect(200);
+    let expected: Vec<(String, f64)> = repaired["repairs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            let names: Vec<&str> = r["sequence"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|n| n.as_str().unwrap())
+                .collect();
+            (names.join(","), r["p_fall"].as_f64().unwrap())
+        })
+        .collect();
+    assert!(!expected.is_empty(), "{repaired}");
+    assert_eq!(listed_repairs(&html), expected);
+    for (_, p) in &expected {
+        assert!(html.contains(&format!("<strong>{}</strong>", shown(*p))));
+    }
+    for (sequence, _) in &expected {
+        let link = format!(
+            "/robots/{RISKY}/sequence?sequence={}",
+            sequence.replace(',', "%2C")
+        );
+        assert!(html.contains(&format!("href=\"{link}\"")), "{link}");
+        let linked = app.get(&link).await;
+        assert_eq!(linked.status, 200);
+        assert!(linked.text().contains("Predicted to stand."), "{link}");
+    }
+
+    // A standing sequence: its risk, no unsafe part, no repairs sought.
+    let standing = predict(&app, &["A", "B1"]).await;
+    assert_eq!(standing["falls"], false, "{standing}");
+    let html = prediction_page(&app, &["A", "B1"]).await;
+    assert_eq!(page_p_fall(&html), standing["p_fall"].as_f64().unwrap());
+    assert!(!html.contains("class=\"unsafe-segment\"") && !html.contains("id=\"repairs\""));
+    let svg = expect_svg(&app.get(&image_source(&html, "fig2")).await);
+    assert!(!svg.contains("first unsafe"));
+
+    // A falling sequence whose task its labels do not tell: the page says why, no repairs.
+    app.create_primitive(RISKY, "C", &["lean", "wild"]).await;
+    let y = ramp(50, 1.5);
+    for key in [
+        json!({"kind": "interpolation", "from": "A", "to": "C"}),
+        json!({"kind": "start_single", "primitive": "C"}),
+    ] {
+        app.record(RISKY, key, &y, &y).await;
+    }
+    assert_eq!(predict(&app, &["A", "C"]).await["falls"], true);
+    let html = prediction_page(&app, &["A", "C"]).await;
+    assert!(html.contains("id=\"repairs\"") && !html.contains("<tr data-sequence="));
+    assert!(html.contains("C carries 2 labels"), "{html}");
 }
 
 /// The body of a figure.

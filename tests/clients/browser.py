@@ -5,17 +5,20 @@ its chromedriver by Selenium.
 Usage: browser.py BASE_URL --token TOKEN --screenshots DIR
 
 It seeds a robot of its own through the API (two gentle primitives, every recording
-simulated once, two simulated trials, an evaluation), then, in the browser:
+simulated once, two simulated trials, an evaluation) and one of uploaded recordings with a
+sequence that falls, then, in the browser:
   1. the robots page sends it to the login form; the token logs it in;
   2. the robot's page shows the coverage matrix, cell for cell what GET .../coverage says;
      its Fig. 3 image has loaded; its script follows the job stream;
   3. a job queued through the API after the page loaded appears on the page and is seen to
      finish, without a reload;
   4. so does an experiment posted then, whose row ends with the report's headline;
-  5. the prediction form gives what POST .../predictions says, with its Fig. 2 loaded;
+  5. the prediction form gives what POST .../predictions says (the verdict and p_fall), with
+     its Fig. 2 loaded, for a sequence that stands and one that falls, which shows where and
+     whose repairs link leads to the list POST .../repairs answers;
   6. /docs renders the contract (Swagger UI lists every operation), fetching nothing from
      elsewhere.
-Screenshots of the robot page, the prediction and /docs go to DIR (a CI artifact).
+Screenshots of the robot page, the two predictions and /docs go to DIR (a CI artifact).
 
 Chromium and chromedriver come from Debian (`apt-get install chromium chromium-driver`);
 CHROMIUM and CHROMEDRIVER override their paths.
@@ -37,6 +40,7 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.support.ui import WebDriverWait
 
 ROBOT = "browser-nao"
+RISKY = "browser-risky"
 PRIMITIVES = {
     "RaiseLeft": {"LShoulderPitch": 0.9, "LShoulderRoll": 0.4},
     "RaiseRight": {"RShoulderPitch": 0.9, "HeadYaw": 0.3},
@@ -62,6 +66,65 @@ def seed(api: httpx.Client) -> None:
         wait_for_job(api, job)
     api.post(f"/v1/robots/{ROBOT}/evaluations",
              json={"inertial_multipliers": [0, 50, 90]}).raise_for_status()
+
+
+def seed_risky(api: httpx.Client) -> None:
+    """A robot of uploaded recordings whose Calm then Lean falls in Lean and Calm then Steady
+    stands: the prediction page's repairs."""
+    api.delete(f"/v1/robots/{RISKY}")
+    api.post("/v1/robots", json={"name": RISKY, "model": "nao-h25", "sample_rate_hz": 100}).raise_for_status()
+    labels = {"Calm": "calm", "Lean": "move", "Steady": "move"}
+    for name, label in labels.items():
+        api.post(f"/v1/robots/{RISKY}/primitives", json={"name": name, "labels": [label]}).raise_for_status()
+
+    def record(key: dict[str, str], lean: float, samples: int) -> None:
+        angles = [lean * i / samples for i in range(samples)]
+        api.post(f"/v1/robots/{RISKY}/recordings",
+                 json={**key, "angle_x": angles, "angle_y": angles}).raise_for_status()
+
+    for name in labels:
+        for kind in ("single", "start_single"):
+            record({"kind": kind, "primitive": name}, 1.5 if name == "Lean" else 0.05, 50)
+    for move in ("Lean", "Steady"):
+        for pair in (("Calm", move), (move, "Calm")):
+            record({"kind": "interpolation", "from": pair[0], "to": pair[1]}, 0.02, 30)
+
+
+def check_prediction(driver: webdriver.Chrome, api: httpx.Client, robot: str,
+                     sequence: list[str]) -> tuple[str, str]:
+    """Predicts through the page's form; checks the verdict, p_fall and Fig. 2 against the API,
+    and for a falling sequence where it falls and that its repairs link leads to the repairs
+    the API lists. Answers the verdict and a summary."""
+    wait = WebDriverWait(driver, 30)
+    field = driver.find_element(By.CSS_SELECTOR, "form.predict input[name=sequence]")
+    field.clear()
+    field.send_keys(",".join(sequence))
+    driver.find_element(By.CSS_SELECTOR, "form.predict button").click()
+    wait.until(lambda d: d.find_elements(By.ID, "prediction"))
+    predicted = api.post(f"/v1/robots/{robot}/predictions", json={"sequences": [sequence]}).json()
+    result = predicted["results"][0]
+    verdict = driver.find_element(By.CSS_SELECTOR, "#prediction .verdict").text
+    falls = result["falls"]
+    assert verdict.startswith("Predicted to fall" if falls else "Predicted to stand"), (verdict, predicted)
+    risk = driver.find_element(By.CSS_SELECTOR, "#prediction .risk")
+    assert float(risk.get_attribute("data-p-fall")) == result["p_fall"], (risk.get_attribute("outerHTML"), result)
+    assert risk.value_of_css_property("background-color") not in ("", "rgba(0, 0, 0, 0)"), "p_fall has its colour"
+    wait.until(lambda d: loaded(d, "fig2"))
+    shown = f"p_fall {result['p_fall']:.3g}"
+    if not falls:
+        assert not driver.find_elements(By.ID, "repairs"), "no repairs for a standing sequence"
+        return verdict, f"{shown}, no repairs sought"
+    segment = driver.find_element(By.CSS_SELECTOR, "#prediction .unsafe-segment")
+    assert segment.get_attribute("data-index") == str(result["first_unsafe_segment"]["index"]), result
+    repairs = api.post(f"/v1/robots/{robot}/repairs", json={"sequence": sequence, "order": "any"}).json()
+    driver.find_element(By.CSS_SELECTOR, "#prediction a.repairs-link").click()
+    wait.until(lambda d: urlsplit(d.current_url).fragment == "repairs")
+    listed = driver.execute_script(
+        "return [...document.querySelectorAll('#repairs tr[data-sequence]')]"
+        ".map(r => [r.dataset.sequence, Number(r.dataset.pFall)])")
+    assert listed, repairs
+    assert listed == [[",".join(r["sequence"]), r["p_fall"]] for r in repairs["repairs"]], (listed, repairs)
+    return verdict, f"{shown}, first unsafe in {result['first_unsafe_segment']['name']}, {len(listed)} repairs"
 
 
 def wait_for_job(api: httpx.Client, job: int) -> None:
@@ -137,7 +200,8 @@ def main() -> int:
     api = httpx.Client(base_url=base, headers={"Authorization": f"Bearer {args.token}"}, timeout=30)
     started = time.monotonic()
     seed(api)
-    print(f"seeded {ROBOT} in {time.monotonic() - started:.1f} s")
+    seed_risky(api)
+    print(f"seeded {ROBOT} and {RISKY} in {time.monotonic() - started:.1f} s")
 
     driver = browser()
     wait = WebDriverWait(driver, 30)
@@ -191,19 +255,14 @@ def main() -> int:
         driver.save_screenshot(str(args.screenshots / "robot.png"))
         print(f"4. experiment {experiment}: followed to its end on the page ({headline})")
 
-        # 5. The prediction form, and Fig. 2.
-        sequence = ["RaiseLeft", "RaiseRight"]
-        field = driver.find_element(By.CSS_SELECTOR, "form.predict input[name=sequence]")
-        field.send_keys(",".join(sequence))
-        driver.find_element(By.CSS_SELECTOR, "form.predict button").click()
-        wait.until(lambda d: d.find_elements(By.ID, "prediction"))
-        predicted = api.post(f"/v1/robots/{ROBOT}/predictions", json={"sequences": [sequence]}).json()
-        verdict = driver.find_element(By.CSS_SELECTOR, "#prediction .verdict").text
-        falls = predicted["results"][0]["falls"]
-        assert verdict.startswith("Predicted to fall" if falls else "Predicted to stand"), (verdict, predicted)
-        wait.until(lambda d: loaded(d, "fig2"))
+        # 5. The prediction form, and Fig. 2: a sequence that stands, then one that falls.
+        verdict, shown = check_prediction(driver, api, ROBOT, ["RaiseLeft", "RaiseRight"])
         driver.save_screenshot(str(args.screenshots / "prediction.png"))
-        print(f"5. prediction page: {verdict!r}, as the API says; Fig. 2 loaded")
+        print(f"5. prediction page: {verdict!r}, {shown}, as the API says; Fig. 2 loaded")
+        driver.get(f"{base}/robots/{RISKY}")
+        verdict, shown = check_prediction(driver, api, RISKY, ["Calm", "Lean"])
+        driver.save_screenshot(str(args.screenshots / "repairs.png"))
+        print(f"   and {verdict!r}, {shown}, as the API says")
 
         # 6. The API reference, offline.
         driver.get(f"{base}/docs")

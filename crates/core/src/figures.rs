@@ -1,5 +1,6 @@
 //! The paper's figures as SVG, drawn with plotters: body angle Y over time (actual, stitched,
-//! predicted, the fall threshold and the primitive boundaries; Fig. 2) and the
+//! predicted, the fall threshold, the primitive boundaries and the part where the prediction
+//! first passes the threshold; Fig. 2) and the
 //! precision–recall curve over inertial multipliers (Fig. 3). Pure: data in, SVG text out.
 
 use plotters::element::DashedPathElement;
@@ -21,6 +22,9 @@ pub struct AngleFigure<'a> {
     pub fallen_threshold: f64,
     /// Where each part of the sequence starts (s), labelled.
     pub boundaries: &'a [(f64, String)],
+    /// The part (an index into `boundaries`) in which the prediction first passes the
+    /// threshold; `None` when it stands.
+    pub first_unsafe: Option<usize>,
 }
 
 /// One point of Fig. 3.
@@ -55,6 +59,10 @@ const PART_SHADES: [RGBColor; 3] = [
 ];
 /// The colour of the fall thresholds.
 const THRESHOLD: RGBColor = RGBColor(170, 0, 0);
+/// The outline and name of the part in which the prediction first passes the threshold.
+const UNSAFE: RGBColor = RGBColor(214, 40, 40);
+/// That part's shade, instead of its own.
+const UNSAFE_SHADE: RGBColor = RGBColor(250, 218, 218);
 
 /// One entry of a legend: its label and how its line is drawn.
 struct LegendEntry {
@@ -98,8 +106,8 @@ fn draw_legend<DB: DrawingBackend>(
 /// Draws Fig. 2: the three curves (actual dash-dot black, stitched dashed blue, predicted red,
 /// as in the paper), the fall thresholds ±`fallenThresh` (Algorithm 3 compares |angle|) as
 /// dashed lines, and each part of the sequence as a shaded band labelled with its primitive
-/// (or `A-B` for the interpolation between two); the legend stands beside the chart, so it
-/// covers no data.
+/// (or `A-B` for the interpolation between two), the first unsafe part in red, outlined and
+/// named; the legend stands beside the chart, so it covers no data.
 pub fn angle_figure(figure: &AngleFigure<'_>) -> Result<String> {
     let mut svg = String::new();
     {
@@ -140,10 +148,23 @@ pub fn angle_figure(figure: &AngleFigure<'_>) -> Result<String> {
             .collect();
         chart
             .draw_series(parts.iter().enumerate().map(|(i, &(from, to, _))| {
-                let shade = if i % 2 == 1 { 2 } else { i / 2 % 2 };
-                Rectangle::new([(from, -peak), (to, peak)], PART_SHADES[shade].filled())
+                let shade = if figure.first_unsafe == Some(i) {
+                    UNSAFE_SHADE
+                } else {
+                    PART_SHADES[if i % 2 == 1 { 2 } else { i / 2 % 2 }]
+                };
+                Rectangle::new([(from, -peak), (to, peak)], shade.filled())
             }))
             .map_err(fail)?;
+        let unsafe_part = figure.first_unsafe.and_then(|i| parts.get(i));
+        if let Some(&(from, to, _)) = unsafe_part {
+            chart
+                .draw_series([Rectangle::new(
+                    [(from, -peak), (to, peak)],
+                    UNSAFE.stroke_width(2),
+                )])
+                .map_err(fail)?;
+        }
         chart
             .configure_mesh()
             .x_desc("time (s)")
@@ -228,6 +249,16 @@ pub fn angle_figure(figure: &AngleFigure<'_>) -> Result<String> {
                 )
             }))
             .map_err(fail)?;
+        // At the bottom of its band, clear of the part names at the top.
+        if let Some(&(from, _, label)) = unsafe_part {
+            chart
+                .draw_series([Text::new(
+                    format!("first unsafe: {label}"),
+                    (from + 0.004 * end, -peak + row * 1.4),
+                    ("sans-serif", 13).into_font().color(&UNSAFE),
+                )])
+                .map_err(fail)?;
+        }
         draw_legend(&legend, &entries)?;
         root.present().map_err(fail)?;
     }
@@ -443,6 +474,7 @@ mod tests {
             predicted: &predicted,
             fallen_threshold: 1.0,
             boundaries: &[],
+            first_unsafe: None,
         };
         let (texts, with_actual) =
             parse(&angle_figure(&figure(Some(&[0.0, 0.1, 0.25, 1.1]))).unwrap());
@@ -508,10 +540,9 @@ mod tests {
         format!("#{:02X}{:02X}{:02X}", color.0, color.1, color.2)
     }
 
-    #[test]
-    fn the_angle_figure_shades_and_names_each_part_draws_both_thresholds_and_keeps_its_legend_off_the_data()
-     {
-        // Two primitives of 1 s with the 0.2 s interpolation between them, at 100 Hz.
+    /// Fig. 2 of two primitives of 1 s with the 0.2 s interpolation between them, at 100 Hz,
+    /// predicted past the threshold of 0.5 rad; and its parts.
+    fn wave_then_bow(first_unsafe: Option<usize>) -> (String, [(f64, String); 3]) {
         let stitched: Vec<f64> = (0..221).map(|i| 0.002 * i as f64).collect();
         let predicted: Vec<f64> = stitched.iter().map(|v| 3.0 * v).collect();
         let boundaries = [
@@ -527,8 +558,16 @@ mod tests {
             predicted: &predicted,
             fallen_threshold: 0.5,
             boundaries: &boundaries,
+            first_unsafe,
         })
         .unwrap();
+        (svg, boundaries)
+    }
+
+    #[test]
+    fn the_angle_figure_shades_and_names_each_part_draws_both_thresholds_and_keeps_its_legend_off_the_data()
+     {
+        let (svg, boundaries) = wave_then_bow(None);
 
         // A band per part, left to right, touching, interpolations in their own shade.
         let bands: Vec<_> = elements(&svg, "rect")
@@ -598,6 +637,53 @@ mod tests {
             assert!(
                 number(attributes, "x") > plot_right.max(data_right),
                 "{label}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_angle_figure_outlines_and_names_the_first_unsafe_part_exactly_when_given() {
+        let outlines = |svg: &str| -> Vec<HashMap<String, String>> {
+            elements(svg, "rect")
+                .into_iter()
+                .map(|(a, _)| a)
+                .filter(|a| a.get("stroke") == Some(&hex(UNSAFE)))
+                .collect()
+        };
+        let marks = |svg: &str| -> Vec<String> {
+            elements(svg, "text")
+                .into_iter()
+                .map(|(_, t)| t)
+                .filter(|t| t.starts_with("first unsafe"))
+                .collect()
+        };
+
+        let (standing, _) = wave_then_bow(None);
+        assert!(outlines(&standing).is_empty() && marks(&standing).is_empty());
+
+        let (falling, _) = wave_then_bow(Some(1));
+        assert_eq!(marks(&falling), ["first unsafe: Wave-Bow"]);
+        let outline = outlines(&falling);
+        assert_eq!(outline.len(), 1, "{outline:?}");
+        // The interpolation's band, in red instead of its own shade, outlined.
+        let bands = |svg: &str| -> Vec<HashMap<String, String>> {
+            elements(svg, "rect")
+                .into_iter()
+                .map(|(a, _)| a)
+                .filter(|a| number(a, "x") > 0.0 && a["fill"] != "none")
+                .collect()
+        };
+        let shades = |svg: &str| -> Vec<String> {
+            bands(svg).into_iter().map(|a| a["fill"].clone()).collect()
+        };
+        let mut expected = shades(&standing);
+        expected[1] = hex(UNSAFE_SHADE);
+        assert_eq!(shades(&falling), expected);
+        let band = &bands(&falling)[1];
+        for edge in ["x", "width"] {
+            assert!(
+                (number(&outline[0], edge) - number(band, edge)).abs() <= 1.0,
+                "{edge}: {outline:?} vs {band:?}"
             );
         }
     }

@@ -4,8 +4,8 @@
 //! swaps in the parts of the page a change touches, fetched again from this server.
 //!
 //! `robots` renders the list of robots and a robot's page, section by section;
-//! `sequences` the predict and search forms and their answers (a prediction with its
-//! Fig. 2, the safest sequences found); `session` the login form and the session cookie.
+//! `sequences` the predict and search forms and their answers (a prediction with its risk,
+//! its Fig. 2 and, when it falls, its repairs; the safest sequences found); `session` the login form and the session cookie.
 //! The links every page shares are here.
 
 mod robots;

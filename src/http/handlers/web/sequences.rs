@@ -1,14 +1,17 @@
 //! `/robots/{robot}/sequence` and `/robots/{robot}/search`: the predict and search forms,
-//! a sequence's prediction with its Fig. 2, and the safest sequences a search found.
+//! a sequence's prediction (its probability of falling, where it first falls) with its
+//! Fig. 2 and, when it falls, its repairs; and the safest sequences a search found.
 
 use super::{arrows, robot_page, sequence_page, sequence_query};
-use crate::app::predictions::{ParamsInput, Prediction, PredictionRequest, PredictionResponse};
+use crate::app::advice::{Advice, Repairs};
+use crate::app::predictions::{ParamsInput, Risk};
+use crate::app::repairs::RepairResponse;
 use crate::app::searches::{SearchRequest, SearchResponse};
 use crate::app::{self, App};
 use crate::http::helpers::auth::Access;
 use crate::http::helpers::error::ApiError;
 use crate::http::helpers::extract::{Path, Query};
-use crate::http::helpers::page::{Page, PageResult, explain};
+use crate::http::helpers::page::{Page, PageResult, explain, recording_name};
 use crate::http::helpers::parse_sequence;
 use axum::extract::State;
 use axum::http::StatusCode;
@@ -77,7 +80,8 @@ pub struct SequenceFields {
     inertial_multiplier: Option<String>,
 }
 
-/// `/robots/{robot}/sequence`: a sequence's prediction and its Fig. 2.
+/// `/robots/{robot}/sequence`: a sequence's prediction, its Fig. 2 and, when it falls, its
+/// repairs.
 pub async fn sequence(
     State(app): State<App>,
     State(access): State<Access>,
@@ -93,21 +97,14 @@ pub async fn sequence(
         let asked = async {
             let sequence = parse_sequence(&text)?;
             let multiplier = number::<f64>("inertial_multiplier", Some(&multiplier_text))?;
-            let request = PredictionRequest::listed(
-                vec![sequence.clone()],
-                ParamsInput::with_inertial_multiplier(multiplier),
-            );
-            match app::predictions::predict(&app, &robot, request).await? {
-                Prediction::Predicted(response) => Ok((sequence, multiplier, response)),
-                Prediction::Queued(_) => Err(ApiError::internal(
-                    "a prediction that refuses missing recordings queued jobs",
-                )),
-            }
+            let params = ParamsInput::with_inertial_multiplier(multiplier);
+            let advice = app::advice::advise(&app, &robot, sequence.clone(), params).await?;
+            Ok::<_, ApiError>((sequence, multiplier, advice))
         };
         match asked.await {
-            Ok((sequence, multiplier, response)) => (
+            Ok((sequence, multiplier, advice)) => (
                 StatusCode::OK,
-                prediction(&robot, &sequence, multiplier, &response),
+                prediction(&robot, &sequence, multiplier, &advice),
             ),
             Err(error) => (error.status(), explain(&error)),
         }
@@ -126,12 +123,17 @@ pub async fn sequence(
     ))
 }
 
+/// The heading of the repairs, and of the link to them.
+const REPAIRS: &str = "Safer sequences of the same task";
+
+/// Each sequence's prediction with its risk and Fig. 2, then its repairs when it falls.
 fn prediction(
     robot: &str,
     sequence: &[Name],
     inertial_multiplier: Option<f64>,
-    response: &PredictionResponse,
+    advice: &Advice,
 ) -> Markup {
+    let response = &advice.prediction;
     let plot = format!(
         "/v1/robots/{robot}/predictions/plot.svg?{}",
         sequence_query(sequence, inertial_multiplier)
@@ -140,7 +142,7 @@ fn prediction(
         @for result in &response.results {
             section #prediction {
                 h2 { (arrows(&result.sequence)) }
-                p.verdict class=(if result.falls { "fell" } else { "stood" }) {
+                p class={ "verdict " (if result.falls { "fell" } else { "stood" }) } {
                     @if result.falls {
                         "Predicted to fall"
                         @if let Some(t) = result.first_fall_time_s { " at " (format!("{t:.2}")) " s" }
@@ -152,13 +154,102 @@ fn prediction(
                         "."
                     } @else { "Predicted to stand." }
                 }
+                @if let Some(risk) = &result.risk { (risk_of_falling(risk)) }
+                @if let Some(segment) = &result.first_unsafe_segment {
+                    p.unsafe-segment data-index=(segment.index) {
+                        "First unsafe segment: " strong { (segment.name) }
+                        " (part " (segment.index) " of the stitched trajectory, outlined in red in Fig. 2)."
+                    }
+                }
+                @if let Some([first, last]) = result.risk.and_then(|r| r.fall_time_interval_s) {
+                    @let (first, last) = (format!("{first:.2} s"), format!("{last:.2} s"));
+                    p.fall-interval {
+                        "The ensemble's falling lanes pass the threshold "
+                        @if first == last { "at " (first) } @else { "between " (first) " and " (last) } "."
+                    }
+                }
+                @if result.falls {
+                    p { a.repairs-link href="#repairs" { (REPAIRS) " ↓" } }
+                }
                 p { "Peak |angle| " (format!("{:.3}", result.peak_abs_angle)) " rad with inertialMultiplier "
                     (response.params.core.inertial_multiplier) " and fall threshold "
                     (response.params.core.fallen_threshold) " rad." }
                 figure {
                     img #fig2 src=(plot) alt={ "Fig. 2: body angle Y of " (arrows(&result.sequence)) };
-                    figcaption { "Fig. 2: body angle Y measured (latest trial with angles), stitched and predicted." }
+                    figcaption { "Fig. 2: body angle Y measured (latest trial with angles), stitched and predicted"
+                        @if result.falls { "; the part where the prediction first passes the threshold is outlined in red" } "." }
                 }
+            }
+        }
+        @match &advice.repairs {
+            Repairs::NotSought => {},
+            Repairs::Found(found) => (repairs(robot, inertial_multiplier, found)),
+            Repairs::Untold(errors) => section #repairs {
+                h2 { (REPAIRS) }
+                p { "None can be sought: the sequence's task cannot be told from its primitives' labels." }
+                ul.problem { @for e in errors { li { (e.detail) } } }
+            },
+        }
+    }
+}
+
+/// A background from green (0) through amber to red (1) for a probability of falling.
+fn risk_colour(p_fall: f64) -> String {
+    format!(
+        "background: hsl({:.0} 75% 82%)",
+        120.0 * (1.0 - p_fall.clamp(0.0, 1.0))
+    )
+}
+
+/// A probability of falling as shown, marked when it should not be trusted as a bit; two
+/// decimals, but never rounded to certainty.
+fn p_fall(p_fall: f64, unsure: bool) -> Markup {
+    let shown = match p_fall {
+        p if p > 0.0 && p < 0.005 => "< 0.01".to_string(),
+        p if (0.995..1.0).contains(&p) => "> 0.99".to_string(),
+        p => format!("{p:.2}"),
+    };
+    html! {
+        strong { (shown) }
+        @if unsure { " " span.unsure title="the ensemble disagrees, or the probability is near one half" { "unsure" } }
+    }
+}
+
+/// The ensemble's probability that the sequence falls, on its colour.
+fn risk_of_falling(risk: &Risk) -> Markup {
+    html! {
+        p.risk data-p-fall=(risk.p_fall) data-unsure=(risk.unsure) data-calibrated=(risk.calibrated) style=(risk_colour(risk.p_fall)) {
+            "Probability of falling " (p_fall(risk.p_fall, risk.unsure))
+            @if risk.calibrated { ", calibrated on the robot's trials." }
+            @else { ", not calibrated: the robot has no trial (with its recordings) to calibrate on." }
+        }
+    }
+}
+
+/// The repairs of a falling sequence, each linked to its own prediction.
+fn repairs(robot: &str, inertial_multiplier: Option<f64>, found: &RepairResponse) -> Markup {
+    html! {
+        section #repairs {
+            h2 { (REPAIRS) }
+            p { "Other sequences of " (found.labels.join(", ")) " predicted to stand, lowest probability of falling first"
+                @if found.calibrated { " (calibrated on the robot's trials)" } "." }
+            @if !found.repairs.is_empty() {
+                table.results {
+                    thead { tr { th { "Sequence" } th { "Probability of falling" } th { "Peak |angle| (rad)" } } }
+                    tbody {
+                        @for repair in &found.repairs {
+                            tr data-sequence=(repair.sequence.iter().map(Name::as_str).collect::<Vec<_>>().join(",")) data-p-fall=(repair.p_fall) {
+                                td { a href=(sequence_page(robot, &repair.sequence, inertial_multiplier)) { (arrows(&repair.sequence)) } }
+                                td style=(risk_colour(repair.p_fall)) { (p_fall(repair.p_fall, repair.unsure)) }
+                                td { (format!("{:.3}", repair.peak_abs_angle)) }
+                            }
+                        }
+                    }
+                }
+            }
+            @if let Some(reason) = &found.reason { p.reason { (reason) "." } }
+            @if !found.missing.is_empty() {
+                ul.problem { @for key in &found.missing { li { (recording_name(key)) } } }
             }
         }
     }
