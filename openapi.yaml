@@ -247,8 +247,11 @@ paths:
       description: |
         The prediction of one sequence (as `POST /v1/robots/{robot}/predictions` with the
         paper's parameters, `inertial_multiplier` if given, and missing recordings refused)
-        with its Fig. 2 (`GET /v1/robots/{robot}/predictions/plot.svg`). Without `sequence`,
-        the form alone. What the prediction refuses (unknown primitives, missing recordings,
+        with its Fig. 2 (`GET /v1/robots/{robot}/predictions/plot.svg`, the first unsafe
+        segment marked): `p_fall` coloured from green to red, `unsure`, whether it is
+        calibrated, where and when it falls, and for a falling sequence its repairs (as
+        `POST /v1/robots/{robot}/repairs` answers them), each linking to its own prediction.
+        Without `sequence`, the form alone. What the prediction refuses (unknown primitives, missing recordings,
         a multiplier out of range) is shown on the page, with the status the API gives it.
       security:
         - bearer: []
