@@ -572,6 +572,20 @@ pub fn missing_a_to_c() -> [Value; 2] {
 }
 
 impl Lcg {
+    /// A random walk of `samples` angles from near 0, its step scale one of `scales` at
+    /// random: calm or jerky, so that some sequences over such traces fall and the others
+    /// spread their peaks.
+    pub fn walk(&mut self, samples: usize, scales: [f64; 3]) -> Vec<f64> {
+        let scale = scales[(self.next_f64() * 3.0) as usize % 3];
+        let mut angle = 0.2 * (self.next_f64() - 0.5);
+        (0..samples)
+            .map(|_| {
+                angle += scale * (self.next_f64() - 0.5);
+                angle
+            })
+            .collect()
+    }
+
     pub fn next_f64(&mut self) -> f64 {
         self.0 = self
             .0

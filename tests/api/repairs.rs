@@ -17,19 +17,6 @@ const LIBRARY: [(&str, &str); 7] = [
     ("C1", "c"),
 ];
 
-/// A random walk, calm or jerky, so that some candidates fall, some lanes of the ensemble
-/// disagree, and the others spread their peaks.
-fn walk(rng: &mut Lcg, samples: usize) -> Vec<f64> {
-    let scale = [0.002, 0.008, 0.03][(rng.next_f64() * 3.0) as usize % 3];
-    let mut angle = 0.2 * (rng.next_f64() - 0.5);
-    (0..samples)
-        .map(|_| {
-            angle += scale * (rng.next_f64() - 0.5);
-            angle
-        })
-        .collect()
-}
-
 /// The library, every key recorded three times, and a few trials to calibrate on.
 async fn library(app: &TestApp) {
     app.create_robot(ROBOT).await;
@@ -48,7 +35,10 @@ async fn library(app: &TestApp) {
     for _ in 0..3 {
         for key in &keys {
             let samples = 20 + (rng.next_f64() * 30.0) as usize;
-            let (x, y) = (walk(&mut rng, samples), walk(&mut rng, samples));
+            let (x, y) = (
+                rng.walk(samples, [0.002, 0.008, 0.03]),
+                rng.walk(samples, [0.002, 0.008, 0.03]),
+            );
             app.record(ROBOT, key.clone(), &x, &y).await;
         }
     }

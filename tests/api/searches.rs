@@ -18,19 +18,6 @@ const LIBRARY: [(&str, &[&str]); 9] = [
     ("P8", &["d"]),
 ];
 
-/// A random walk, calm or jerky, so that some candidates fall and the others spread their
-/// peaks.
-fn walk(rng: &mut Lcg, samples: usize) -> Vec<f64> {
-    let scale = [0.002, 0.006, 0.04][(rng.next_f64() * 3.0) as usize % 3];
-    let mut angle = 0.2 * (rng.next_f64() - 0.5);
-    (0..samples)
-        .map(|_| {
-            angle += scale * (rng.next_f64() - 0.5);
-            angle
-        })
-        .collect()
-}
-
 async fn library(app: &TestApp) {
     app.create_robot(ROBOT).await;
     for (name, labels) in LIBRARY {
@@ -40,7 +27,10 @@ async fn library(app: &TestApp) {
     // 20 to 60 samples on each axis
     let axes = |rng: &mut Lcg| {
         let samples = 20 + (rng.next_f64() * 40.0) as usize;
-        (walk(rng, samples), walk(rng, samples))
+        (
+            rng.walk(samples, [0.002, 0.006, 0.04]),
+            rng.walk(samples, [0.002, 0.006, 0.04]),
+        )
     };
     for (name, _) in LIBRARY {
         for kind in ["single", "start_single"] {
