@@ -70,6 +70,13 @@ def coherent(p, falls):
     return max(p, 0.001) if falls else min(p, 0.999)
 
 
+def step_of(sequence, segment):
+    """The step (from, to, position) the crossing segment belongs to."""
+    to = segment.split("-")[1] if "-" in segment else segment
+    position = sequence.index(to)
+    return (sequence[position - 1], to, position)
+
+
 def variant(kind):
     def predict(train, q):
         def points(keep):
@@ -82,9 +89,14 @@ def variant(kind):
         pooled = fit(points(lambda t: True))
         curve = pooled if kind == "one curve of the score" else fit(points(lambda t: t["falls"] == q["falls"])) or pooled
         p = logistic(curve[0] + curve[1] * q["score"])
-        if q["falls"] and kind in ("+ the segment's runs pooled", "+ a curve per segment"):
-            group = points(lambda t: t["falls"] and t["segment"] == q["segment"])
-            if kind == "+ a curve per segment" and len(group) >= SEGMENT_CURVE_SEQUENCES:
+        if q["falls"] and kind in VARIANTS[4:]:
+            same_segment = lambda t: t["falls"] and t["segment"] == q["segment"]
+            if kind == VARIANTS[-1]:
+                step = step_of(q["sequence"], q["segment"])
+                group = points(lambda t: same_segment(t) or step in t["steps"])
+            else:
+                group = points(same_segment)
+            if kind != "+ the segment's runs pooled" and len(group) >= SEGMENT_CURVE_SEQUENCES:
                 a, b = fit(group)
                 p = logistic(a + b * q["score"])
             else:
@@ -102,6 +114,7 @@ VARIANTS = [
     "two curves (lane 0 stands / falls)",
     "+ the segment's runs pooled",
     "+ a curve per segment",
+    "+ the sequences through the same step at its position",
 ]
 
 
@@ -110,7 +123,9 @@ def rows_of(condition):
     rows = []
     for r in condition["risk"]["sequences"]:
         t = truths[tuple(r["sequence"])]
-        rows.append(dict(score=r["score"], falls=r["falls"], lanes=r["lanes"], falling=r["falling_lanes"],
+        sequence = r["sequence"]
+        steps = {(sequence[i - 1], sequence[i], i) for i in range(1, len(sequence))}
+        rows.append(dict(sequence=sequence, steps=steps, score=r["score"], falls=r["falls"], lanes=r["lanes"], falling=r["falling_lanes"],
                          segment=r["first_unsafe_segment"], runs=t["runs"], fell=t["runs_fell"],
                          fraction=t["fall_fraction"], knife_edge=t["knife_edge"], majority=t["fell"]))
     return rows

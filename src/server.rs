@@ -74,7 +74,7 @@ pub enum Experiment {
     ///
     /// Duration on a 2-core machine, every flag at its default: about 80 min (4852 s,
     /// docs/experiment.md), 95 % of it the fidelity check; with --skip-fidelity-check
-    /// about 5.5 min (326 s, the held-out probabilities and the repairs' runs included). Both grow in proportion to --runs (about 8 min per run with
+    /// about 5 min (285 s, the held-out probabilities and the repairs' runs included). Both grow in proportion to --runs (about 8 min per run with
     /// the check, 30 s without); each of --iterations adds only the H25's 36 short
     /// recordings, a few seconds. --fidelity high runs every job at the reference:
     /// 30-40 times slower, with no check to run.

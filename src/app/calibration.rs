@@ -8,7 +8,7 @@ use profeasm_core::algorithms::Params;
 use profeasm_core::batch::{AxisTables, Processed, keys_needed_by, needed_keys};
 use profeasm_core::domain::RecordingKey;
 use profeasm_core::ensemble::{Ensemble, EnsemblePrediction};
-use profeasm_core::risk::{Assessment, Calibration, Features, Runs};
+use profeasm_core::risk::{Assessment, Calibration, Crossing, Features, Runs, Step, Trial};
 use std::collections::BTreeSet;
 
 /// The sequences the robot was tried on (those its current primitives can express), with
@@ -83,6 +83,26 @@ impl Tried {
             .collect()
     }
 
+    /// Each tried sequence as the calibration reads it: its features, trials and steps.
+    pub fn trials(
+        &self,
+        ensemble: &Ensemble,
+        params: &Params,
+        tables: &mut [AxisTables],
+        name: &dyn Fn(usize) -> String,
+    ) -> Vec<Trial> {
+        self.features(ensemble, params, tables, name)
+            .into_iter()
+            .zip(&self.runs)
+            .zip(&self.sequences)
+            .map(|((features, &runs), sequence)| Trial {
+                features,
+                runs,
+                steps: Step::all(sequence),
+            })
+            .collect()
+    }
+
     /// The calibration fitted on every tried sequence (`None` without trials).
     pub fn calibration(
         &self,
@@ -91,9 +111,7 @@ impl Tried {
         tables: &mut [AxisTables],
         name: &dyn Fn(usize) -> String,
     ) -> Option<Calibration> {
-        let features = self.features(ensemble, params, tables, name);
-        let trials: Vec<(Features, Runs)> = features.into_iter().zip(self.runs.clone()).collect();
-        Calibration::fit(&trials)
+        Calibration::fit(&self.trials(ensemble, params, tables, name))
     }
 }
 
@@ -105,8 +123,7 @@ pub fn first_unsafe_segment(
     prediction: &EnsemblePrediction,
     name: &dyn Fn(usize) -> String,
 ) -> Option<(usize, String)> {
-    let (index, _) = prediction.primary.first_fall?;
-    Some(processed.part_at(sequence, index, name))
+    Some(processed.part_at(sequence, prediction.primary.first_fall?, name))
 }
 
 fn crossing(
@@ -114,8 +131,11 @@ fn crossing(
     sequence: &[usize],
     prediction: &EnsemblePrediction,
     name: &dyn Fn(usize) -> String,
-) -> Option<String> {
-    first_unsafe_segment(processed, sequence, prediction, name).map(|(_, name)| name)
+) -> Option<Crossing> {
+    first_unsafe_segment(processed, sequence, prediction, name).map(|(part, segment)| Crossing {
+        segment,
+        step: Step::of_part(sequence, part),
+    })
 }
 
 /// A sequence's assessment, calibrated when `calibration` is given.

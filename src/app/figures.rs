@@ -82,7 +82,7 @@ pub async fn sequence(app: &App, robot: &str, figure: SequenceFigure) -> Result<
         let starts = processed.part_starts(&sequences[0], name);
         let first_unsafe = prediction
             .first_fall
-            .map(|(index, _)| processed.part_at(&sequences[0], index, name).0);
+            .map(|fall| processed.part_at(&sequences[0], fall, name).0);
         let boundaries: Vec<(f64, String)> = starts
             .into_iter()
             .map(|(i, label)| (i as f64 / rate, label))

@@ -179,18 +179,26 @@ impl Processed {
 
     /// Where each part of the sequence's stitched trajectory starts, as a sample index and a
     /// label: single P1 at 0, then per later primitive its interpolation and its
-    /// start_single part (what Fig. 2 marks). Read from angle Y's traces when it is watched
-    /// (both axes of an iteration have the same samples).
+    /// start_single part (what Fig. 2 marks). Read from angle Y's traces when it is watched.
     pub fn part_starts(
         &self,
         sequence: &[usize],
         name: impl Fn(usize) -> String,
     ) -> Vec<(usize, String)> {
-        let traces = self
-            .y
-            .as_ref()
-            .or(self.x.as_ref())
-            .expect("an axis was processed");
+        self.part_starts_on(Axis::Y, sequence, name)
+    }
+
+    /// [`Self::part_starts`] on `axis`'s traces (the other's when it is not processed):
+    /// Process chooses per axis, so the two axes' chosen iterations may differ in length.
+    fn part_starts_on(
+        &self,
+        axis: Axis,
+        sequence: &[usize],
+        name: impl Fn(usize) -> String,
+    ) -> Vec<(usize, String)> {
+        let (x, y) = (self.x.as_ref(), self.y.as_ref());
+        let traces =
+            if axis == Axis::X { x.or(y) } else { y.or(x) }.expect("an axis was processed");
         let mut starts = vec![(0, name(sequence[0]))];
         let mut next = traces.single(sequence[0]).len();
         for pair in sequence.windows(2) {
@@ -205,15 +213,15 @@ impl Processed {
         starts
     }
 
-    /// The part of the sequence's stitched trajectory that holds sample `index` (see
-    /// [`Self::part_starts`]): its position among the parts and its label.
+    /// The part of the sequence's stitched trajectory on `axis` that holds sample `index`
+    /// (see [`Self::part_starts`]): its position among the parts and its label.
     pub fn part_at(
         &self,
         sequence: &[usize],
-        index: usize,
+        (index, axis): (usize, Axis),
         name: impl Fn(usize) -> String,
     ) -> (usize, String) {
-        let mut parts = self.part_starts(sequence, name);
+        let mut parts = self.part_starts_on(axis, sequence, name);
         let at = parts
             .iter()
             .rposition(|&(start, _)| start <= index)

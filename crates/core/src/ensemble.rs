@@ -340,7 +340,7 @@ impl Ensemble {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::risk::{Assessment, Calibration, Features, Runs};
+    use crate::risk::{Assessment, Calibration, Crossing, Features, Runs, Step, Trial};
     use profeasm_test_support::reference;
     use proptest::prelude::*;
 
@@ -514,23 +514,24 @@ mod tests {
         let mut tables = ensemble.tables(params);
         let predicted = ensemble.predict(&candidates, &params, false, &mut tables, 2);
         // A calibration from some candidates' made-up trials, as a robot's would be.
-        let trials: Vec<(Features, Runs)> = predicted
+        let trials: Vec<Trial> = predicted
             .iter()
+            .zip(&candidates)
             .step_by(997)
-            .map(|p| {
+            .map(|(p, sequence)| {
                 let falls = p
                     .lanes
                     .iter()
                     .filter(|l| l.first_fall_index.is_some())
                     .count();
-                let f = Features::of(&p.lanes, 1.0, None);
-                (
-                    f,
-                    Runs {
+                Trial {
+                    features: Features::of(&p.lanes, 1.0, None),
+                    runs: Runs {
                         runs: 4,
                         fell: falls.min(4) as u32,
                     },
-                )
+                    steps: Step::all(sequence),
+                }
             })
             .collect();
         for calibration in [None, Calibration::fit(&trials)] {
@@ -631,13 +632,20 @@ mod tests {
                     (at, label)
                 })
             };
-            let trials: Vec<(Features, Runs)> = sequences
+            let crossing_of = |sequence: &[usize], segment: &Option<(usize, String)>| {
+                segment.clone().map(|(at, segment)| Crossing { segment, step: Step::of_part(sequence, at) })
+            };
+            let trials: Vec<Trial> = sequences
                 .iter()
                 .zip(&brute)
                 .zip(&fell)
                 .map(|((sequence, (lanes, starts)), &fell)| {
-                    let segment = crossing(sequence, lanes, starts).map(|(_, n)| n);
-                    (Features::of(lanes, params.fallen_threshold, segment), Runs { runs: 10, fell })
+                    let segment = crossing_of(sequence, &crossing(sequence, lanes, starts));
+                    Trial {
+                        features: Features::of(lanes, params.fallen_threshold, segment),
+                        runs: Runs { runs: 10, fell },
+                        steps: Step::all(sequence),
+                    }
                 })
                 .collect();
             let calibration = Calibration::fit(&trials);
@@ -649,12 +657,13 @@ mod tests {
                     prop_assert!(close(got.peak_abs_angle, want.peak_abs_angle), "{:?} {:?}", got, want);
                 }
                 let segment = crossing(sequence, lanes, starts);
-                let got_segment = prediction.primary.first_fall.map(|(index, _)| {
-                    ensemble.lanes[0].part_at(sequence, index, name)
-                });
+                let got_segment = prediction
+                    .primary
+                    .first_fall
+                    .map(|fall| ensemble.lanes[0].part_at(sequence, fall, name));
                 prop_assert_eq!(&got_segment, &segment);
                 for calibration in [None, calibration.as_ref()] {
-                    let segment_name = segment.clone().map(|(_, n)| n);
+                    let segment_name = crossing_of(sequence, &segment);
                     let got = Assessment::of(&prediction.lanes, params.fallen_threshold, segment_name.clone(), calibration);
                     let want = Assessment::of(lanes, params.fallen_threshold, segment_name, calibration);
                     prop_assert!(close(got.p_fall, want.p_fall), "{} vs {}", got.p_fall, want.p_fall);

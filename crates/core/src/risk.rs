@@ -12,13 +12,15 @@
 //! Without trials the probability is [`uncalibrated`]: a logistic of the score centred on the
 //! threshold. With trials, [`Calibration::fit`] fits two monotone logistic curves of the score,
 //! one on the trials of sequences lane 0 predicts to stand and one on those it predicts to
-//! fall. A sequence predicted to fall then reads the trials of the sequences that first cross
-//! in the same segment: with at least [`SEGMENT_CURVE_SEQUENCES`] of them, a curve of their
-//! own (where a segment's crossings fell in the robot's trials, and how that grew with the
-//! score); with fewer, their runs pooled with the falling curve (a Beta prior of
-//! [`SEGMENT_PRIOR_RUNS`] runs centred on it).
+//! fall. A sequence predicted to fall then reads the trials of its **neighbours**: the tried
+//! sequences that first cross in the same segment, and those that take the step it first
+//! crosses in (the same two primitives) at the same position. With at least
+//! [`SEGMENT_CURVE_SEQUENCES`] of them, a curve of their own (how their trials fell, and how
+//! that grew with the score); with fewer, their runs pooled with the falling curve (a Beta
+//! prior of [`SEGMENT_PRIOR_RUNS`] runs centred on it).
 
 use std::collections::HashMap;
+use std::sync::Mutex;
 
 /// The largest share of the threshold one lane's peak adds to the score: past it, a lane has
 /// fallen whatever its peak (an overflowed prediction is infinite).
@@ -32,7 +34,7 @@ const UNCALIBRATED_WIDTH: f64 = 0.1;
 /// segment has too few tried sequences for a curve of its own.
 pub const SEGMENT_PRIOR_RUNS: f64 = 10.0;
 
-/// How many tried sequences crossing in a segment give it a curve of its own.
+/// How many neighbours (tried sequences) give a crossing a curve of its own.
 pub const SEGMENT_CURVE_SEQUENCES: usize = 3;
 
 /// The probabilities for which an answer is `unsure`: tuned on the charades experiment's
@@ -66,8 +68,63 @@ pub struct Features {
     pub falling: usize,
     /// Mean over lanes of min(peak |angle| / threshold, [`SCORE_CAP`]).
     pub score: f64,
-    /// The name of the segment in which lane 0 first crosses the threshold, when it falls.
-    pub crossing: Option<String>,
+    /// Where lane 0 first crosses the threshold, when it falls.
+    pub crossing: Option<Crossing>,
+}
+
+/// One step of a sequence: the primitive `to` after `from` (indices into the library), at
+/// `position` (1 for the second primitive).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Step {
+    /// The primitive before.
+    pub from: usize,
+    /// The primitive the step adds.
+    pub to: usize,
+    /// Its position in the sequence.
+    pub position: usize,
+}
+
+impl Step {
+    /// Every step of a sequence of primitive indices.
+    #[must_use]
+    pub fn all(sequence: &[usize]) -> Vec<Step> {
+        sequence
+            .windows(2)
+            .enumerate()
+            .map(|(i, pair)| Step {
+                from: pair[0],
+                to: pair[1],
+                position: i + 1,
+            })
+            .collect()
+    }
+
+    /// The step whose interpolation or start_single part is part `part` of the sequence's
+    /// stitched trajectory (as `Processed::part_starts` numbers them: 2k − 1 and 2k for the
+    /// k-th step).
+    ///
+    /// # Panics
+    ///
+    /// For part 0 (single P1, no step's) or beyond the sequence.
+    #[must_use]
+    pub fn of_part(sequence: &[usize], part: usize) -> Step {
+        assert!(part >= 1, "part 0 is no step's");
+        let position = part.div_ceil(2);
+        Step {
+            from: sequence[position - 1],
+            to: sequence[position],
+            position,
+        }
+    }
+}
+
+/// Where a prediction first crosses the threshold.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Crossing {
+    /// The segment's name (the primitive, or `from-to` for an interpolation).
+    pub segment: String,
+    /// The step the segment belongs to.
+    pub step: Step,
 }
 
 impl Features {
@@ -78,7 +135,7 @@ impl Features {
     ///
     /// If `lanes` is empty.
     #[must_use]
-    pub fn of(lanes: &[LaneOutcome], threshold: f64, crossing: Option<String>) -> Self {
+    pub fn of(lanes: &[LaneOutcome], threshold: f64, crossing: Option<Crossing>) -> Self {
         assert!(!lanes.is_empty(), "lane 0 at least");
         Features {
             falls: lanes[0].first_fall_index.is_some(),
@@ -247,80 +304,96 @@ fn softplus(z: f64) -> f64 {
     if z > 30.0 { z } else { z.exp().ln_1p() }
 }
 
-/// What the tried sequences crossing in one segment say.
+/// What a crossing's neighbours say.
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Segment {
+enum Neighbours {
     /// Enough of them for a curve of their own.
     Curve(Curve),
     /// Too few: their runs, pooled with the falling curve.
     Pooled(Runs),
 }
 
-/// A probability fitted on a robot's trials (see the module's notes).
+/// One tried sequence: its features, its trials and its steps.
 #[derive(Debug, Clone, PartialEq)]
+pub struct Trial {
+    /// What the ensemble says of it.
+    pub features: Features,
+    /// Its trials.
+    pub runs: Runs,
+    /// Its steps ([`Step::all`]).
+    pub steps: Vec<Step>,
+}
+
+/// A probability fitted on a robot's trials (see the module's notes).
+#[derive(Debug)]
 pub struct Calibration {
     /// The curve over sequences predicted to stand, and over those predicted to fall (each
     /// the other's, or the pooled one, when its side has no trials).
     standing: Curve,
     falling: Curve,
-    /// Per segment where lane 0 first crossed, what its tried sequences say.
-    segments: HashMap<String, Segment>,
-    /// How many sequences' trials it was fitted on.
-    sequences: usize,
+    trials: Vec<Trial>,
+    /// What each crossing met so far has for neighbours, worked out once.
+    neighbours: Mutex<HashMap<(String, Step), Neighbours>>,
 }
 
 impl Calibration {
-    /// Fits the calibration on each tried sequence's features and trials; `None` without a
-    /// run.
+    /// Fits the calibration on the tried sequences; `None` without a run.
     #[must_use]
-    pub fn fit(trials: &[(Features, Runs)]) -> Option<Self> {
+    pub fn fit(trials: &[Trial]) -> Option<Self> {
         let points = |falls: Option<bool>| -> Vec<(f64, Runs)> {
             trials
                 .iter()
-                .filter(|(f, _)| falls.is_none_or(|falls| f.falls == falls))
-                .map(|(f, r)| (f.score, *r))
+                .filter(|t| falls.is_none_or(|falls| t.features.falls == falls))
+                .map(|t| (t.features.score, t.runs))
                 .collect()
         };
         let pooled = Curve::fit(&points(None))?;
-        let mut crossings: HashMap<&str, Vec<(f64, Runs)>> = HashMap::new();
-        for (features, runs) in trials {
-            if let (true, Some(segment)) = (features.falls, &features.crossing) {
-                crossings
-                    .entry(segment)
-                    .or_default()
-                    .push((features.score, *runs));
-            }
-        }
-        let segments = crossings
-            .into_iter()
-            .map(|(segment, points)| {
-                let fitted = if points.len() >= SEGMENT_CURVE_SEQUENCES {
-                    Curve::fit(&points).map(Segment::Curve)
-                } else {
-                    None
-                };
-                let pooled = points.iter().fold(Runs::default(), |mut all, (_, r)| {
-                    all.add(*r);
-                    all
-                });
-                (
-                    segment.to_string(),
-                    fitted.unwrap_or(Segment::Pooled(pooled)),
-                )
-            })
-            .collect();
         Some(Calibration {
             standing: Curve::fit(&points(Some(false))).unwrap_or(pooled),
             falling: Curve::fit(&points(Some(true))).unwrap_or(pooled),
-            segments,
-            sequences: trials.len(),
+            trials: trials.to_vec(),
+            neighbours: Mutex::default(),
+        })
+    }
+
+    /// The tried sequences that first cross in the same segment, or take the same step at
+    /// the same position.
+    fn neighbours(&self, crossing: &Crossing) -> Neighbours {
+        let key = (crossing.segment.clone(), crossing.step);
+        let mut memo = self.neighbours.lock().unwrap_or_else(|e| e.into_inner());
+        *memo.entry(key).or_insert_with(|| {
+            let points: Vec<(f64, Runs)> = self
+                .trials
+                .iter()
+                .filter(|t| {
+                    let same_segment = t.features.falls
+                        && t.features
+                            .crossing
+                            .as_ref()
+                            .is_some_and(|c| c.segment == crossing.segment);
+                    same_segment || t.steps.contains(&crossing.step)
+                })
+                .map(|t| (t.features.score, t.runs))
+                .collect();
+            let curve = (points.len() >= SEGMENT_CURVE_SEQUENCES)
+                .then(|| Curve::fit(&points))
+                .flatten();
+            curve.map_or_else(
+                || {
+                    Neighbours::Pooled(points.iter().fold(Runs::default(), |mut all, (_, r)| {
+                        all.add(*r);
+                        all
+                    }))
+                },
+                Neighbours::Curve,
+            )
         })
     }
 
     /// How many sequences' trials it was fitted on.
     #[must_use]
     pub fn sequences(&self) -> usize {
-        self.sequences
+        self.trials.len()
     }
 
     /// The probability that a sequence with these features falls.
@@ -328,13 +401,9 @@ impl Calibration {
     pub fn p_fall(&self, features: &Features) -> f64 {
         let p = if features.falls {
             let prior = self.falling.p(features.score);
-            match features
-                .crossing
-                .as_ref()
-                .and_then(|s| self.segments.get(s))
-            {
-                Some(Segment::Curve(curve)) => curve.p(features.score),
-                Some(Segment::Pooled(runs)) => {
+            match features.crossing.as_ref().map(|c| self.neighbours(c)) {
+                Some(Neighbours::Curve(curve)) => curve.p(features.score),
+                Some(Neighbours::Pooled(runs)) => {
                     (f64::from(runs.fell) + SEGMENT_PRIOR_RUNS * prior)
                         / (f64::from(runs.runs) + SEGMENT_PRIOR_RUNS)
                 }
@@ -356,20 +425,16 @@ pub fn p_fall(features: &Features, calibration: Option<&Calibration>) -> (f64, b
     }
 }
 
-/// Each tried sequence's probability from a calibration fitted on the other sequences' trials
-/// alone (leave one sequence out): what the calibration says of a sequence it has not seen.
-/// `None` for a sequence when the others have no run.
+/// Each tried sequence's calibration fitted on the other sequences' trials alone (leave one
+/// sequence out): what the calibration says of a sequence it has not seen. `None` for a
+/// sequence when the others have no run.
 #[must_use]
-pub fn held_out(trials: &[(Features, Runs)]) -> Vec<Option<f64>> {
+pub fn held_out_calibrations(trials: &[Trial]) -> Vec<Option<Calibration>> {
     (0..trials.len())
         .map(|i| {
-            let others: Vec<(Features, Runs)> = trials
-                .iter()
-                .enumerate()
-                .filter(|&(j, _)| j != i)
-                .map(|(_, t)| t.clone())
-                .collect();
-            Calibration::fit(&others).map(|c| c.p_fall(&trials[i].0))
+            let mut others = trials.to_vec();
+            others.remove(i);
+            Calibration::fit(&others)
         })
         .collect()
 }
@@ -413,7 +478,7 @@ impl Assessment {
     pub fn of(
         lanes: &[LaneOutcome],
         threshold: f64,
-        crossing: Option<String>,
+        crossing: Option<Crossing>,
         calibration: Option<&Calibration>,
     ) -> Self {
         let features = Features::of(lanes, threshold, crossing);
@@ -436,13 +501,32 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
+    /// A step no test trial takes: crossings then group by segment alone.
+    const NOWHERE: Step = Step {
+        from: 0,
+        to: 0,
+        position: 0,
+    };
+
     fn features(falls: bool, score: f64, crossing: Option<&str>) -> Features {
         Features {
             falls,
             lanes: 1,
             falling: usize::from(falls),
             score,
-            crossing: crossing.map(str::to_string),
+            crossing: crossing.map(|segment| Crossing {
+                segment: segment.to_string(),
+                step: NOWHERE,
+            }),
+        }
+    }
+
+    /// A tried sequence without steps.
+    fn tried(features: Features, runs: Runs) -> Trial {
+        Trial {
+            features,
+            runs,
+            steps: Vec::new(),
         }
     }
 
@@ -468,7 +552,7 @@ mod tests {
 
     #[test]
     fn without_trials_there_is_no_calibration() {
-        assert_eq!(Calibration::fit(&[]), None);
+        assert!(Calibration::fit(&[]).is_none());
         let f = features(false, 1.0, None);
         assert_eq!(p_fall(&f, None), (0.5, false));
     }
@@ -476,12 +560,12 @@ mod tests {
     #[test]
     fn a_segment_that_fell_in_the_trials_pulls_its_crossings_up() {
         let trials = [
-            (
+            tried(
                 features(true, 1.5, Some("A-B")),
                 Runs { runs: 10, fell: 10 },
             ),
-            (features(true, 1.5, Some("B-C")), Runs { runs: 10, fell: 0 }),
-            (features(false, 0.5, None), Runs { runs: 10, fell: 0 }),
+            tried(features(true, 1.5, Some("B-C")), Runs { runs: 10, fell: 0 }),
+            tried(features(false, 0.5, None), Runs { runs: 10, fell: 0 }),
         ];
         let c = Calibration::fit(&trials).unwrap();
         let ab = c.p_fall(&features(true, 1.5, Some("A-B")));
@@ -495,10 +579,10 @@ mod tests {
     #[test]
     fn a_segment_tried_often_enough_has_a_curve_of_its_own() {
         // Its crossings fall more as the score grows, unlike the others'.
-        let mut trials: Vec<(Features, Runs)> = [(1.2, 2), (1.4, 6), (1.6, 10)]
-            .map(|(score, fell)| (features(true, score, Some("A-B")), Runs { runs: 10, fell }))
+        let mut trials: Vec<Trial> = [(1.2, 2), (1.4, 6), (1.6, 10)]
+            .map(|(score, fell)| tried(features(true, score, Some("A-B")), Runs { runs: 10, fell }))
             .into();
-        trials.push((
+        trials.push(tried(
             features(true, 1.3, Some("B-C")),
             Runs { runs: 10, fell: 10 },
         ));
@@ -511,20 +595,68 @@ mod tests {
     }
 
     #[test]
+    fn the_sequences_through_the_same_step_are_neighbours_too() {
+        // Two sequences take the step 0 → 1 second and fell; the query crosses in it under
+        // another segment's name.
+        let step = Step {
+            from: 0,
+            to: 1,
+            position: 1,
+        };
+        let through = |fell| Trial {
+            features: features(false, 0.5, None),
+            runs: Runs { runs: 10, fell },
+            steps: Step::all(&[0, 1, 2]),
+        };
+        let trials = [
+            through(10),
+            through(10),
+            tried(features(true, 1.5, Some("B")), Runs { runs: 10, fell: 0 }),
+        ];
+        let c = Calibration::fit(&trials).unwrap();
+        let query = |step| Features {
+            crossing: Some(Crossing {
+                segment: "0-1".into(),
+                step,
+            }),
+            ..features(true, 1.5, None)
+        };
+        assert_eq!(Step::all(&[0, 1, 2])[0], step);
+        assert_eq!(Step::of_part(&[0, 1, 2], 1), step);
+        assert_eq!(Step::of_part(&[0, 1, 2], 2), step);
+        assert_eq!(Step::of_part(&[0, 1, 2], 3).position, 2);
+        let other = Step {
+            position: 2,
+            ..step
+        };
+        assert!(c.p_fall(&query(step)) > c.p_fall(&query(other)) + 0.2);
+    }
+
+    #[test]
     fn held_out_leaves_each_sequence_out_and_brier_is_the_mean_square() {
         let trials = [
-            (
+            tried(
                 features(true, 1.5, Some("A-B")),
                 Runs { runs: 10, fell: 10 },
             ),
-            (features(true, 1.5, Some("A-B")), Runs { runs: 10, fell: 0 }),
+            tried(features(true, 1.5, Some("A-B")), Runs { runs: 10, fell: 0 }),
         ];
-        let p = held_out(&trials);
-        let alone = |r: Runs| Calibration::fit(&[(trials[0].0.clone(), r)]).unwrap();
-        assert_eq!(p[0], Some(alone(trials[1].1).p_fall(&trials[0].0)));
-        assert_eq!(p[1], Some(alone(trials[0].1).p_fall(&trials[1].0)));
+        let p: Vec<Option<f64>> = held_out_calibrations(&trials)
+            .iter()
+            .zip(&trials)
+            .map(|(c, t)| c.as_ref().map(|c| c.p_fall(&t.features)))
+            .collect();
+        let alone = |r: Runs| Calibration::fit(&[tried(trials[0].features.clone(), r)]).unwrap();
+        assert_eq!(
+            p[0],
+            Some(alone(trials[1].runs).p_fall(&trials[0].features))
+        );
+        assert_eq!(
+            p[1],
+            Some(alone(trials[0].runs).p_fall(&trials[1].features))
+        );
         assert!(p[0].unwrap() < p[1].unwrap());
-        assert_eq!(held_out(&trials[..1]), [None]);
+        assert!(held_out_calibrations(&trials[..1])[0].is_none());
         assert_eq!(brier([(0.5, 1.0), (0.0, 0.0)]), Some(0.125));
         assert_eq!(brier([]), None);
     }
@@ -532,8 +664,8 @@ mod tests {
     #[test]
     fn trials_that_fall_less_with_the_score_give_a_constant() {
         let trials = [
-            (features(false, 0.2, None), Runs { runs: 10, fell: 9 }),
-            (features(false, 0.8, None), Runs { runs: 10, fell: 1 }),
+            tried(features(false, 0.2, None), Runs { runs: 10, fell: 9 }),
+            tried(features(false, 0.8, None), Runs { runs: 10, fell: 1 }),
         ];
         let c = Calibration::fit(&trials).unwrap();
         let low = c.p_fall(&features(false, 0.2, None));
@@ -550,12 +682,14 @@ mod tests {
             ),
             scores in (0.0f64..2.0, 0.0f64..2.0),
         ) {
-            let trials: Vec<(Features, Runs)> = trials
+            let trials: Vec<Trial> = trials
                 .into_iter()
                 .map(|(falls, score, segment, runs, fell)| {
                     let crossing = falls.then(|| format!("s{segment}"));
-                    let f = Features { falls, lanes: 1, falling: usize::from(falls), score, crossing };
-                    (f, Runs { runs, fell: fell.min(runs) })
+                    let f = features(falls, score, crossing.as_deref());
+                    // Some take the step every query crosses in.
+                    let steps = if segment % 2 == 0 { vec![NOWHERE] } else { Vec::new() };
+                    Trial { features: f, runs: Runs { runs, fell: fell.min(runs) }, steps }
                 })
                 .collect();
             let c = Calibration::fit(&trials).unwrap();

@@ -18,7 +18,7 @@ use profeasm_core::algorithms::{LabelOrder, Params, SearchLimits};
 use profeasm_core::batch::{AxisTables, keys_needed_by};
 use profeasm_core::domain::Name;
 use profeasm_core::ensemble::LaneOutcome;
-use profeasm_core::risk::{self, Calibration, Features, Runs};
+use profeasm_core::risk::{self, Calibration, Features, Runs, Step, Trial};
 use profeasm_core::scoring::{Confusion, Scores};
 use profeasm_sim::{Execution, iteration_seed};
 use serde::Serialize;
@@ -194,17 +194,26 @@ pub(super) async fn assess_held_out(
                 .collect();
             // Each sequence against the others' trials: its calibration is fitted on the other
             // sequences' features, each at its own fold's multiplier.
-            let trials: Vec<(Features, Runs)> =
-                features.iter().cloned().zip(tried.runs.clone()).collect();
-            let held_out: Vec<(Option<Calibration>, Option<f64>)> = (0..trials.len())
-                .map(|i| {
-                    let mut others = trials.clone();
-                    others.remove(i);
-                    let calibration = Calibration::fit(&others);
-                    let p = calibration.as_ref().map(|c| c.p_fall(&trials[i].0));
-                    (calibration, p)
+            let trials: Vec<Trial> = features
+                .iter()
+                .cloned()
+                .zip(&tried.runs)
+                .zip(&tried.sequences)
+                .map(|((features, &runs), sequence)| Trial {
+                    features,
+                    runs,
+                    steps: Step::all(sequence),
                 })
                 .collect();
+            let held_out: Vec<(Option<Calibration>, Option<f64>)> =
+                risk::held_out_calibrations(&trials)
+                    .into_iter()
+                    .zip(&trials)
+                    .map(|(calibration, trial)| {
+                        let p = calibration.as_ref().map(|c| c.p_fall(&trial.features));
+                        (calibration, p)
+                    })
+                    .collect();
             let repairs: Vec<Option<(Vec<Name>, f64)>> = (0..trials.len())
                 .map(|i| {
                     if !fell[i] {
@@ -280,7 +289,7 @@ pub(super) async fn assess_held_out(
                 lanes: f.lanes,
                 falling_lanes: f.falling,
                 score: f.score,
-                first_unsafe_segment: f.crossing.clone(),
+                first_unsafe_segment: f.crossing.as_ref().map(|c| c.segment.clone()),
                 p_fall: p,
                 unsure: risk::unsure(p, f),
                 repair,
