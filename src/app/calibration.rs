@@ -91,7 +91,12 @@ impl Tried {
         tables: &mut [AxisTables],
         name: &dyn Fn(usize) -> String,
     ) -> Vec<Trial> {
-        self.features(ensemble, params, tables, name)
+        self.with_features(self.features(ensemble, params, tables, name))
+    }
+
+    /// Each tried sequence with its features (in order), as the calibration reads it.
+    pub fn with_features(&self, features: Vec<Features>) -> Vec<Trial> {
+        features
             .into_iter()
             .zip(&self.runs)
             .zip(&self.sequences)

@@ -18,7 +18,7 @@ use profeasm_core::algorithms::{LabelOrder, Params, SearchLimits};
 use profeasm_core::batch::{AxisTables, keys_needed_by};
 use profeasm_core::domain::Name;
 use profeasm_core::ensemble::LaneOutcome;
-use profeasm_core::risk::{self, Calibration, Features, Runs, Step, Trial};
+use profeasm_core::risk::{self, Calibration, Features, Runs, Trial};
 use profeasm_core::scoring::{Confusion, Scores};
 use profeasm_sim::{Execution, iteration_seed};
 use serde::Serialize;
@@ -194,17 +194,7 @@ pub(super) async fn assess_held_out(
                 .collect();
             // Each sequence against the others' trials: its calibration is fitted on the other
             // sequences' features, each at its own fold's multiplier.
-            let trials: Vec<Trial> = features
-                .iter()
-                .cloned()
-                .zip(&tried.runs)
-                .zip(&tried.sequences)
-                .map(|((features, &runs), sequence)| Trial {
-                    features,
-                    runs,
-                    steps: Step::all(sequence),
-                })
-                .collect();
+            let trials: Vec<Trial> = tried.with_features(features.clone());
             let held_out: Vec<(Option<Calibration>, Option<f64>)> =
                 risk::held_out_calibrations(&trials)
                     .into_iter()
