@@ -1616,8 +1616,10 @@ paths:
         prefixes meets the answer in order without listing the candidates.
 
         **Budget.** At most `max_prefixes` prefixes (default 100000, at most 400000; each keeps
-        every lane of the ensemble, about 0.8 KB with ten members). `exhausted` says whether
-        the search finished.
+        every lane of the ensemble on every watched axis, 64 bytes a lane and axis: about
+        0.7 KB with ten members on one axis). The search keeps at most 4,400,000 such states
+        (about 280 MB): a budget beyond that for a large ensemble is lowered to it.
+        `exhausted` says whether the search finished.
 
         **Nothing to offer** is a 200 with an empty `repairs` and a `reason`: no other
         candidate stands, or the candidates need recordings the robot lacks (`missing` lists
@@ -3813,8 +3815,8 @@ components:
         unsure:
           type: boolean
           description: |
-            Whether the answer should not be trusted as a bit: `p_fall` lies in [0.1, 0.9], or
-            between a quarter and three quarters of the ensemble's lanes fall.
+            Whether the answer should not be trusted as a bit: `p_fall` lies in [0.06, 0.85],
+            or between a third and two thirds of the ensemble's lanes fall.
         predicted:
           type: array
           description: |
@@ -5068,7 +5070,7 @@ components:
         What an experiment found, as `profeasm experiment charades` reports one condition:
         the library's stability, the truth, and the stored evaluation (whose members are
         those of an Evaluation, its `sequences` in the order the labels generate them).
-      required: [model, velocity_fraction, iterations, trial_runs, rule, fidelity, paper_sweep_recommended_inertial_multiplier, singles, singles_stable, falling_sequences, falling_fraction, risk, evaluation_id, robot, source, params, target_recall, sequences, knife_edge_sequences, points, robust_points, recommended_inertial_multiplier, stitch_only, holdout, figures, seconds]
+      required: [model, velocity_fraction, iterations, trial_runs, rule, fidelity, paper_sweep_recommended_inertial_multiplier, singles, singles_stable, falling_sequences, falling_fraction, evaluation_id, robot, source, params, target_recall, sequences, knife_edge_sequences, points, robust_points, recommended_inertial_multiplier, stitch_only, holdout, figures, seconds]
       properties:
         model:
           $ref: '#/components/schemas/Model'
@@ -5109,6 +5111,7 @@ components:
           maximum: 1
         risk:
           $ref: '#/components/schemas/RiskReport'
+          description: Absent from the reports of experiments that ended before it existed.
         evaluation_id:
           type: integer
           format: int64

@@ -15,7 +15,7 @@ use crate::storage::{self, Connection, primitives::Primitive, robots::Robot};
 use profeasm_core::algorithms::{Params, SegmentTables, TableMap};
 use profeasm_core::batch::{AxisTables, Processed};
 use profeasm_core::domain::{Axis, RecordingKey};
-use profeasm_core::ensemble::{AxisRuns, Ensemble, Iterations, MAX_MEMBERS, Recorded};
+use profeasm_core::ensemble::{AxisRuns, Ensemble, Iterations, MAX_MEMBERS, Recorded, members_for};
 use std::collections::{BTreeSet, HashMap};
 use std::sync::{Arc, Mutex};
 
@@ -335,6 +335,8 @@ pub struct Loaded {
     cached: Recorded,
     fresh: Iterations,
     missing: Vec<Key>,
+    /// The ensemble's members, sized from the whole library.
+    members: usize,
 }
 
 /// Loads what a batch over `robot`'s `primitives` (listed after `robot` was read) needs of
@@ -356,6 +358,7 @@ pub(super) async fn load(
     let (cached, uncached) = cache.recorded(robot.id, version, needed, axis);
     let (fresh, missing) = load_keys(conn, robot.id, primitives, uncached, axis).await?;
     // ... and keep what it read only if the recordings are the version's too.
+    let most = storage::recordings::most_iterations(conn, robot.id).await?;
     let read = storage::robots::library_version(conn, robot.id).await?;
     let version = version.filter(|_| unchanged(read));
     Ok(Loaded {
@@ -366,6 +369,7 @@ pub(super) async fn load(
         cached,
         fresh,
         missing,
+        members: members_for(usize::try_from(most).unwrap_or(usize::MAX)),
     })
 }
 
@@ -399,6 +403,7 @@ impl Loaded {
             robot_id: self.robot_id,
             version: self.version,
             axis: self.axis,
+            members: self.members,
             processed: recorded.processed(),
             recorded,
         }
@@ -411,6 +416,7 @@ pub struct BatchTraces {
     robot_id: i64,
     version: Option<i64>,
     axis: Axis,
+    members: usize,
     /// Every iteration, per watched axis.
     pub recorded: Recorded,
     /// Process's choice (lane 0 of the ensemble), per watched axis.
@@ -418,11 +424,11 @@ pub struct BatchTraces {
 }
 
 impl BatchTraces {
-    /// The ensemble's lanes over these recordings; only lane 0 (Process's choice) without
-    /// `members`.
+    /// The ensemble's lanes over these recordings, as many members as the robot's library
+    /// calls for whatever keys were read; only lane 0 (Process's choice) without `members`.
     pub fn ensemble(&self, members: bool) -> Ensemble {
         if members {
-            self.recorded.ensemble()
+            self.recorded.ensemble_of(self.members)
         } else {
             Ensemble {
                 lanes: vec![self.processed.clone()],

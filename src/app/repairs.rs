@@ -13,7 +13,7 @@ use super::{App, find_robot, present};
 use crate::storage;
 use profeasm_core::algorithms::{LabelOrder, SearchLimits};
 use profeasm_core::batch;
-use profeasm_core::domain::{Name, RecordingKey};
+use profeasm_core::domain::{Axis, Name, RecordingKey};
 use profeasm_core::ensemble::LaneOutcome;
 use profeasm_core::risk::{self, Features};
 use serde::{Deserialize, Serialize};
@@ -23,11 +23,14 @@ pub const DEFAULT_K: i64 = 3;
 /// The most repairs a request may ask for.
 pub const MAX_K: i64 = 100;
 /// How many prefixes a repair search predicts at most by default. A prefix keeps the state of
-/// every lane of the ensemble (about 0.8 KB with ten members on one axis), so the budget is a
+/// every lane of the ensemble (about 0.7 KB with ten members on one axis), so the budget is a
 /// tenth of a search's.
 pub const DEFAULT_MAX_PREFIXES: i64 = 100_000;
 /// The largest prefix budget a repair request may set.
 pub const MAX_PREFIXES: i64 = 400_000;
+/// The most lane states (prefixes × lanes × watched axes, 64 bytes each) a repair search may
+/// keep: about 280 MB. A budget beyond it for a large ensemble is lowered to it.
+pub const MAX_LANE_STATES: u64 = 4_400_000;
 
 /// A sequence to repair, how many alternatives, and how far they may move from it.
 #[derive(Debug, Deserialize)]
@@ -248,6 +251,12 @@ pub async fn repair(app: &App, robot: &str, request: RepairRequest) -> Result<Re
             let p_fall = |lanes: &[LaneOutcome]| {
                 let features = Features::of(lanes, params.core.fallen_threshold, None);
                 risk::p_fall(&features, calibration.as_ref()).0
+            };
+            let axes = if params.axis == Axis::Both { 2 } else { 1 };
+            let states = (ensemble.lanes.len() * axes) as u64;
+            let limits = SearchLimits {
+                max_prefixes: limits.max_prefixes.min(MAX_LANE_STATES / states),
+                ..limits
             };
             let found = ensemble
                 .search(

@@ -340,6 +340,19 @@ pub async fn counts(
     Ok(counts.into_iter().map(|c| (c.key, c.n)).collect())
 }
 
+/// The most iterations any one recording key of the robot has (0 without recordings): what
+/// sizes the ensemble of every prediction on its library, whatever keys a batch reads.
+pub async fn most_iterations(conn: &mut Connection, robot_id: i64) -> Result<i64, sqlx::Error> {
+    let (most,): (Option<i64>,) = sqlx::query_as(
+        "SELECT MAX(n) FROM (SELECT count(*) AS n FROM recordings
+         WHERE robot_id = $1 GROUP BY kind, primitive_id, from_id, to_id) AS per_key",
+    )
+    .bind(robot_id)
+    .fetch_one(conn)
+    .await?;
+    Ok(most.unwrap_or(0))
+}
+
 /// The samples of every recording of the given keys, iterations of a key in iteration order.
 /// The keys travel as one JSON parameter and the join walks the key index, so only the rows
 /// asked for are read, however large the robot's library is.

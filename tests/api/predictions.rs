@@ -358,6 +358,44 @@ async fn the_ensemble_answers_equal_the_papers_algorithms_over_every_iteration()
 }
 
 #[tokio::test]
+async fn a_sequences_probability_does_not_depend_on_what_else_is_asked() {
+    let app = TestApp::new().await;
+    let recorded = charades_library(&app, 2).await;
+    // One key recorded five times: the library's ensemble has five members, for every batch.
+    let key = json!({"kind": "single", "primitive": "Angry1"});
+    let mut rng = Lcg(3);
+    for _ in 0..3 {
+        let y = trace(&mut rng, 130, 0.12, -0.06, 0.004);
+        app.record(ROBOT, key.clone(), &y, &y).await;
+    }
+    let uri = format!("/v1/robots/{ROBOT}/predictions");
+    let sequence = ["Sad2", "Angry2", "Surprised1"];
+    let p_fall = |answer: &Value| answer["results"][0]["p_fall"].as_f64().unwrap();
+    let alone = app
+        .post(&uri, json!({"sequences": [sequence], "fields": ["p_fall"]}))
+        .await
+        .expect(200);
+    let with_more = app
+        .post(
+            &uri,
+            json!({"sequences": [sequence, ["Angry1", "Sad1"]], "fields": ["p_fall"]}),
+        )
+        .await
+        .expect(200);
+    assert_eq!(p_fall(&alone), p_fall(&with_more));
+    // Members 0..5 of keys recorded twice: iterations 0, 1, 0, 1, 0.
+    let lanes: Vec<_> = (0..6)
+        .map(|lane| reference_lane(&recorded, &sequence, true, &PAPER_PARAMS, lane))
+        .collect();
+    let expected = uncalibrated_p_fall(&lanes, 1.0);
+    assert!(
+        (p_fall(&alone) - expected).abs() < 1e-9,
+        "{} vs {expected}",
+        p_fall(&alone)
+    );
+}
+
+#[tokio::test]
 async fn fields_choose_the_keys_of_each_result() {
     let app = TestApp::new().await;
     charades_library(&app, 2).await;

@@ -64,6 +64,13 @@ impl KeyRuns {
     }
 }
 
+/// The members of an ensemble over keys recorded at most `most` times: `most`, at most
+/// [`MAX_MEMBERS`]; none when no key has more than one iteration.
+#[must_use]
+pub fn members_for(most: usize) -> usize {
+    if most <= 1 { 0 } else { most.min(MAX_MEMBERS) }
+}
+
 /// Every iteration of one axis' keys.
 pub type AxisRuns = HashMap<RecordingKey<usize>, KeyRuns>;
 
@@ -93,7 +100,7 @@ impl Recorded {
         }
     }
 
-    /// How many members the ensemble has: the most iterations of a key, at most
+    /// How many members the ensemble has: the most iterations of a key held here, at most
     /// [`MAX_MEMBERS`]; none when every key was recorded once.
     #[must_use]
     pub fn members(&self) -> usize {
@@ -103,7 +110,7 @@ impl Recorded {
             .flat_map(|axis| axis.values().map(|runs| runs.runs.len()))
             .max()
             .unwrap_or(0);
-        if most <= 1 { 0 } else { most.min(MAX_MEMBERS) }
+        members_for(most)
     }
 
     /// Lane `lane`'s traces (0: Process's choice, `m + 1`: member `m`).
@@ -131,8 +138,16 @@ impl Recorded {
     /// Every lane: Process's choice, then each member.
     #[must_use]
     pub fn ensemble(&self) -> Ensemble {
+        self.ensemble_of(self.members())
+    }
+
+    /// Process's choice, then `members` members. A service sizes the ensemble from its
+    /// whole library ([`members_for`] of the most iterations any key has), not from the keys
+    /// one batch reads, so that a sequence's answer never depends on what else was asked.
+    #[must_use]
+    pub fn ensemble_of(&self, members: usize) -> Ensemble {
         Ensemble {
-            lanes: (0..=self.members()).map(|lane| self.lane(lane)).collect(),
+            lanes: (0..=members).map(|lane| self.lane(lane)).collect(),
         }
     }
 }

@@ -163,7 +163,18 @@ pub(super) async fn assess_held_out(
             .collect(),
     };
     let names: Vec<Name> = primitives.iter().map(|p| p.name.clone()).collect();
-    let labels_of: Vec<Vec<String>> = primitives.iter().map(|p| p.labels.clone()).collect();
+    // A repair must be executable, and its recordings loaded: it may use only the
+    // primitives with keyframes, as the protocol's sequences do.
+    let labels_of: Vec<Vec<String>> = primitives
+        .iter()
+        .map(|p| {
+            if p.keyframes.is_some() {
+                p.labels.clone()
+            } else {
+                Vec::new()
+            }
+        })
+        .collect();
     let fell: Vec<bool> = evaluation.sequences.iter().map(|t| t.fell).collect();
     let (features, held_out, repairs) = {
         let multipliers = multipliers.clone();

@@ -10,6 +10,7 @@ from ..types import UNSET, Unset
 
 from ..models.model import Model
 from ..models.trial_source import TrialSource
+from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
@@ -51,9 +52,6 @@ class ExperimentReport:
             singles_stable (bool): No primitive fell alone in any run (the paper's premise).
             falling_sequences (int): How many sequences fell (the majority of their trials).
             falling_fraction (float):
-            risk (RiskReport): The held-out probabilities of the experiment's sequences, scored against their trials
-                (docs/calibration.md): each sequence predicted at its fold's multiplier, calibrated
-                without its own trials.
             evaluation_id (int): The stored evaluation (`GET …/evaluations/{id}`).
             robot (str): A robot or primitive name, 1 to 64 characters of A-Z, a-z, 0-9, '_' and '-'.
             source (TrialSource): Which trials an evaluation counts as the truth; `any` counts both.
@@ -69,6 +67,9 @@ class ExperimentReport:
             holdout (HeldOut | None):
             figures (list[ExperimentFigure]):
             seconds (float): Wall time of the orchestration.
+            risk (RiskReport | Unset): The held-out probabilities of the experiment's sequences, scored against their trials
+                (docs/calibration.md): each sequence predicted at its fold's multiplier, calibrated
+                without its own trials.
      """
 
     model: Model
@@ -82,7 +83,6 @@ class ExperimentReport:
     singles_stable: bool
     falling_sequences: int
     falling_fraction: float
-    risk: RiskReport
     evaluation_id: int
     robot: str
     source: TrialSource
@@ -97,6 +97,7 @@ class ExperimentReport:
     holdout: HeldOut | None
     figures: list[ExperimentFigure]
     seconds: float
+    risk: RiskReport | Unset = UNSET
 
 
 
@@ -143,8 +144,6 @@ class ExperimentReport:
         falling_sequences = self.falling_sequences
 
         falling_fraction = self.falling_fraction
-
-        risk = self.risk.to_dict()
 
         evaluation_id = self.evaluation_id
 
@@ -206,6 +205,10 @@ class ExperimentReport:
 
         seconds = self.seconds
 
+        risk: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.risk, Unset):
+            risk = self.risk.to_dict()
+
 
         field_dict: dict[str, Any] = {}
 
@@ -221,7 +224,6 @@ class ExperimentReport:
             "singles_stable": singles_stable,
             "falling_sequences": falling_sequences,
             "falling_fraction": falling_fraction,
-            "risk": risk,
             "evaluation_id": evaluation_id,
             "robot": robot,
             "source": source,
@@ -237,6 +239,8 @@ class ExperimentReport:
             "figures": figures,
             "seconds": seconds,
         })
+        if risk is not UNSET:
+            field_dict["risk"] = risk
 
         return field_dict
 
@@ -308,11 +312,6 @@ class ExperimentReport:
         falling_sequences = d.pop("falling_sequences")
 
         falling_fraction = d.pop("falling_fraction")
-
-        risk = RiskReport.from_dict(d.pop("risk"))
-
-
-
 
         evaluation_id = d.pop("evaluation_id")
 
@@ -411,6 +410,16 @@ class ExperimentReport:
 
         seconds = d.pop("seconds")
 
+        _risk = d.pop("risk", UNSET)
+        risk: RiskReport | Unset
+        if isinstance(_risk,  Unset):
+            risk = UNSET
+        else:
+            risk = RiskReport.from_dict(_risk)
+
+
+
+
         experiment_report = cls(
             model=model,
             velocity_fraction=velocity_fraction,
@@ -423,7 +432,6 @@ class ExperimentReport:
             singles_stable=singles_stable,
             falling_sequences=falling_sequences,
             falling_fraction=falling_fraction,
-            risk=risk,
             evaluation_id=evaluation_id,
             robot=robot,
             source=source,
@@ -438,6 +446,7 @@ class ExperimentReport:
             holdout=holdout,
             figures=figures,
             seconds=seconds,
+            risk=risk,
         )
 
         return experiment_report

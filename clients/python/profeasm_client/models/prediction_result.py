@@ -48,8 +48,8 @@ class PredictionResult:
             margin_rad (float | Unset): `fallen_threshold` minus `peak_abs_angle`: positive is room to spare.
             first_unsafe_segment (None | UnsafeSegment | Unset): Where the prediction first passes the threshold; null
                 exactly when `falls` is false.
-            unsure (bool | Unset): Whether the answer should not be trusted as a bit: `p_fall` lies in [0.1, 0.9], or
-                between a quarter and three quarters of the ensemble's lanes fall.
+            unsure (bool | Unset): Whether the answer should not be trusted as a bit: `p_fall` lies in [0.06, 0.85],
+                or between a third and two thirds of the ensemble's lanes fall.
             predicted (list[float] | Unset): Only with include_trajectories. The predicted body angle per sample, including
                 `single_{P1}`. With `axis: both` this is angle Y.
             stitched (list[float] | Unset): Only with include_trajectories. The stitched recordings, with the same length as

@@ -177,8 +177,10 @@ def sync_detailed(
     prefixes meets the answer in order without listing the candidates.
 
     **Budget.** At most `max_prefixes` prefixes (default 100000, at most 400000; each keeps
-    every lane of the ensemble, about 0.8 KB with ten members). `exhausted` says whether
-    the search finished.
+    every lane of the ensemble on every watched axis, 64 bytes a lane and axis: about
+    0.7 KB with ten members on one axis). The search keeps at most 4,400,000 such states
+    (about 280 MB): a budget beyond that for a large ensemble is lowered to it.
+    `exhausted` says whether the search finished.
 
     **Nothing to offer** is a 200 with an empty `repairs` and a `reason`: no other
     candidate stands, or the candidates need recordings the robot lacks (`missing` lists
@@ -238,8 +240,10 @@ def sync(
     prefixes meets the answer in order without listing the candidates.
 
     **Budget.** At most `max_prefixes` prefixes (default 100000, at most 400000; each keeps
-    every lane of the ensemble, about 0.8 KB with ten members). `exhausted` says whether
-    the search finished.
+    every lane of the ensemble on every watched axis, 64 bytes a lane and axis: about
+    0.7 KB with ten members on one axis). The search keeps at most 4,400,000 such states
+    (about 280 MB): a budget beyond that for a large ensemble is lowered to it.
+    `exhausted` says whether the search finished.
 
     **Nothing to offer** is a 200 with an empty `repairs` and a `reason`: no other
     candidate stands, or the candidates need recordings the robot lacks (`missing` lists
@@ -294,8 +298,10 @@ async def asyncio_detailed(
     prefixes meets the answer in order without listing the candidates.
 
     **Budget.** At most `max_prefixes` prefixes (default 100000, at most 400000; each keeps
-    every lane of the ensemble, about 0.8 KB with ten members). `exhausted` says whether
-    the search finished.
+    every lane of the ensemble on every watched axis, 64 bytes a lane and axis: about
+    0.7 KB with ten members on one axis). The search keeps at most 4,400,000 such states
+    (about 280 MB): a budget beyond that for a large ensemble is lowered to it.
+    `exhausted` says whether the search finished.
 
     **Nothing to offer** is a 200 with an empty `repairs` and a `reason`: no other
     candidate stands, or the candidates need recordings the robot lacks (`missing` lists
@@ -355,8 +361,10 @@ async def asyncio(
     prefixes meets the answer in order without listing the candidates.
 
     **Budget.** At most `max_prefixes` prefixes (default 100000, at most 400000; each keeps
-    every lane of the ensemble, about 0.8 KB with ten members). `exhausted` says whether
-    the search finished.
+    every lane of the ensemble on every watched axis, 64 bytes a lane and axis: about
+    0.7 KB with ten members on one axis). The search keeps at most 4,400,000 such states
+    (about 280 MB): a budget beyond that for a large ensemble is lowered to it.
+    `exhausted` says whether the search finished.
 
     **Nothing to offer** is a 200 with an empty `repairs` and a `reason`: no other
     candidate stands, or the candidates need recordings the robot lacks (`missing` lists
