@@ -556,8 +556,15 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
     let (sequences, predictions, assessments, segments) = slot
         .run(move || {
             let library = loaded.process();
-            check_batch_size(&library.processed, &sequences, &params, with_trajectories)?;
             let ensemble = library.ensemble(with_ensemble);
+            let lanes = ensemble.lanes.len() as u64;
+            check_batch_size(
+                &library.processed,
+                &sequences,
+                &params,
+                with_trajectories,
+                lanes,
+            )?;
             let mut tables = library.tables(params.core, ensemble.lanes.len());
             let name = |i: usize| names[i].clone();
             let calibration = tried.calibration(&ensemble, &params.core, &mut tables, &name);
@@ -636,12 +643,14 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
     }))
 }
 
-/// Refuses batches whose work or answer would be unreasonably large, before predicting.
+/// Refuses batches whose work or answer would be unreasonably large, before predicting: the
+/// work counts every lane of the ensemble, the answer lane 0's trajectories.
 fn check_batch_size(
     processed: &Processed,
     sequences: &[Vec<usize>],
     params: &EffectiveParams,
     with_trajectories: bool,
+    lanes: u64,
 ) -> Result<()> {
     let axes = if params.axis == Axis::Both { 2 } else { 1 };
     let samples: u64 = sequences
@@ -649,11 +658,18 @@ fn check_batch_size(
         .map(|s| processed.stitched_length(s))
         .sum::<u64>()
         * axes;
-    if samples > MAX_BATCH_SAMPLES {
+    if samples * lanes > MAX_BATCH_SAMPLES {
+        let ensemble = if lanes > 1 {
+            format!(
+                " on each of the ensemble's {lanes} lanes; split it, or ask for fields without p_fall, calibrated, fall_time_interval_s and unsure, which predict one lane"
+            )
+        } else {
+            "; split it".to_string()
+        };
         return Err(Error::invalid(
             "/sequences",
             format!(
-                "the batch would predict {samples} samples, more than the {MAX_BATCH_SAMPLES} a request may; split it"
+                "the batch would predict {samples} samples{ensemble}: more than the {MAX_BATCH_SAMPLES} a request may"
             ),
         ));
     }
