@@ -5,6 +5,7 @@ mod backends;
 mod claims;
 mod compose;
 mod contract;
+mod ensemble;
 mod errors;
 mod evaluations;
 mod experiment;
