@@ -77,8 +77,12 @@ impl Tried {
             .iter()
             .zip(&self.sequences)
             .map(|(prediction, sequence)| {
-                let crossing = crossing(&ensemble.lanes[0], sequence, prediction, name);
-                Features::of(&prediction.lanes, params.fallen_threshold, crossing)
+                let segment = first_unsafe_segment(&ensemble.lanes[0], sequence, prediction, name);
+                Features::of(
+                    &prediction.lanes,
+                    params.fallen_threshold,
+                    crossing(sequence, segment),
+                )
             })
             .collect()
     }
@@ -131,31 +135,27 @@ pub fn first_unsafe_segment(
     Some(processed.part_at(sequence, prediction.primary.first_fall?, name))
 }
 
-fn crossing(
-    processed: &Processed,
-    sequence: &[usize],
-    prediction: &EnsemblePrediction,
-    name: &dyn Fn(usize) -> String,
-) -> Option<Crossing> {
-    first_unsafe_segment(processed, sequence, prediction, name).map(|(part, segment)| Crossing {
+/// The crossing the calibration reads, from a sequence's first unsafe segment.
+fn crossing(sequence: &[usize], segment: Option<(usize, String)>) -> Option<Crossing> {
+    segment.map(|(part, segment)| Crossing {
         segment,
         step: Step::of_part(sequence, part),
     })
 }
 
-/// A sequence's assessment, calibrated when `calibration` is given.
+/// A sequence's assessment given its first unsafe segment ([`first_unsafe_segment`]),
+/// calibrated when `calibration` is given.
 pub fn assess(
-    processed: &Processed,
     sequence: &[usize],
     prediction: &EnsemblePrediction,
+    segment: Option<(usize, String)>,
     params: &Params,
     calibration: Option<&Calibration>,
-    name: &dyn Fn(usize) -> String,
 ) -> Assessment {
     Assessment::of(
         &prediction.lanes,
         params.fallen_threshold,
-        crossing(processed, sequence, prediction, name),
+        crossing(sequence, segment),
         calibration,
     )
 }

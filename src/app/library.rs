@@ -59,6 +59,8 @@ struct RobotLibrary {
     traces: [AxisRuns; 2],
     /// Per axis (0 for X, 1 for Y), ensemble lane and parameter set.
     tables: HashMap<(usize, usize, ParamsBits), TableSet>,
+    /// The ensemble's members, once a batch has counted them.
+    members: Option<usize>,
 }
 
 impl State {
@@ -82,6 +84,7 @@ impl RobotLibrary {
             bytes: 0,
             traces: Default::default(),
             tables: HashMap::new(),
+            members: None,
         }
     }
 }
@@ -188,6 +191,21 @@ impl LibraryCache {
         state.loaded_keys += uncached.len() as u64;
         let [x, y] = axes;
         (Recorded { x, y }, uncached)
+    }
+
+    /// The ensemble's members at `version`, if a batch counted them (none without a version).
+    fn members(&self, robot_id: i64, version: Option<i64>) -> Option<usize> {
+        let mut state = self.state();
+        state.current(robot_id, version).1?.members
+    }
+
+    /// Keeps the ensemble's members counted at `version`, for the robot's library cached at
+    /// that version.
+    fn keep_members(&self, robot_id: i64, version: i64, members: usize) {
+        let mut state = self.state();
+        if let (_, Some(library)) = state.current(robot_id, Some(version)) {
+            library.members = Some(members);
+        }
     }
 
     /// The tables for `params` of the first `lanes` ensemble lanes on the axes `axis` watches:
@@ -358,7 +376,15 @@ pub(super) async fn load(
     let (cached, uncached) = cache.recorded(robot.id, version, needed, axis);
     let (fresh, missing) = load_keys(conn, robot.id, primitives, uncached, axis).await?;
     // ... and keep what it read only if the recordings are the version's too.
-    let most = storage::recordings::most_iterations(conn, robot.id).await?;
+    // Counting every key's iterations reads the whole library: once per version.
+    let counted = cache.members(robot.id, version);
+    let members = match counted {
+        Some(members) => members,
+        None => {
+            let most = storage::recordings::most_iterations(conn, robot.id).await?;
+            members_for(usize::try_from(most).unwrap_or(usize::MAX))
+        }
+    };
     let read = storage::robots::library_version(conn, robot.id).await?;
     let version = version.filter(|_| unchanged(read));
     Ok(Loaded {
@@ -369,7 +395,7 @@ pub(super) async fn load(
         cached,
         fresh,
         missing,
-        members: members_for(usize::try_from(most).unwrap_or(usize::MAX)),
+        members,
     })
 }
 
@@ -397,6 +423,8 @@ impl Loaded {
         if let Some(version) = self.version {
             self.cache
                 .keep(self.robot_id, version, Some(&recorded), Vec::new());
+            self.cache
+                .keep_members(self.robot_id, version, self.members);
         }
         BatchTraces {
             cache: self.cache,

@@ -576,25 +576,25 @@ pub async fn predict(app: &App, robot: &str, request: PredictionRequest) -> Resu
                 threads,
             );
             library.keep_tables(tables);
-            let assessments: Vec<Assessment> = sequences
-                .iter()
-                .zip(&predictions)
-                .map(|(sequence, prediction)| {
-                    assess(
-                        &library.processed,
-                        sequence,
-                        prediction,
-                        &params.core,
-                        calibration.as_ref(),
-                        &name,
-                    )
-                })
-                .collect();
             let segments: Vec<Option<(usize, String)>> = sequences
                 .iter()
                 .zip(&predictions)
                 .map(|(sequence, prediction)| {
                     first_unsafe_segment(&library.processed, sequence, prediction, &name)
+                })
+                .collect();
+            let assessments: Vec<Assessment> = sequences
+                .iter()
+                .zip(&predictions)
+                .zip(&segments)
+                .map(|((sequence, prediction), segment)| {
+                    assess(
+                        sequence,
+                        prediction,
+                        segment.clone(),
+                        &params.core,
+                        calibration.as_ref(),
+                    )
                 })
                 .collect();
             Ok::<_, Error>((sequences, predictions, assessments, segments))

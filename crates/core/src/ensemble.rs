@@ -100,19 +100,6 @@ impl Recorded {
         }
     }
 
-    /// How many members the ensemble has: the most iterations of a key held here, at most
-    /// [`MAX_MEMBERS`]; none when every key was recorded once.
-    #[must_use]
-    pub fn members(&self) -> usize {
-        let most = [&self.x, &self.y]
-            .into_iter()
-            .flatten()
-            .flat_map(|axis| axis.values().map(|runs| runs.runs.len()))
-            .max()
-            .unwrap_or(0);
-        members_for(most)
-    }
-
     /// Lane `lane`'s traces (0: Process's choice, `m + 1`: member `m`).
     #[must_use]
     pub fn lane(&self, lane: usize) -> Processed {
@@ -133,12 +120,6 @@ impl Recorded {
     #[must_use]
     pub fn processed(&self) -> Processed {
         self.lane(0)
-    }
-
-    /// Every lane: Process's choice, then each member.
-    #[must_use]
-    pub fn ensemble(&self) -> Ensemble {
-        self.ensemble_of(self.members())
     }
 
     /// Process's choice, then `members` members. A service sizes the ensemble from its
@@ -516,7 +497,7 @@ mod tests {
                 }
             }
         }
-        let ensemble = iterations.recorded(Axis::Y).ensemble();
+        let ensemble = iterations.recorded(Axis::Y).ensemble_of(members_for(3));
         assert_eq!(ensemble.lanes.len(), 4);
         let params = Params {
             inertial_multiplier: 120.0,
@@ -618,8 +599,8 @@ mod tests {
             let recorded = iterations.recorded(Axis::Y);
             let most = library.iter().map(|(_, runs)| runs.len()).max().unwrap_or(1);
             let members = if most == 1 { 0 } else { most.min(MAX_MEMBERS) };
-            prop_assert_eq!(recorded.members(), members);
-            let ensemble = recorded.ensemble();
+            prop_assert_eq!(members_for(most), members);
+            let ensemble = recorded.ensemble_of(members);
             prop_assert_eq!(ensemble.lanes.len(), members + 1);
             let mut tables = ensemble.tables(params);
             let predicted = ensemble.predict(&sequences, &params, false, &mut tables, threads);
